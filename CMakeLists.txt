@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.25)
+project(snakebot VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# Every dependency is a Debian package found through CMake configs or pkg-config; nothing is vendored.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+find_package(LibXml2 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(TBB REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
+
+# Text resources (default config, genome schema) are compiled into the binary so that it runs from anywhere.
+include(cmake/embed.cmake)
+embed_text(${CMAKE_SOURCE_DIR}/configs/default.toml default_config_toml)
+embed_text(${CMAKE_SOURCE_DIR}/schema/genome.xsd genome_xsd)
+
+# One library holds everything but main(); the CLI, the tests and the benchmarks link it.
+file(GLOB_RECURSE SNAKEBOT_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/src/core/*.cpp ${CMAKE_SOURCE_DIR}/src/sim/*.cpp ${CMAKE_SOURCE_DIR}/src/gp/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/tasks/*.cpp ${CMAKE_SOURCE_DIR}/src/report/*.cpp ${CMAKE_SOURCE_DIR}/src/cli/cmd_*.cpp)
+add_library(snakebot_lib STATIC ${SNAKEBOT_SOURCES} ${EMBEDDED_SOURCES})
+target_include_directories(snakebot_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/embedded)
+target_link_libraries(snakebot_lib PUBLIC PkgConfig::ODE LibXml2::LibXml2 tomlplusplus::tomlplusplus
+                      CLI11::CLI11 fmt::fmt TBB::tbb nlohmann_json::nlohmann_json Threads::Threads)
+
+add_executable(snakebot src/cli/main.cpp)
+target_link_libraries(snakebot PRIVATE snakebot_lib)
+
+option(SNAKEBOT_TESTS "Build the tests" ON)
+if(SNAKEBOT_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
+  add_executable(snakebot_tests ${TEST_SOURCES})
+  target_link_libraries(snakebot_tests PRIVATE snakebot_lib GTest::gtest_main)
+  target_compile_definitions(snakebot_tests PRIVATE SNAKEBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                             SNAKEBOT_BINARY="$<TARGET_FILE:snakebot>")
+  add_dependencies(snakebot_tests snakebot)
+  include(GoogleTest)
+  gtest_discover_tests(snakebot_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endif()
+
+option(SNAKEBOT_BENCH "Build the benchmarks" ON)
+if(SNAKEBOT_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+  if(BENCH_SOURCES)
+    add_executable(snakebot_bench ${BENCH_SOURCES})
+    target_link_libraries(snakebot_bench PRIVATE snakebot_lib benchmark::benchmark_main)
+    target_compile_definitions(snakebot_bench PRIVATE SNAKEBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  endif()
+endif()

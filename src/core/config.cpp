@@ -1,0 +1,243 @@
+#include "core/config.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <functional>
+#include <sstream>
+#include <toml++/toml.h>
+
+
+#include "core/error.h"
+#include "default_config_toml.h"
+
+namespace snakebot {
+namespace {
+
+// One entry per config key: where it lives in Config, its kind and its allowed range (or values).
+// The embedded default.toml must define exactly these keys; a test checks it.
+struct Field {
+  std::string path;  // "section.key"
+  std::function<void(Config&, const toml::node&, const std::string& where)> set;
+  std::function<std::string(const Config&)> get;
+};
+
+template <class Section, class T>
+T& member(Config& c, Section Config::*section, T Section::*m) {
+  return c.*section.*m;
+}
+
+std::string describe(const toml::node& n) {
+  std::ostringstream os;
+  os << n;
+  return os.str();
+}
+
+template <class Section>
+Field int_field(std::string path, Section Config::*section, int Section::*m, long long lo, long long hi) {
+  Field f;
+  f.path = path;
+  f.set = [=](Config& c, const toml::node& n, const std::string& where) {
+    auto v = n.value_exact<int64_t>();
+    if (!v) throw UserError(fmt::format("{}: {}: expected an integer, got {}", where, path, describe(n)));
+    if (*v < lo || *v > hi)
+      throw UserError(fmt::format("{}: {}: {} is out of range [{}, {}]", where, path, *v, lo, hi));
+    member(c, section, m) = static_cast<int>(*v);
+  };
+  f.get = [=](const Config& c) { return fmt::format("{}", c.*section.*m); };
+  return f;
+}
+
+template <class Section>
+Field i64_field(std::string path, Section Config::*section, long long Section::*m, long long lo, long long hi) {
+  Field f;
+  f.path = path;
+  f.set = [=](Config& c, const toml::node& n, const std::string& where) {
+    auto v = n.value_exact<int64_t>();
+    if (!v) throw UserError(fmt::format("{}: {}: expected an integer, got {}", where, path, describe(n)));
+    if (*v < lo || *v > hi)
+      throw UserError(fmt::format("{}: {}: {} is out of range [{}, {}]", where, path, *v, lo, hi));
+    member(c, section, m) = *v;
+  };
+  f.get = [=](const Config& c) { return fmt::format("{}", c.*section.*m); };
+  return f;
+}
+
+template <class Section>
+Field real_field(std::string path, Section Config::*section, double Section::*m, double lo, double hi) {
+  Field f;
+  f.path = path;
+  f.set = [=](Config& c, const toml::node& n, const std::string& where) {
+    std::optional<double> v;
+    if (n.is_floating_point()) v = n.as_floating_point()->get();
+    if (n.is_integer()) v = static_cast<double>(n.as_integer()->get());
+    if (!v) throw UserError(fmt::format("{}: {}: expected a number, got {}", where, path, describe(n)));
+    if (!std::isfinite(*v) || *v < lo || *v > hi)
+      throw UserError(fmt::format("{}: {}: {} is out of range [{}, {}]", where, path, *v, lo, hi));
+    member(c, section, m) = *v;
+  };
+  // "{}" is the shortest text that reads back to the same double; keep a '.' so TOML reads a float.
+  f.get = [=](const Config& c) {
+    std::string s = fmt::format("{}", c.*section.*m);
+    if (s.find_first_of(".eE") == std::string::npos) s += ".0";
+    return s;
+  };
+  return f;
+}
+
+template <class Section>
+Field choice_field(std::string path, Section Config::*section, std::string Section::*m,
+                   std::vector<std::string> allowed) {
+  Field f;
+  f.path = path;
+  f.set = [=](Config& c, const toml::node& n, const std::string& where) {
+    auto v = n.value_exact<std::string>();
+    if (!v) throw UserError(fmt::format("{}: {}: expected a string, got {}", where, path, describe(n)));
+    bool ok = false;
+    for (const auto& a : allowed) ok = ok || a == *v;
+    if (!ok)
+      throw UserError(fmt::format("{}: {}: \"{}\" is not one of {}", where, path, *v, fmt::join(allowed, ", ")));
+    member(c, section, m) = *v;
+  };
+  f.get = [=](const Config& c) { return fmt::format("\"{}\"", c.*section.*m); };
+  return f;
+}
+
+const std::vector<Field>& fields() {
+  using C = Config;
+  static const std::vector<Field> all = {
+      int_field("body.segments", &C::body, &BodyParams::segments, 2, 100),
+      real_field("body.radius", &C::body, &BodyParams::radius, 1e-3, 10),
+      real_field("body.segment_mass", &C::body, &BodyParams::segment_mass, 1e-3, 1e3),
+      real_field("actuator.max_force", &C::actuator, &ActuatorParams::max_force, 0, 1e4),
+      real_field("actuator.stop_deg", &C::actuator, &ActuatorParams::stop_deg, 1, 85),
+      real_field("actuator.gain", &C::actuator, &ActuatorParams::gain, 0, 1e4),
+      real_field("actuator.max_speed", &C::actuator, &ActuatorParams::max_speed, 0, 1e3),
+      real_field("contact.mu", &C::contact, &ContactParams::mu, 0, 1e3),
+      real_field("contact.soft_erp", &C::contact, &ContactParams::soft_erp, 0, 1),
+      real_field("contact.soft_cfm", &C::contact, &ContactParams::soft_cfm, 0, 1),
+      int_field("contact.max_contacts", &C::contact, &ContactParams::max_contacts, 1, 16),
+      real_field("physics.gravity", &C::physics, &PhysicsParams::gravity, 0, 100),
+      real_field("physics.erp", &C::physics, &PhysicsParams::erp, 0, 1),
+      real_field("physics.cfm", &C::physics, &PhysicsParams::cfm, 0, 1),
+      int_field("physics.substeps", &C::physics, &PhysicsParams::substeps, 1, 1000),
+      choice_field("physics.solver", &C::physics, &PhysicsParams::solver, {"exact", "quick"}),
+      int_field("trial.steps", &C::trial, &TrialParams::steps, 1, 100000),
+      real_field("trial.control_hz", &C::trial, &TrialParams::control_hz, 0.1, 1e4),
+      real_field("validity.max_airborne_s", &C::validity, &ValidityParams::max_airborne_s, 0, 1e6),
+      real_field("validity.max_com_rise_diameters", &C::validity, &ValidityParams::max_com_rise_diameters, 0, 1e6),
+      real_field("validity.max_segment_speed", &C::validity, &ValidityParams::max_segment_speed, 0, 1e6),
+      choice_field("fitness.task", &C::fitness, &FitnessParams::task, {"any"}),
+      int_field("gp.population", &C::gp, &GpParams::population, 2, 1000000),
+      int_field("gp.generations", &C::gp, &GpParams::generations, 0, 1000000),
+      int_field("gp.stagnation", &C::gp, &GpParams::stagnation, 1, 1000000),
+      real_field("gp.target_fitness", &C::gp, &GpParams::target_fitness, 0, 1e9),
+      int_field("gp.elite", &C::gp, &GpParams::elite, 0, 1000000),
+      int_field("gp.tournament_size", &C::gp, &GpParams::tournament_size, 1, 1000),
+      real_field("gp.tournament_ratio", &C::gp, &GpParams::tournament_ratio, 0, 1),
+      real_field("gp.mutation_ratio", &C::gp, &GpParams::mutation_ratio, 0, 1),
+      int_field("gp.init_min_depth", &C::gp, &GpParams::init_min_depth, 1, 30),
+      int_field("gp.init_max_depth", &C::gp, &GpParams::init_max_depth, 1, 30),
+      int_field("gp.max_depth", &C::gp, &GpParams::max_depth, 1, 60),
+      int_field("gp.max_nodes", &C::gp, &GpParams::max_nodes, 1, 100000),
+      i64_field("gp.seed", &C::gp, &GpParams::seed, 0, std::numeric_limits<int64_t>::max()),
+  };
+  return all;
+}
+
+const Field* find_field(const std::string& path) {
+  for (const auto& f : fields())
+    if (f.path == path) return &f;
+  return nullptr;
+}
+
+// Applies every leaf of `table` (two levels: [section] key = value) to `config`.
+void apply_table(Config& config, const toml::table& table, const std::string& where) {
+  for (const auto& [section, node] : table) {
+    const auto* sub = node.as_table();
+    if (!sub) throw UserError(fmt::format("{}: {}: unknown key (expected a [section])", where, section.str()));
+    for (const auto& [key, value] : *sub) {
+      std::string path = fmt::format("{}.{}", section.str(), key.str());
+      const Field* f = find_field(path);
+      if (!f) throw UserError(fmt::format("{}: {}: unknown key", where, path));
+      f->set(config, value, where);
+    }
+  }
+}
+
+toml::table parse_toml(const std::string& text, const std::string& where) {
+  try {
+    return toml::parse(text, where);
+  } catch (const toml::parse_error& e) {
+    throw UserError(fmt::format("{}:{}:{}: {}", where, e.source().begin.line, e.source().begin.column,
+                                e.description()));
+  }
+}
+
+void check_consistency(const Config& c, const std::string& where) {
+  if (c.gp.init_min_depth > c.gp.init_max_depth)
+    throw UserError(fmt::format("{}: gp.init_min_depth ({}) exceeds gp.init_max_depth ({})", where,
+                                c.gp.init_min_depth, c.gp.init_max_depth));
+  if (c.gp.init_max_depth > c.gp.max_depth)
+    throw UserError(fmt::format("{}: gp.init_max_depth ({}) exceeds gp.max_depth ({})", where,
+                                c.gp.init_max_depth, c.gp.max_depth));
+  if (c.gp.elite >= c.gp.population)
+    throw UserError(fmt::format("{}: gp.elite ({}) must be below gp.population ({})", where, c.gp.elite,
+                                c.gp.population));
+}
+
+}  // namespace
+
+Config load_config(const std::vector<std::string>& files, const std::vector<std::string>& overrides) {
+  Config config;
+  apply_table(config, parse_toml(embedded::default_config_toml, "default.toml"), "default.toml");
+  std::string last_source = "default.toml";
+  for (const auto& file : files) {
+    toml::table t;
+    try {
+      t = toml::parse_file(file);
+    } catch (const toml::parse_error& e) {
+      throw UserError(fmt::format("{}:{}:{}: {}", file, e.source().begin.line, e.source().begin.column,
+                                  e.description()));
+    }
+    apply_table(config, t, file);
+    last_source = file;
+  }
+  for (const auto& ov : overrides) {
+    std::string where = fmt::format("--set {}", ov);
+    auto eq = ov.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw UserError(fmt::format("{}: expected section.key=value", where));
+    std::string path = ov.substr(0, eq), value = ov.substr(eq + 1);
+    const Field* f = find_field(path);
+    if (!f) throw UserError(fmt::format("{}: {}: unknown key", where, path));
+    // The value is read as TOML ("3", "0.5", "\"exact\""); a bare word is taken as a string.
+    toml::table t;
+    try {
+      t = toml::parse("v = " + value);
+    } catch (const toml::parse_error&) {
+      t = toml::table{{"v", value}};
+    }
+    f->set(config, *t.get("v"), where);
+    last_source = where;
+  }
+  check_consistency(config, last_source);
+  return config;
+}
+
+std::string to_toml(const Config& config) {
+  std::string out = "# Every configuration value this run used (snakebot " "0.1.0).\n";
+  std::string section;
+  for (const auto& f : fields()) {
+    auto dot = f.path.find('.');
+    std::string s = f.path.substr(0, dot);
+    if (s != section) {
+      out += fmt::format("\n[{}]\n", s);
+      section = s;
+    }
+    out += fmt::format("{} = {}\n", f.path.substr(dot + 1), f.get(config));
+  }
+  return out;
+}
+
+}  // namespace snakebot
