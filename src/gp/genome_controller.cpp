@@ -1,0 +1,32 @@
+#include "gp/genome_controller.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace snakebot::gp {
+
+GenomeController::GenomeController(const Genome& genome) : genome_(genome) {
+  if (!well_formed(genome_.h, Gene::H) || !well_formed(genome_.v, Gene::V)) {
+    throw std::invalid_argument("GenomeController: genome is not well formed: " + canonical(genome_));
+  }
+}
+
+double GenomeController::finite_or_zero(double x) {
+  if (std::isfinite(x)) return x;
+  ++nonfinite_count_;
+  return 0.0;
+}
+
+void GenomeController::desired_angles(int t, std::span<double> h, std::span<double> v) {
+  if (h.size() != v.size()) throw std::invalid_argument("GenomeController: h and v differ in size");
+  const double time = t;  // the step index itself, as Fig. 2 passes it (not seconds)
+  for (std::size_t j = 0; j < h.size(); ++j) {
+    const double segment = static_cast<double>(j);
+    // ADF is GenH's raw value, before the non-finite guard: the seed equates ADF with GenH itself.
+    const double raw_h = evaluate(genome_.h, time, segment);
+    h[j] = finite_or_zero(raw_h);
+    v[j] = finite_or_zero(evaluate(genome_.v, time, segment, raw_h));
+  }
+}
+
+}  // namespace snakebot::gp

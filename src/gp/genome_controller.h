@@ -1,0 +1,32 @@
+#pragma once
+// The controller of seed Fig. 2 lines 18-20: at control step t, joint j's desired angles are
+// GenH(time = t, segment_ID = j) and GenV(t, j, ADF = that GenH value). See docs/GENOME.md.
+#include <cstdint>
+#include <span>
+
+#include "gp/genome.h"
+#include "sim/controller.h"
+
+namespace snakebot::gp {
+
+class GenomeController : public sim::Controller {
+ public:
+  // The genome must be well formed (as read_genome_file and the GP operators guarantee);
+  // throws std::invalid_argument otherwise.
+  explicit GenomeController(const Genome& genome);
+
+  // Fills h and v (same size: one entry per joint). A non-finite value (inf, NaN from a runaway
+  // expression) becomes 0, the neutral angle; clamping to the joint stops is the trial's job.
+  void desired_angles(int t, std::span<double> h, std::span<double> v) override;
+
+  // How many outputs were non-finite and replaced by 0 so far (a trial may report it).
+  std::int64_t nonfinite_count() const { return nonfinite_count_; }
+
+ private:
+  double finite_or_zero(double x);
+
+  Genome genome_;
+  std::int64_t nonfinite_count_ = 0;
+};
+
+}  // namespace snakebot::gp
