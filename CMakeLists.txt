@@ -28,7 +28,8 @@ embed_text(${CMAKE_SOURCE_DIR}/schema/genome.xsd genome_xsd)
 # One library holds everything but main(); the CLI, the tests and the benchmarks link it.
 file(GLOB_RECURSE SNAKEBOT_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/core/*.cpp ${CMAKE_SOURCE_DIR}/src/sim/*.cpp ${CMAKE_SOURCE_DIR}/src/gp/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/tasks/*.cpp ${CMAKE_SOURCE_DIR}/src/report/*.cpp ${CMAKE_SOURCE_DIR}/src/cli/cmd_*.cpp)
+     ${CMAKE_SOURCE_DIR}/src/tasks/*.cpp ${CMAKE_SOURCE_DIR}/src/report/*.cpp ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
+list(REMOVE_ITEM SNAKEBOT_SOURCES ${CMAKE_SOURCE_DIR}/src/cli/main.cpp)
 add_library(snakebot_lib STATIC ${SNAKEBOT_SOURCES} ${EMBEDDED_SOURCES})
 target_include_directories(snakebot_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/embedded)
 target_link_libraries(snakebot_lib PUBLIC PkgConfig::ODE LibXml2::LibXml2 tomlplusplus::tomlplusplus

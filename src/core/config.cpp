@@ -29,7 +29,7 @@ T& member(Config& c, Section Config::*section, T Section::*m) {
 
 std::string describe(const toml::node& n) {
   std::ostringstream os;
-  os << n;
+  n.visit([&](const auto& v) { os << v; });
   return os.str();
 }
 
@@ -114,8 +114,8 @@ const std::vector<Field>& fields() {
       real_field("actuator.gain", &C::actuator, &ActuatorParams::gain, 0, 1e4),
       real_field("actuator.max_speed", &C::actuator, &ActuatorParams::max_speed, 0, 1e3),
       real_field("contact.mu", &C::contact, &ContactParams::mu, 0, 1e3),
-      real_field("contact.soft_erp", &C::contact, &ContactParams::soft_erp, 0, 1),
-      real_field("contact.soft_cfm", &C::contact, &ContactParams::soft_cfm, 0, 1),
+      real_field("contact.stiffness", &C::contact, &ContactParams::stiffness, 1, 1e9),
+      real_field("contact.damping", &C::contact, &ContactParams::damping, 0, 1e9),
       int_field("contact.max_contacts", &C::contact, &ContactParams::max_contacts, 1, 16),
       real_field("physics.gravity", &C::physics, &PhysicsParams::gravity, 0, 100),
       real_field("physics.erp", &C::physics, &PhysicsParams::erp, 0, 1),

@@ -22,8 +22,8 @@ struct ActuatorParams {   // seed Table 2: dAMotorEuler actuators and joint stop
 
 struct ContactParams {
   double mu{};
-  double soft_erp{};
-  double soft_cfm{};
+  double stiffness{};  // N/m
+  double damping{};    // N*s/m
   int max_contacts{};
 };
 

@@ -40,7 +40,8 @@ struct TrialResult {
   Vec3 com_start{}, com_end{};
   double max_com_rise = 0;         // highest centre-of-mass rise above its start (units)
   double max_airborne_s = 0;       // longest time with no segment touching any support (s)
-  double head_height_final = 0;
+  double head_height_final = 0;    // height of the last segment (the head) at the end
+  long long nonfinite_outputs = 0; // controller outputs that were NaN/inf and replaced by 0
 };
 
 // Normalizing coefficient: fitness = kFitnessPer2Lengths * distance / (2 * body length).

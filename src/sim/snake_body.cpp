@@ -1,0 +1,67 @@
+#include "sim/snake_body.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace snakebot::sim {
+
+SnakeBody::SnakeBody(World& world, const Config& config) {
+  const auto& b = config.body;
+  const auto& a = config.actuator;
+  const double r = b.radius;
+  const double stop = a.stop_deg * std::numbers::pi / 180.0;
+  world.resize_segments(b.segments);
+  // All bodies are placed in the rest pose before any joint is created: joint zero angles are fixed then.
+  for (int i = 0; i < b.segments; ++i) {
+    dBodyID body = dBodyCreate(world.world());
+    dBodySetPosition(body, 0, i * 2 * r, r);
+    dMass m;
+    dMassSetSphereTotal(&m, b.segment_mass, r);
+    dBodySetMass(body, &m);
+    dGeomID geom = dCreateSphere(world.space(), r);
+    dGeomSetBody(geom, body);
+    World::tag_segment(geom, i);
+    spheres_.push_back(body);
+    total_mass_ += b.segment_mass;
+  }
+  for (int j = 0; j + 1 < b.segments; ++j) {
+    dJointID u = dJointCreateUniversal(world.world(), nullptr);
+    dJointAttach(u, spheres_[j], spheres_[j + 1]);
+    dJointSetUniversalAnchor(u, 0, (2 * j + 1) * r, r);
+    dJointSetUniversalAxis1(u, 1, 0, 0);
+    dJointSetUniversalAxis2(u, 0, 0, 1);
+    dJointSetUniversalParam(u, dParamLoStop, -stop);
+    dJointSetUniversalParam(u, dParamHiStop, stop);
+    dJointSetUniversalParam(u, dParamLoStop2, -stop);
+    dJointSetUniversalParam(u, dParamHiStop2, stop);
+    joints_.push_back(u);
+
+    // dAMotorEuler: only axes 0 (on body 1) and 2 (on body 2) are set; ODE derives axis 1.
+    // Axis 2's parameters are the "...3" ones (PHYSICS-NOTES).
+    dJointID m = dJointCreateAMotor(world.world(), nullptr);
+    dJointAttach(m, spheres_[j], spheres_[j + 1]);
+    dJointSetAMotorMode(m, dAMotorEuler);
+    dJointSetAMotorAxis(m, 0, 1, 1, 0, 0);
+    dJointSetAMotorAxis(m, 2, 2, 0, 0, 1);
+    dJointSetAMotorParam(m, dParamFMax, a.max_force);
+    dJointSetAMotorParam(m, dParamFMax3, a.max_force);
+    dJointSetAMotorParam(m, dParamVel, 0);
+    dJointSetAMotorParam(m, dParamVel3, 0);
+    motors_.push_back(m);
+  }
+}
+
+double SnakeBody::angle_h(int j) const { return dJointGetUniversalAngle1(joints_[j]); }
+double SnakeBody::angle_v(int j) const { return dJointGetUniversalAngle2(joints_[j]); }
+
+void SnakeBody::set_velocity(int j, double vel_h, double vel_v) {
+  dJointSetAMotorParam(motors_[j], dParamVel, vel_h);
+  dJointSetAMotorParam(motors_[j], dParamVel3, vel_v);
+}
+
+void SnakeBody::disable_joint(int j) {
+  dJointSetAMotorParam(motors_[j], dParamFMax, 0);
+  dJointSetAMotorParam(motors_[j], dParamFMax3, 0);
+}
+
+}  // namespace snakebot::sim
