@@ -79,6 +79,9 @@ TrialResult run_trial(const Config& config, Controller& controller, FrameSink* s
     for (int t = 0; t < config.trial.steps && !failure; ++t) {
       // Fig. 2 lines 16-25: the genome gives the desired angles at 20 Hz; beyond the stops they are clamped.
       controller.desired_angles(t, want_h, want_v);
+      for (int j = 0; j < joints && !failure; ++j)
+        if (!std::isfinite(want_h[j]) || !std::isfinite(want_v[j])) failure = "nonfinite";  // never fed to ODE
+      if (failure) break;
       for (int j = 0; j < joints; ++j) {
         want_h[j] = std::clamp(want_h[j], -stop, stop);
         want_v[j] = std::clamp(want_v[j], -stop, stop);

@@ -35,6 +35,7 @@ World::World(const Config& config)
 }
 
 World::~World() {
+  if (poisoned_) return;
   dJointGroupDestroy(contacts_);
   dSpaceDestroy(space_);  // destroys the geoms in it
   dWorldDestroy(world_);
@@ -80,11 +81,16 @@ void World::step(double dt) {
   contact_erp_ = spring_erp(dt, contact_.stiffness, contact_.damping);
   contact_cfm_ = spring_cfm(dt, contact_.stiffness, contact_.damping);
   auto start = std::chrono::steady_clock::now();
-  dSpaceCollide(space_, this, &World::near_callback);
-  if (quick_)
-    dWorldQuickStep(world_, dt);
-  else
-    dWorldStep(world_, dt);
+  try {
+    dSpaceCollide(space_, this, &World::near_callback);
+    if (quick_)
+      dWorldQuickStep(world_, dt);
+    else
+      dWorldStep(world_, dt);
+  } catch (const OdeFailure&) {
+    poisoned_ = true;
+    throw;
+  }
   dJointGroupEmpty(contacts_);
   g_ode_ns.fetch_add(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start).count(),
                      std::memory_order_relaxed);

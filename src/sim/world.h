@@ -29,6 +29,7 @@ class World {
 
   // One physics step of dt: collide, step (exact or quick solver), clear contacts. Afterwards,
   // supported(i) tells whether segment i touched the ground or an obstacle during this step.
+  // Throws OdeFailure when ODE reports an internal error (non-finite state).
   void step(double dt);
   // ODE's ERP/CFM for a spring of stiffness kp and damping kd at step h (ODE manual, "Joint error and the ERP").
   static double spring_erp(double h, double kp, double kd) { return h * kp / (h * kp + kd); }
@@ -50,6 +51,9 @@ class World {
   dGeomID ground_ = nullptr;
   std::vector<char> supported_;
   std::vector<dContact> scratch_;
+  // Set when ODE failed inside a step: its threading objects are then in a state whose destructors
+  // assert, so the world is deliberately leaked instead of destroyed (a rare, flagged trial).
+  bool poisoned_ = false;
   double contact_erp_ = 0, contact_cfm_ = 0;  // for the current step size
 };
 

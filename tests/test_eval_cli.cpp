@@ -1,0 +1,54 @@
+// `snakebot eval`: the JSON contract of DESIGN.md, and one stderr line + exit status 2 for bad input.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "support/run_cli.h"
+
+namespace snakebot {
+namespace {
+
+using test::count_lines;
+using test::run_snakebot;
+
+const std::string kRoot = SNAKEBOT_SOURCE_DIR;
+
+TEST(EvalCli, JsonHasTheContractFields) {
+  auto r = run_snakebot("eval '" + kRoot + "/genomes/sidewinding.xml' --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"fitness", "distance", "velocity", "heading_deg", "valid", "flags"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_TRUE(j["valid"].get<bool>());
+  EXPECT_GE(j["heading_deg"].get<double>(), 60.0);
+  EXPECT_TRUE(j["flags"].is_array());
+}
+
+TEST(EvalCli, PlainOutputIsOneLine) {
+  auto r = run_snakebot("eval '" + kRoot + "/genomes/motionless.xml' --set trial.steps=20");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(count_lines(r.out), 1);
+  EXPECT_NE(r.out.find("fitness 0.00"), std::string::npos) << r.out;
+}
+
+void expect_user_error(const std::string& args, const std::string& fragment) {
+  auto r = run_snakebot(args);
+  EXPECT_EQ(r.status, 2) << args;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(fragment), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST(EvalCli, BadInputIsOneLineAndStatusTwo) {
+  const std::string g = "'" + kRoot + "/genomes/motionless.xml'";
+  expect_user_error("eval " + g + " --set gp.no_such_key=1", "gp.no_such_key: unknown key");
+  expect_user_error("eval " + g + " --set body.segments=0", "out of range");
+  expect_user_error("eval " + g + " --config /nonexistent.toml", "/nonexistent.toml");
+  expect_user_error("eval '" + kRoot + "/tests/data/genomes/adf_in_genh.xml'", "adf_in_genh.xml:");
+  expect_user_error("eval /nonexistent.xml", "/nonexistent.xml");
+  expect_user_error("eval", "genome");
+  expect_user_error("eval " + g + " --bogus", "bogus");
+}
+
+}  // namespace
+}  // namespace snakebot

@@ -1,0 +1,189 @@
+// The trial of seed Fig. 2 on the real simulator: the shipped gaits do what they are meant to, the
+// results are reproducible and converged, and broken physics is a flagged result, not a crash.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <thread>
+
+#include "core/config.h"
+#include "gp/genome_xml.h"
+#include "sim/reference_gaits.h"
+#include "sim/trial.h"
+#include "tasks/evaluate.h"
+
+namespace snakebot {
+namespace {
+
+const std::string kGenomes = std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/";
+
+sim::TrialResult eval_file(const std::string& name, const std::vector<std::string>& sets = {}) {
+  return tasks::evaluate(load_config({}, sets), gp::read_genome_file(kGenomes + name));
+}
+
+bool same(const sim::TrialResult& a, const sim::TrialResult& b) {
+  return a.fitness == b.fitness && a.distance == b.distance && a.heading_deg == b.heading_deg &&
+         a.com_end == b.com_end && a.valid == b.valid && a.flags == b.flags && a.max_com_rise == b.max_com_rise;
+}
+
+TEST(Trial, MotionlessGenomeStaysPut) {
+  auto r = eval_file("motionless.xml");
+  EXPECT_TRUE(r.valid);
+  double drift = std::hypot(r.com_end[0] - r.com_start[0], r.com_end[1] - r.com_start[1], r.com_end[2] - r.com_start[2]);
+  EXPECT_LT(drift, 1e-3);
+  EXPECT_LT(r.fitness, 0.01);
+}
+
+TEST(Trial, SerpenoidSidewindsSideways) {
+  auto r = eval_file("sidewinding.xml");
+  EXPECT_TRUE(r.valid) << r.flags.size();
+  EXPECT_GE(r.heading_deg, 60.0);
+  EXPECT_GT(r.fitness, 30.0);  // more than half a body length per 9 s
+}
+
+TEST(Trial, LateralUndulationMovesForward) {
+  auto r = eval_file("forward.xml");
+  EXPECT_TRUE(r.valid);
+  EXPECT_LE(r.heading_deg, 30.0);
+  EXPECT_GT(r.distance, 0.2);
+}
+
+TEST(Trial, FitnessIsNormalizedToTwoBodyLengths) {
+  auto r = eval_file("sidewinding.xml");
+  EXPECT_DOUBLE_EQ(r.fitness, 100.0 * r.distance / 12.0);  // body length 15 x 0.4 = 6
+  EXPECT_DOUBLE_EQ(r.velocity, r.distance / 9.0);          // 180 steps x 50 ms
+}
+
+TEST(Trial, TwoEvaluationsAreBitIdentical) {
+  EXPECT_TRUE(same(eval_file("sidewinding.xml"), eval_file("sidewinding.xml")));
+}
+
+TEST(Trial, ParallelThreadsGiveTheSequentialResult) {
+  auto reference = eval_file("sidewinding.xml");
+  sim::TrialResult a, b;
+  std::thread ta([&] { a = eval_file("sidewinding.xml"); });
+  std::thread tb([&] { b = eval_file("sidewinding.xml"); });
+  ta.join();
+  tb.join();
+  EXPECT_TRUE(same(reference, a));
+  EXPECT_TRUE(same(reference, b));
+}
+
+TEST(Trial, SidewindingIsConvergedInTheStepSize) {
+  auto coarse = eval_file("sidewinding.xml");
+  auto fine = eval_file("sidewinding.xml", {"physics.substeps=40"});  // 4x finer than the default 10
+  ASSERT_TRUE(fine.valid);
+  EXPECT_LT(std::abs(fine.fitness - coarse.fitness) / fine.fitness, 0.15)
+      << "default " << coarse.fitness << " vs 4x finer " << fine.fitness;
+}
+
+// Controllers that whip the body (PHYSICS-NOTES: GenH = segment_ID * (time - c) threw a light body 20
+// units through the air). With the default masses none of them may be both valid and fast.
+gp::Genome whip(double c, double time_scale, bool vertical) {
+  using gp::Node;
+  using gp::Op;
+  gp::Expr e{{Node{Op::Mul}, Node{Op::SegmentId}, Node{Op::Sub}, Node{Op::Mul}, Node{Op::Const, time_scale},
+              Node{Op::Time}, Node{Op::Const, c}}};
+  gp::Expr zero{{Node{Op::Const, 0.0}}};
+  return vertical ? gp::Genome{zero, e} : gp::Genome{e, zero};
+}
+
+TEST(Trial, WhippingControllersCannotFly) {
+  Config config = load_config();
+  int trials = 0;
+  for (bool vertical : {false, true})
+    for (double scale : {1.0, 0.2, 0.05})
+      for (double c = 0.0; c <= 2.0; c += 0.25) {
+        auto r = tasks::evaluate(config, whip(c, scale, vertical));
+        ++trials;
+        EXPECT_FALSE(r.valid && r.fitness > 10.0) << "c=" << c << " scale=" << scale << " fitness " << r.fitness;
+        EXPECT_LT(r.max_com_rise, 0.6) << "c=" << c << " scale=" << scale;
+      }
+  EXPECT_EQ(trials, 54);
+}
+
+// The detector itself: with the light segments of PHYSICS-NOTES the same whips do fly, and are flagged.
+TEST(Trial, LaunchesOfLightBodiesAreFlaggedAndScoreZero) {
+  Config light = load_config({}, {"body.segment_mass=0.034"});
+  int launches = 0;
+  for (double c = 0.0; c <= 2.0; c += 0.25) {
+    auto r = tasks::evaluate(light, whip(c, 1.0, true));
+    if (!r.valid) {
+      ++launches;
+      EXPECT_EQ(r.fitness, 0.0);
+      EXPECT_FALSE(r.flags.empty());
+    }
+  }
+  EXPECT_GT(launches, 0);
+}
+
+class NanController : public sim::Controller {
+ public:
+  void desired_angles(int t, std::span<double> h, std::span<double> v) override {
+    for (auto& x : h) x = t < 10 ? 0.0 : std::numeric_limits<double>::quiet_NaN();
+    for (auto& x : v) x = 0.0;
+  }
+};
+
+TEST(Trial, NonFinitePhysicsIsAFlaggedResult) {
+  NanController nan;
+  auto r = sim::run_trial(load_config(), nan);
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.flags, std::vector<std::string>{"nonfinite"});
+  EXPECT_EQ(r.fitness, 0.0);
+}
+
+TEST(Trial, ExplodingPhysicsIsAFlaggedResult) {
+  // A speed bound below what the gait reaches stands in for an exploding simulation.
+  auto r = eval_file("sidewinding.xml", {"validity.max_segment_speed=0.05"});
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.flags, std::vector<std::string>{"explosion"});
+  EXPECT_EQ(r.fitness, 0.0);
+}
+
+// Records every frame's joint-relevant geometry to check the stops hold.
+class MaxBend : public sim::FrameSink {
+ public:
+  double max_angle = 0;
+  void frame(const sim::Frame& f) override {
+    for (std::size_t i = 0; i + 2 < f.position.size(); ++i) {
+      // The angle between consecutive links around sphere i+1 is at most the combined joint bend.
+      double a[3], b[3];
+      for (int k = 0; k < 3; ++k) {
+        a[k] = f.position[i + 1][k] - f.position[i][k];
+        b[k] = f.position[i + 2][k] - f.position[i + 1][k];
+      }
+      double dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+      double na = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]), nb = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
+      max_angle = std::max(max_angle, std::acos(std::clamp(dot / (na * nb), -1.0, 1.0)));
+    }
+  }
+};
+
+TEST(Trial, DesiredAnglesBeyondTheStopsAreClamped) {
+  sim::ConstantController bend(0.0, 10.0);  // 10 rad of sideways bend, far beyond the 50 degree stops
+  MaxBend sink;
+  auto r = sim::run_trial(load_config(), bend, &sink);
+  EXPECT_TRUE(r.valid);
+  // A link bends about one joint axis: at most 50 degrees (plus ODE's small constraint slack).
+  EXPECT_LT(sink.max_angle * 180 / std::numbers::pi, 52.0);
+  EXPECT_GT(sink.max_angle * 180 / std::numbers::pi, 45.0);
+}
+
+TEST(Trial, SinkSeesEveryControlStep) {
+  struct Count : sim::FrameSink {
+    int frames = 0, segments = 0;
+    void frame(const sim::Frame& f) override {
+      ++frames;
+      segments = static_cast<int>(f.position.size());
+    }
+  } count;
+  sim::ConstantController still(0, 0);
+  sim::run_trial(load_config({}, {"trial.steps=30"}), still, &count);
+  EXPECT_EQ(count.frames, 31);
+  EXPECT_EQ(count.segments, 15);
+}
+
+}  // namespace
+}  // namespace snakebot
