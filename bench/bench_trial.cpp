@@ -1,0 +1,77 @@
+// One trial of seed Fig. 2 (180 control steps, default sub-steps) with the shipped sidewinding genome,
+// and the same trial with the controller replaced by a table of constants: the difference is the cost of
+// the genome interpreter; the "ode_share" counter is the part of the wall time in ODE collide + step.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <memory>
+#include <vector>
+
+#include "core/config.h"
+#include "gp/genome_controller.h"
+#include "gp/genome_xml.h"
+#include "sim/reference_gaits.h"
+#include "sim/trial.h"
+#include "sim/world.h"
+
+namespace {
+
+using namespace snakebot;
+
+template <class MakeController>
+void run(benchmark::State& state, MakeController make) {
+  Config config = load_config();
+  double wall = 0;
+  long long ode = 0;
+  for (auto _ : state) {
+    auto controller = make();
+    long long ode0 = sim::ode_time_ns();
+    auto t0 = std::chrono::steady_clock::now();
+    auto r = sim::run_trial(config, *controller);
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ode += sim::ode_time_ns() - ode0;
+    benchmark::DoNotOptimize(r.fitness);
+  }
+  state.counters["ode_share"] = ode * 1e-9 / wall;
+  state.counters["trials_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_TrialShippedGenome(benchmark::State& state) {
+  gp::Genome g = gp::read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/sidewinding.xml");
+  run(state, [&] { return std::make_unique<gp::GenomeController>(g); });
+}
+
+// The genome's own desired angles, computed once and replayed from a table: the very same trial
+// (bit-identical motion) with no expression evaluated.
+class TableController : public sim::Controller {
+ public:
+  TableController(sim::Controller& source, int steps, int joints) : joints_(joints) {
+    std::vector<double> h(joints), v(joints);
+    for (int t = 0; t < steps; ++t) {
+      source.desired_angles(t, h, v);
+      h_.insert(h_.end(), h.begin(), h.end());
+      v_.insert(v_.end(), v.begin(), v.end());
+    }
+  }
+  void desired_angles(int t, std::span<double> h, std::span<double> v) override {
+    std::copy_n(h_.begin() + t * joints_, joints_, h.begin());
+    std::copy_n(v_.begin() + t * joints_, joints_, v.begin());
+  }
+
+ private:
+  int joints_;
+  std::vector<double> h_, v_;
+};
+
+void BM_TrialConstantController(benchmark::State& state) {
+  Config config = load_config();
+  gp::Genome g = gp::read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/sidewinding.xml");
+  gp::GenomeController source(g);
+  TableController table(source, config.trial.steps, config.body.segments - 1);
+  run(state, [&] { return std::make_unique<TableController>(table); });
+}
+
+BENCHMARK(BM_TrialShippedGenome)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_TrialConstantController)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+}  // namespace
