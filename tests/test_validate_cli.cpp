@@ -1,49 +1,21 @@
 // `snakebot validate`: exit status 0 and a summary for valid genomes; status 2 and exactly one stderr line
 // naming the file for the first invalid one.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
+
+#include "support/run_cli.h"
 
 namespace {
 
-namespace fs = std::filesystem;
 
 const std::string kFixtures = std::string(SNAKEBOT_SOURCE_DIR) + "/tests/data/genomes/";
 
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
+using snakebot::test::CliRun;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// Runs `snakebot validate ARGS`, capturing stdout and stderr in temporary files.
-CliRun validate(const std::string& args) {
-  const fs::path base = fs::temp_directory_path() / ("snakebot_validate_cli_" + std::to_string(::getpid()));
-  const fs::path out = base.string() + ".out", err = base.string() + ".err";
-  const std::string cmd = std::string("'") + SNAKEBOT_BINARY + "' validate " + args + " >'" + out.string() +
-                          "' 2>'" + err.string() + "'";
-  CliRun r;
-  const int raw = std::system(cmd.c_str());
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
-}
+CliRun validate(const std::string& args) { return snakebot::test::run_snakebot("validate " + args); }
 
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
