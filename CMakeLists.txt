@@ -35,6 +35,16 @@ target_include_directories(snakebot_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_B
 target_link_libraries(snakebot_lib PUBLIC PkgConfig::ODE LibXml2::LibXml2 tomlplusplus::tomlplusplus
                       CLI11::CLI11 fmt::fmt TBB::tbb nlohmann_json::nlohmann_json Threads::Threads)
 
+# Islands over MPI (src/dist/, docs/CLUSTER.md) are optional: without MPI everything else builds and
+# tests, and `evolve` simply has no --islands flag.
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  file(GLOB DIST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/dist/*.cpp)
+  target_sources(snakebot_lib PRIVATE ${DIST_SOURCES})
+  target_link_libraries(snakebot_lib PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(snakebot_lib PUBLIC SNAKEBOT_WITH_MPI)
+endif()
+
 add_executable(snakebot src/cli/main.cpp)
 target_link_libraries(snakebot PRIVATE snakebot_lib)
 
@@ -50,6 +60,13 @@ if(SNAKEBOT_TESTS)
   add_dependencies(snakebot_tests snakebot)
   include(GoogleTest)
   gtest_discover_tests(snakebot_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  if(MPI_CXX_FOUND)
+    # Unit tests of the island model (one process).
+    file(GLOB DIST_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/dist/*.cpp)
+    add_executable(snakebot_dist_tests ${DIST_TEST_SOURCES})
+    target_link_libraries(snakebot_dist_tests PRIVATE snakebot_lib GTest::gtest_main)
+    gtest_discover_tests(snakebot_dist_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+  endif()
 endif()
 
 option(SNAKEBOT_BENCH "Build the benchmarks" ON)
