@@ -1,0 +1,103 @@
+#include "gp/operators.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "gp/tree_gen.h"
+
+namespace snakebot::gp {
+namespace {
+
+constexpr double kFunctionPointRate = 0.9;  // Koza 1992: 90 % of crossover points are functions
+
+bool is_function(const Node& n) { return arity(n.op) > 0; }
+
+std::size_t count_functions(const Expr& e) {
+  return static_cast<std::size_t>(std::count_if(e.nodes.begin(), e.nodes.end(), is_function));
+}
+
+// Index of the k-th node (0-based) of the wanted class in e.
+std::size_t nth_of_class(const Expr& e, bool function, std::size_t k) {
+  for (std::size_t i = 0; i < e.nodes.size(); ++i)
+    if (is_function(e.nodes[i]) == function && k-- == 0) return i;
+  throw std::logic_error("nth_of_class: k out of range");
+}
+
+// Whether to draw a function node, given how many there are.
+bool want_function(Rng& rng, std::size_t functions) { return functions > 0 && rng.chance(kFunctionPointRate); }
+
+Expr replace_subtree(const Expr& e, std::size_t i, const Expr& donor, std::size_t j) {
+  const std::size_t end_i = subtree_end(e, i), end_j = subtree_end(donor, j);
+  Expr out;
+  out.nodes.reserve(e.nodes.size() - (end_i - i) + (end_j - j));
+  out.nodes.insert(out.nodes.end(), e.nodes.begin(), e.nodes.begin() + static_cast<std::ptrdiff_t>(i));
+  out.nodes.insert(out.nodes.end(), donor.nodes.begin() + static_cast<std::ptrdiff_t>(j),
+                   donor.nodes.begin() + static_cast<std::ptrdiff_t>(end_j));
+  out.nodes.insert(out.nodes.end(), e.nodes.begin() + static_cast<std::ptrdiff_t>(end_i), e.nodes.end());
+  return out;
+}
+
+bool within(const Expr& e, const TreeLimits& limits) {
+  return e.nodes.size() <= static_cast<std::size_t>(limits.max_nodes) && depth(e) <= limits.max_depth;
+}
+
+}  // namespace
+
+std::size_t pick_node(Rng& rng, const Expr& e) {
+  const std::size_t functions = count_functions(e);
+  if (want_function(rng, functions)) return nth_of_class(e, true, rng.below(functions));
+  return nth_of_class(e, false, rng.below(e.nodes.size() - functions));
+}
+
+NodeRef pick_node(Rng& rng, const Genome& g) {
+  const std::size_t fh = count_functions(g.h), fv = count_functions(g.v);
+  const bool function = want_function(rng, fh + fv);
+  const std::size_t in_h = function ? fh : g.h.nodes.size() - fh;
+  const std::size_t in_v = function ? fv : g.v.nodes.size() - fv;
+  const std::size_t k = rng.below(in_h + in_v);
+  if (k < in_h) return {Gene::H, nth_of_class(g.h, function, k)};
+  return {Gene::V, nth_of_class(g.v, function, k - in_h)};
+}
+
+int node_depth(const Expr& e, std::size_t i) {
+  // Children still owed by each open ancestor of the next node; the stack's size is that node's depth - 1.
+  std::vector<int> open;
+  for (std::size_t k = 0; k < i; ++k) {
+    if (arity(e.nodes[k].op) > 0) {
+      open.push_back(arity(e.nodes[k].op));
+      continue;
+    }
+    while (!open.empty() && --open.back() == 0) open.pop_back();
+  }
+  return static_cast<int>(open.size()) + 1;
+}
+
+Genome crossover(Rng& rng, const Genome& a, const Genome& b, const TreeLimits& limits) {
+  for (int attempt = 0; attempt < kCrossoverAttempts; ++attempt) {
+    const NodeRef at = pick_node(rng, a);
+    const std::size_t from = pick_node(rng, b.gene(at.gene));
+    Expr spliced = replace_subtree(a.gene(at.gene), at.index, b.gene(at.gene), from);
+    if (!within(spliced, limits)) continue;
+    Genome child = a;
+    child.gene(at.gene) = std::move(spliced);
+    return child;
+  }
+  return a;
+}
+
+Genome mutate(Rng& rng, const Genome& g, const TreeLimits& limits, int subtree_depth) {
+  const NodeRef at = pick_node(rng, g);
+  const Expr& e = g.gene(at.gene);
+  const std::size_t old_size = subtree_end(e, at.index) - at.index;
+  TreeSpec spec;
+  spec.method = Method::Grow;
+  // The new subtree's root takes the old one's place: depth d there means d + node_depth - 1 overall.
+  spec.depth = std::max(1, std::min(subtree_depth, limits.max_depth - node_depth(e, at.index) + 1));
+  spec.max_nodes = std::max<int>(1, limits.max_nodes - static_cast<int>(e.nodes.size() - old_size));
+  const Expr fresh = random_tree(rng, at.gene, spec);
+  Genome child = g;
+  child.gene(at.gene) = replace_subtree(e, at.index, fresh, 0);
+  return child;
+}
+
+}  // namespace snakebot::gp

@@ -1,0 +1,44 @@
+#pragma once
+// The variation operators of seed Section 2.2 on flat prefix trees: strongly typed subtree crossover and
+// grammar-driven subtree mutation (docs/GP.md "Crossover", "Mutation"). Both keep every expression within
+// TreeLimits and every child well formed: GenH never receives an ADF, because a GenH node is only ever
+// replaced by a GenH subtree (the XSD type HExpr) and a GenV node by a GenV subtree (VExpr).
+#include <cstddef>
+
+#include "core/config.h"
+#include "gp/genome.h"
+#include "gp/rng.h"
+
+namespace snakebot::gp {
+
+struct TreeLimits {  // per expression (GenH and GenV alike)
+  int max_depth = 1;
+  int max_nodes = 1;
+  static TreeLimits of(const GpParams& gp) { return {gp.max_depth, gp.max_nodes}; }
+};
+
+struct NodeRef {
+  Gene gene = Gene::H;
+  std::size_t index = 0;
+};
+
+// Koza's crossover-point choice: with probability 0.9 a function node, otherwise a terminal (always a
+// terminal when there is no function node), uniform within that class. pick_node(Rng&, Genome&) draws
+// over the nodes of both expressions together, so the larger expression is hit more often.
+std::size_t pick_node(Rng& rng, const Expr& e);
+NodeRef pick_node(Rng& rng, const Genome& g);
+
+// Depth of node i (the root is 1).
+int node_depth(const Expr& e, std::size_t i);
+
+// One child: a node of `a`, then a node of the same type (gene) in `b`; the child is `a` with the first
+// subtree replaced by the second. A child over the limits is redrawn (new points) up to
+// kCrossoverAttempts times; after that the child is a copy of `a`.
+inline constexpr int kCrossoverAttempts = 10;
+Genome crossover(Rng& rng, const Genome& a, const Genome& b, const TreeLimits& limits);
+
+// A random node (pick_node) is replaced by a grow tree of the node's type, at most `subtree_depth` deep and
+// small enough that the expression stays within the limits; that always fits, so it never fails.
+Genome mutate(Rng& rng, const Genome& g, const TreeLimits& limits, int subtree_depth);
+
+}  // namespace snakebot::gp
