@@ -1,0 +1,62 @@
+#pragma once
+// The generational loop of seed Section 2.2 (docs/GP.md): evaluate the population (new genomes in
+// parallel, known ones from the fitness cache), record the generation, check termination, breed the next.
+// Everything a run needs to continue lives in RunState, which the checkpoint saves after every generation.
+#include <functional>
+#include <map>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/config.h"
+#include "gp/generation_stats.h"
+#include "gp/individual.h"
+#include "gp/parallel_eval.h"
+#include "gp/rng.h"
+#include "gp/termination.h"
+
+namespace snakebot::gp {
+
+// canonical(genome) -> its trial. Trials are deterministic, so a genome met again (an elite, a copy, a
+// crossover that swapped equal subtrees) is never simulated twice in a run. Ordered, so that a checkpoint
+// lists it in one fixed order.
+using FitnessCache = std::map<std::string, sim::TrialResult>;
+
+struct RunState {
+  int generation = 0;               // index of `population`: 0 = the initial one
+  std::vector<Genome> population;   // to be evaluated next; once `stopped`, the last evaluated one
+  Rng rng;
+  std::optional<Individual> best;   // best so far over all generations
+  int best_generation = -1;         // where `best` was first met
+  int stale = 0;                    // generations since `best` last improved
+  FitnessCache cache;
+  std::vector<GenerationStats> history;
+  std::optional<StopReason> stopped;  // set when a termination rule fired: the run is over
+};
+
+// Generation 0 of a run: the RNG seeded with gp.seed, `seeds` followed by ramped half-and-half genomes.
+RunState new_run(const GpParams& gp, std::vector<Genome> seeds = {});
+
+class Engine {
+ public:
+  // Called after every generation with the state (next population already bred, or `stopped` set) and
+  // the generation just evaluated; history.back() is its row.
+  using Observer = std::function<void(const RunState&, std::span<const Individual> evaluated)>;
+
+  Engine(const GpParams& gp, Evaluator evaluate, int threads);
+
+  // Runs generations until a termination rule fires (returns true) or, checked after each generation,
+  // stop_requested() is true (returns false; `state` then continues exactly where it stopped).
+  bool run(RunState& state, const Observer& observer, const std::function<bool()>& stop_requested);
+
+  // The population with every member's trial: cached ones looked up, the others simulated in parallel
+  // (each distinct genome once) and added to the cache. `simulated` receives how many trials ran.
+  std::vector<Individual> evaluate(const std::vector<Genome>& population, FitnessCache& cache, int& simulated);
+
+ private:
+  GpParams gp_;
+  ParallelEvaluator parallel_;
+};
+
+}  // namespace snakebot::gp

@@ -1,0 +1,25 @@
+#pragma once
+// One row of history.csv: what a generation achieved and what it cost.
+#include <span>
+
+#include "gp/individual.h"
+
+namespace snakebot::gp {
+
+struct GenerationStats {
+  int generation = 0;
+  double best = 0, mean = 0, median = 0, worst = 0;  // fitness over the population (invalid counts as 0)
+  int best_size = 0;                                 // nodes of GenH + GenV of the generation's best
+  double mean_size = 0;
+  int evaluations = 0;                               // trials simulated for this generation
+  int cache_hits = 0;                                // members whose genome was already simulated
+  double seconds = 0;                                // wall time of the generation (evaluation + breeding)
+  bool best_valid = false;
+  double best_heading_deg = 0;
+  bool operator==(const GenerationStats&) const = default;
+};
+
+// `best` is the index of the generation's best member (gp::ranking's first).
+GenerationStats summarize(int generation, std::span<const Individual> pop, std::size_t best, int evaluations);
+
+}  // namespace snakebot::gp

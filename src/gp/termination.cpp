@@ -1,0 +1,38 @@
+#include "gp/termination.h"
+
+#include <fmt/format.h>
+
+namespace snakebot::gp {
+
+std::optional<StopReason> termination(const GpParams& gp, int generation, const sim::TrialResult& best, int stale) {
+  if (best.valid && best.fitness > gp.target_fitness) return StopReason::Target;
+  if (generation >= gp.generations) return StopReason::Generations;
+  if (stale >= gp.stagnation) return StopReason::Stagnation;
+  return std::nullopt;
+}
+
+std::string_view name(StopReason reason) {
+  switch (reason) {
+    case StopReason::Target: return "target";
+    case StopReason::Generations: return "generations";
+    case StopReason::Stagnation: return "stagnation";
+  }
+  return "?";
+}
+
+std::optional<StopReason> stop_reason_named(std::string_view n) {
+  for (StopReason r : {StopReason::Target, StopReason::Generations, StopReason::Stagnation})
+    if (name(r) == n) return r;
+  return std::nullopt;
+}
+
+std::string describe(StopReason reason, const GpParams& gp) {
+  switch (reason) {
+    case StopReason::Target: return fmt::format("best fitness above the target {}", gp.target_fitness);
+    case StopReason::Generations: return fmt::format("generation limit {} reached", gp.generations);
+    case StopReason::Stagnation: return fmt::format("no improvement for {} generations", gp.stagnation);
+  }
+  return "?";
+}
+
+}  // namespace snakebot::gp
