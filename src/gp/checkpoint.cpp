@@ -1,0 +1,161 @@
+#include "gp/checkpoint.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli/result_json.h"
+#include "core/error.h"
+#include "gp/atomic_file.h"
+#include "gp/genome_xml.h"
+
+namespace snakebot::gp {
+namespace {
+
+using Json = nlohmann::ordered_json;
+constexpr const char* kFormat = "snakebot-evolve-checkpoint";
+
+// JSON has no NaN: nlohmann writes it as null, so null reads back as NaN.
+double number(const Json& j) { return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>(); }
+
+sim::Vec3 vec3(const Json& j) { return {number(j.at(0)), number(j.at(1)), number(j.at(2))}; }
+
+// The inverse of cli::to_json(TrialResult), which is also the form of best.json and eval --json. A key
+// it does not know is an error: a field added to to_json but not here would otherwise be lost on resume,
+// and the checkpoint round-trip test catches it this way.
+sim::TrialResult trial_result(const Json& j) {
+  static const std::set<std::string> kKnown = {
+      "fitness",      "distance",     "velocity",       "heading_deg",       "valid",             "flags", "com_start",
+      "com_end",      "max_com_rise", "max_airborne_s", "head_height_final", "nonfinite_outputs", "extra"};
+  for (const auto& item : j.items())
+    if (!kKnown.contains(item.key())) throw std::invalid_argument("unknown trial result field \"" + item.key() + "\"");
+  sim::TrialResult r;
+  r.fitness = number(j.at("fitness"));
+  r.distance = number(j.at("distance"));
+  r.velocity = number(j.at("velocity"));
+  r.heading_deg = number(j.at("heading_deg"));
+  r.valid = j.at("valid").get<bool>();
+  r.flags = j.at("flags").get<std::vector<std::string>>();
+  r.com_start = vec3(j.at("com_start"));
+  r.com_end = vec3(j.at("com_end"));
+  r.max_com_rise = number(j.at("max_com_rise"));
+  r.max_airborne_s = number(j.at("max_airborne_s"));
+  r.head_height_final = number(j.at("head_height_final"));
+  r.nonfinite_outputs = j.at("nonfinite_outputs").get<long long>();
+  for (const auto& [name, value] : j.at("extra").items()) r.extra[name] = number(value);
+  return r;
+}
+
+Json stats_json(const GenerationStats& s) {
+  return {{"generation", s.generation}, {"best", s.best},
+          {"mean", s.mean},             {"median", s.median},
+          {"worst", s.worst},           {"best_size", s.best_size},
+          {"mean_size", s.mean_size},   {"evaluations", s.evaluations},
+          {"cache_hits", s.cache_hits}, {"best_valid", s.best_valid},
+          {"best_heading_deg", s.best_heading_deg}, {"seconds", s.seconds}};
+}
+
+GenerationStats stats(const Json& j) {
+  GenerationStats s;
+  s.generation = j.at("generation").get<int>();
+  s.best = number(j.at("best"));
+  s.mean = number(j.at("mean"));
+  s.median = number(j.at("median"));
+  s.worst = number(j.at("worst"));
+  s.best_size = j.at("best_size").get<int>();
+  s.mean_size = number(j.at("mean_size"));
+  s.evaluations = j.at("evaluations").get<int>();
+  s.cache_hits = j.at("cache_hits").get<int>();
+  s.best_valid = j.at("best_valid").get<bool>();
+  s.best_heading_deg = number(j.at("best_heading_deg"));
+  s.seconds = number(j.at("seconds"));
+  return s;
+}
+
+}  // namespace
+
+std::string checkpoint_json(const std::string& config_toml, const RunState& s) {
+  Json j;
+  j["format"] = kFormat;
+  j["version"] = kCheckpointVersion;
+  j["config_toml"] = config_toml;
+  j["generation"] = s.generation;
+  j["stopped"] = s.stopped ? Json(std::string(name(*s.stopped))) : Json(nullptr);
+  j["rng"] = s.rng.state();
+  j["stale"] = s.stale;
+  if (s.best)
+    j["best"] = {{"generation", s.best_generation}, {"genome", genome_to_xml(s.best->genome)},
+                 {"result", cli::to_json(s.best->result)}};
+  else
+    j["best"] = nullptr;
+  j["population"] = Json::array();
+  for (const Genome& g : s.population) j["population"].push_back(genome_to_xml(g));
+  j["history"] = Json::array();
+  for (const GenerationStats& row : s.history) j["history"].push_back(stats_json(row));
+  j["cache"] = Json::array();
+  for (const auto& [key, result] : s.cache) j["cache"].push_back({{"key", key}, {"result", cli::to_json(result)}});
+  return j.dump(1) + "\n";
+}
+
+Checkpoint parse_checkpoint(const std::string& text, const std::string& source) {
+  const auto unusable = [&](const std::string& problem) {
+    return UserError(fmt::format("{}: not a usable checkpoint: {}", source, problem));
+  };
+  try {
+    const Json j = Json::parse(text);
+    if (!j.is_object() || j.value("format", "") != kFormat) throw unusable(fmt::format("\"format\" is not \"{}\"", kFormat));
+    if (j.at("version").get<int>() != kCheckpointVersion)
+      throw unusable(fmt::format("version {} (this snakebot reads version {})", j.at("version").dump(),
+                                 kCheckpointVersion));
+    Checkpoint c;
+    c.config_toml = j.at("config_toml").get<std::string>();
+    RunState& s = c.state;
+    s.generation = j.at("generation").get<int>();
+    if (!j.at("stopped").is_null()) {
+      s.stopped = stop_reason_named(j.at("stopped").get<std::string>());
+      if (!s.stopped) throw unusable("unknown \"stopped\" reason " + j.at("stopped").dump());
+    }
+    s.rng = Rng::from_state(j.at("rng").get<std::string>());
+    s.stale = j.at("stale").get<int>();
+    if (!j.at("best").is_null()) {
+      const Json& b = j.at("best");
+      Individual best;
+      best.genome = parse_genome_xml(b.at("genome").get<std::string>(), source + " (best)");
+      best.key = canonical(best.genome);
+      best.result = trial_result(b.at("result"));
+      s.best = std::move(best);
+      s.best_generation = b.at("generation").get<int>();
+    }
+    const Json& pop = j.at("population");
+    for (std::size_t i = 0; i < pop.size(); ++i)
+      s.population.push_back(parse_genome_xml(pop.at(i).get<std::string>(), fmt::format("{} (population[{}])", source, i)));
+    for (const Json& row : j.at("history")) s.history.push_back(stats(row));
+    for (const Json& entry : j.at("cache"))
+      s.cache.emplace(entry.at("key").get<std::string>(), trial_result(entry.at("result")));
+    if (s.population.empty()) throw unusable("empty population");
+    return c;
+  } catch (const nlohmann::json::exception& e) {
+    throw unusable(e.what());
+  } catch (const std::invalid_argument& e) {  // Rng::from_state, trial_result
+    throw unusable(e.what());
+  }
+}
+
+void write_checkpoint(const std::string& path, const std::string& config_toml, const RunState& state) {
+  write_file_atomically(path, checkpoint_json(config_toml, state));
+}
+
+Checkpoint read_checkpoint(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UserError(fmt::format("{}: cannot open: no checkpoint to resume from", path));
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_checkpoint(text.str(), path);
+}
+
+}  // namespace snakebot::gp

@@ -1,0 +1,96 @@
+#include "gp/run_output.h"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "cli/result_json.h"
+#include "core/error.h"
+#include "gp/atomic_file.h"
+#include "gp/checkpoint.h"
+#include "gp/genome_xml.h"
+#include "gp/selection.h"
+
+namespace snakebot::gp {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kCheckpoint = "checkpoint.json";
+constexpr const char* kConfig = "config.toml";
+constexpr const char* kGenerations = "generations";
+
+// Doubles as fmt "{}" (the shortest text that reads back exactly), so equal runs give equal files.
+std::string history_csv(const std::vector<GenerationStats>& history) {
+  std::string out =
+      "generation,best,mean,median,worst,best_size,mean_size,evaluations,cache_hits,best_valid,best_heading_deg,"
+      "seconds\n";
+  for (const GenerationStats& s : history)
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{:.3f}\n", s.generation, s.best, s.mean, s.median, s.worst,
+                       s.best_size, s.mean_size, s.evaluations, s.cache_hits, s.best_valid ? 1 : 0,
+                       s.best_heading_deg, s.seconds);
+  return out;
+}
+
+GenomeMeta meta(const Config& config, int generation, const sim::TrialResult& r) {
+  return {{"seed", fmt::format("{}", config.gp.seed)},
+          {"generation", fmt::format("{}", generation)},
+          {"fitness", fmt::format("{}", r.fitness)},
+          {"valid", r.valid ? "true" : "false"},
+          {"heading_deg", fmt::format("{}", r.heading_deg)}};
+}
+
+}  // namespace
+
+RunDirectory::RunDirectory(std::string dir, Config config) : dir_(std::move(dir)), config_(std::move(config)) {}
+
+RunDirectory RunDirectory::create(const std::string& dir, const Config& config) {
+  RunDirectory run(dir, config);
+  if (fs::exists(run.path(kCheckpoint)))
+    throw UserError(fmt::format("{}: already holds a run (checkpoint.json); continue it with --resume {} or "
+                                "choose another --out",
+                                dir, dir));
+  std::error_code ec;
+  fs::create_directories(run.path(kGenerations), ec);
+  if (ec) throw UserError(fmt::format("{}: cannot create: {}", run.path(kGenerations), ec.message()));
+  write_file_atomically(run.path(kConfig), to_toml(config));
+  return run;
+}
+
+RunDirectory RunDirectory::resume(const std::string& dir, RunState& state) {
+  const std::string checkpoint_path = dir + "/" + kCheckpoint;
+  if (!fs::exists(checkpoint_path))
+    throw UserError(fmt::format("{}: no checkpoint.json, nothing to resume (a run writes it after its first "
+                                "generation)",
+                                dir));
+  Checkpoint c = read_checkpoint(checkpoint_path);
+  Config config = load_config({dir + "/" + kConfig});
+  if (to_toml(config) != c.config_toml)
+    throw UserError(fmt::format("{}/{}: differs from the configuration saved in {}; a run resumes with its own "
+                                "configuration",
+                                dir, kConfig, checkpoint_path));
+  if (c.state.stopped)
+    throw UserError(fmt::format("{}: the run already finished at generation {} ({}); nothing to resume", dir,
+                                c.state.generation, describe(*c.state.stopped, config.gp)));
+  // A run killed while replacing a file leaves its temporary behind; the files themselves are complete.
+  remove_stale_temporaries(dir);
+  remove_stale_temporaries(dir + "/" + kGenerations);
+  state = std::move(c.state);
+  return RunDirectory(dir, std::move(config));
+}
+
+void RunDirectory::record(const RunState& state, std::span<const Individual> evaluated) const {
+  const GenerationStats& row = state.history.back();
+  const Individual& gen_best = evaluated[ranking(evaluated).front()];
+  write_genome_file(path(fmt::format("{}/gen_{:03d}_best.xml", kGenerations, row.generation)), gen_best.genome,
+                    meta(config_, row.generation, gen_best.result));
+  write_file_atomically(path("history.csv"), history_csv(state.history));
+  write_genome_file(path("best.xml"), state.best->genome, meta(config_, state.best_generation, state.best->result));
+  nlohmann::ordered_json best = cli::to_json(state.best->result);
+  best["genome"] = "best.xml";
+  best["generation"] = state.best_generation;
+  write_file_atomically(path("best.json"), best.dump(2) + "\n");
+  write_checkpoint(path(kCheckpoint), to_toml(config_), state);
+}
+
+}  // namespace snakebot::gp

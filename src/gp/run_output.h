@@ -1,0 +1,42 @@
+#pragma once
+// The run directory of `snakebot evolve --out DIR` (docs/GP.md "Run directory"):
+//   config.toml                      every configuration value of the run (to_toml)
+//   history.csv                      one row per generation (GenerationStats)
+//   best.xml, best.json              the best genome so far and its trial (the JSON of `eval --json`)
+//   generations/gen_NNN_best.xml     the best genome of generation NNN
+//   checkpoint.json                  what --resume needs (gp/checkpoint.h)
+// Every file is replaced atomically, and the checkpoint is written last in each generation, so a run
+// killed at any moment resumes from a checkpoint whose outputs all exist.
+#include <span>
+#include <string>
+
+#include "core/config.h"
+#include "gp/engine.h"
+
+namespace snakebot::gp {
+
+class RunDirectory {
+ public:
+  // A new run in `dir`: creates it and generations/, writes config.toml. Throws snakebot::UserError when
+  // `dir` already holds a checkpoint (that run is continued with --resume) or cannot be created.
+  static RunDirectory create(const std::string& dir, const Config& config);
+
+  // The run in `dir`, to resume: its configuration from config.toml, which must equal the checkpoint's,
+  // and its state from checkpoint.json. Throws snakebot::UserError when there is no usable checkpoint, the
+  // two configurations differ, or the run has already finished.
+  static RunDirectory resume(const std::string& dir, RunState& state);
+
+  const std::string& dir() const { return dir_; }
+  const Config& config() const { return config_; }
+  std::string path(const std::string& name) const { return dir_ + "/" + name; }
+
+  // The outputs of the generation just evaluated (history.back()), then the checkpoint of `state`.
+  void record(const RunState& state, std::span<const Individual> evaluated) const;
+
+ private:
+  RunDirectory(std::string dir, Config config);
+  std::string dir_;
+  Config config_;
+};
+
+}  // namespace snakebot::gp
