@@ -24,6 +24,7 @@ find_package(Threads REQUIRED)
 include(cmake/embed.cmake)
 embed_text(${CMAKE_SOURCE_DIR}/configs/default.toml default_config_toml)
 embed_text(${CMAKE_SOURCE_DIR}/schema/genome.xsd genome_xsd)
+embed_text(${CMAKE_SOURCE_DIR}/configs/presets/sidewinding.toml preset_sidewinding_toml)
 
 # One library holds everything but main(); the CLI, the tests and the benchmarks link it.
 file(GLOB_RECURSE SNAKEBOT_SOURCES CONFIGURE_DEPENDS

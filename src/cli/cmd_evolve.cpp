@@ -1,0 +1,131 @@
+// snakebot evolve: the GP run of seed Section 2.2 / Table 1, with outputs and checkpoints in a run
+// directory (docs/GP.md). Ctrl-C or SIGTERM stops after the current generation; --resume continues.
+#include <fmt/format.h>
+#include <tbb/info.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <memory>
+#include <optional>
+
+#include "cli/commands.h"
+#include "cli/config_options.h"
+#include "cli/evolve_progress.h"
+#include "cli/preset.h"
+#include "cli/stop_signal.h"
+#include "core/error.h"
+#include "gp/engine.h"
+#include "gp/run_output.h"
+#include "gp/seed_genomes.h"
+#include "tasks/evaluate.h"
+
+namespace snakebot::cli {
+namespace {
+
+// The conventional status of a process stopped by SIGINT (128 + 2), used after a clean stop too, so that
+// scripts can tell an interrupted run from a finished one.
+constexpr int kInterruptedStatus = 130;
+
+struct EvolveOptions {
+  std::string preset;
+  ConfigOptions config;
+  long long seed = 0;
+  int threads = 1;
+  std::string out;
+  std::string resume;
+  std::string seed_genomes;
+  bool quiet = false;
+  CLI::App* command = nullptr;
+  bool given(const char* option) const { return command->count(option) > 0; }
+};
+
+std::string default_out_dir() {
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
+  return std::string("runs/") + stamp;
+}
+
+// A resumed run is defined by its directory; options that would change it are refused, not ignored.
+void check_resume_options(const EvolveOptions& o) {
+  for (const char* option : {"--preset", "--config", "--set", "--seed", "--out", "--seed-genomes"})
+    if (o.given(option))
+      throw UserError(fmt::format("--resume {}: {} cannot be combined with --resume (the run continues with the "
+                                  "configuration and population saved in its directory)",
+                                  o.resume, option));
+}
+
+Config new_run_config(const EvolveOptions& o) {
+  std::vector<std::string> overrides;
+  if (!o.preset.empty()) overrides = preset_overrides(o.preset);
+  overrides.insert(overrides.end(), o.config.overrides.begin(), o.config.overrides.end());
+  if (o.given("--seed")) overrides.push_back(fmt::format("gp.seed={}", o.seed));
+  return load_config(o.config.files, overrides);
+}
+
+void run_evolve(const EvolveOptions& o) {
+  gp::RunState state;
+  std::optional<gp::RunDirectory> run;
+  if (!o.resume.empty()) {
+    check_resume_options(o);
+    run = gp::RunDirectory::resume(o.resume, state);
+  } else {
+    const Config config = new_run_config(o);
+    std::vector<gp::Genome> seeds;
+    if (!o.seed_genomes.empty()) seeds = gp::load_seed_genomes(o.seed_genomes, config.gp);
+    run = gp::RunDirectory::create(o.out.empty() ? default_out_dir() : o.out, config);
+    state = gp::new_run(config.gp, std::move(seeds));
+  }
+  const Config& config = run->config();
+  const GpParams& gp = config.gp;
+  if (!o.quiet)
+    fmt::print(stderr, "evolve: {} {} at generation {}: population {}, generations up to {}, seed {}, {} threads\n",
+               o.resume.empty() ? "starting" : "resuming", run->dir(), state.generation, gp.population,
+               gp.generations, gp.seed, o.threads);
+
+  bool finished = false;
+  {
+    gp::Engine engine(gp, [&config](const gp::Genome& g) { return tasks::evaluate(config, g); }, o.threads);
+    const StopSignal stop;
+    finished = engine.run(
+        state,
+        [&](const gp::RunState& s, std::span<const gp::Individual> evaluated) {
+          run->record(s, evaluated);
+          if (!o.quiet) fmt::print(stderr, "{}\n", progress_line(gp, s));
+        },
+        [&stop] { return stop.requested(); });
+  }
+  if (!finished) {
+    fmt::print(stderr, "evolve: stopped after generation {}; continue with: snakebot evolve --resume {}\n",
+               state.generation - 1, run->dir());
+    std::fflush(stdout);
+    std::exit(kInterruptedStatus);
+  }
+  fmt::print("{}\n", summary_line(gp, state, run->dir()));
+}
+
+}  // namespace
+
+void add_evolve_command(CLI::App& app) {
+  auto opts = std::make_shared<EvolveOptions>();
+  CLI::App* cmd = app.add_subcommand("evolve", "Evolve a gait by genetic programming (seed Table 1)");
+  opts->command = cmd;
+  opts->threads = static_cast<int>(tbb::info::default_concurrency());
+  cmd->add_option("--preset", opts->preset, "Named experiment settings (sidewinding = the defaults)");
+  opts->config.add_to(*cmd);
+  cmd->get_option("--preset")->excludes(cmd->get_option("--config"));
+  cmd->add_option("--seed", opts->seed, "Random seed of the run (overrides gp.seed)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", opts->threads, "Parallel trials (default: all cores); results do not depend on it")
+      ->check(CLI::Range(1, 4096));
+  cmd->add_option("--out", opts->out, "Run directory (default: runs/YYYYmmdd-HHMMSS)");
+  cmd->add_option("--resume", opts->resume, "Continue the run in this directory from its checkpoint");
+  cmd->add_option("--seed-genomes", opts->seed_genomes,
+                  "Directory whose *.xml genomes (name order) fill the first slots of generation 0");
+  cmd->add_flag("--quiet", opts->quiet, "No progress lines");
+  cmd->callback([opts] { run_evolve(*opts); });
+}
+
+}  // namespace snakebot::cli

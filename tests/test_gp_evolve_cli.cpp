@@ -1,0 +1,209 @@
+// `snakebot evolve` as a user runs it: the run directory's files, a run killed with SIGKILL or stopped
+// with SIGINT and then resumed ends exactly like an uninterrupted one, and bad input is one stderr line
+// with exit status 2. Small budget: population 16, generations 0..3, 60-step trials.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/config.h"
+#include "gp/genome_xml.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kSmallRun = {"--set", "gp.population=16", "--set", "gp.generations=3",
+                                            "--set", "trial.steps=60",   "--seed", "7"};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct Child {
+  pid_t pid = -1;
+  fs::path out, err;
+};
+
+struct Finished {
+  int status = -1;  // exit status, or -signal when killed
+  std::string out, err;
+};
+
+class GpEvolveCli : public ::testing::Test {
+ protected:
+  fs::path base = fs::temp_directory_path() / ("snakebot_evolve_cli_" + std::to_string(::getpid()));
+  int launches = 0;
+
+  void SetUp() override {
+    fs::remove_all(base);
+    fs::create_directories(base);
+  }
+  void TearDown() override { fs::remove_all(base); }
+
+  // Starts `snakebot evolve ARGS...` with stdout and stderr in files.
+  Child start(const std::vector<std::string>& args) {
+    Child c;
+    c.out = base / fmt_name("out");
+    c.err = base / fmt_name("err");
+    ++launches;
+    std::vector<std::string> argv_s = {SNAKEBOT_BINARY, "evolve"};
+    argv_s.insert(argv_s.end(), args.begin(), args.end());
+    c.pid = ::fork();
+    if (c.pid == 0) {
+      std::freopen(c.out.c_str(), "w", stdout);
+      std::freopen(c.err.c_str(), "w", stderr);
+      std::vector<char*> argv;
+      for (auto& a : argv_s) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      ::execv(argv[0], argv.data());
+      ::_exit(127);
+    }
+    return c;
+  }
+  std::string fmt_name(const char* what) const { return std::to_string(launches) + "." + what; }
+
+  Finished wait(const Child& c) {
+    int raw = 0;
+    ::waitpid(c.pid, &raw, 0);
+    Finished f;
+    f.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -WTERMSIG(raw);
+    f.out = slurp(c.out);
+    f.err = slurp(c.err);
+    return f;
+  }
+  Finished run(const std::vector<std::string>& args) { return wait(start(args)); }
+
+  std::vector<std::string> small_run(const fs::path& out) {
+    std::vector<std::string> args = kSmallRun;
+    args.insert(args.end(), {"--out", out.string(), "--threads", "2", "--quiet"});
+    return args;
+  }
+
+  // Waits until `file` exists (the first checkpoint) and returns at once, mid-generation 1.
+  static void wait_for(const fs::path& file) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (!fs::exists(file) && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ASSERT_TRUE(fs::exists(file));
+  }
+};
+
+// history.csv without its last column (seconds, the only one that depends on the machine's load).
+std::string history_without_seconds(const fs::path& dir) {
+  std::istringstream in(slurp(dir / "history.csv"));
+  std::string line, out;
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+void expect_same_run(const fs::path& a, const fs::path& b) {
+  EXPECT_EQ(history_without_seconds(a), history_without_seconds(b));
+  EXPECT_EQ(slurp(a / "best.xml"), slurp(b / "best.xml"));
+  EXPECT_EQ(slurp(a / "best.json"), slurp(b / "best.json"));
+  for (int g = 0; g <= 3; ++g) {
+    const std::string name = "generations/gen_00" + std::to_string(g) + "_best.xml";
+    EXPECT_EQ(slurp(a / name), slurp(b / name)) << name;
+  }
+}
+
+TEST_F(GpEvolveCli, KilledOrInterruptedRunsResumeToTheUninterruptedResult) {
+  const fs::path whole = base / "whole", killed = base / "killed", stopped = base / "stopped";
+  const Finished w = run(small_run(whole));
+  ASSERT_EQ(w.status, 0) << w.err;
+  EXPECT_NE(w.out.find("evolve: stopped after generation 3"), std::string::npos) << w.out;
+  EXPECT_TRUE(w.err.empty()) << w.err;  // --quiet
+
+  // The run directory.
+  for (const char* f : {"config.toml", "history.csv", "best.xml", "best.json", "checkpoint.json"})
+    EXPECT_TRUE(fs::exists(whole / f)) << f;
+  const snakebot::Config config = snakebot::load_config({(whole / "config.toml").string()});
+  EXPECT_EQ(config.gp.population, 16);
+  EXPECT_EQ(config.gp.seed, 7);
+  EXPECT_EQ(config.trial.steps, 60);
+  EXPECT_EQ(history_without_seconds(whole).substr(0, 30), "generation,best,mean,median,wo");
+  const std::string history = slurp(whole / "history.csv");
+  EXPECT_EQ(std::count(history.begin(), history.end(), '\n'), 5);  // header + generations 0..3
+  snakebot::gp::read_genome_file((whole / "best.xml").string());  // valid by the schema
+  const auto best = nlohmann::json::parse(slurp(whole / "best.json"));
+  for (const char* key : {"fitness", "distance", "velocity", "heading_deg", "valid", "flags", "genome"})
+    EXPECT_TRUE(best.contains(key)) << key;
+  EXPECT_NE(slurp(whole / "best.xml").find("seed=\"7\""), std::string::npos);
+
+  // SIGKILL in the middle of generation 1, then resume.
+  const Child k = start(small_run(killed));
+  wait_for(killed / "checkpoint.json");
+  ::kill(k.pid, SIGKILL);
+  EXPECT_EQ(wait(k).status, -SIGKILL);
+  const Finished kr = run({"--resume", killed.string(), "--threads", "1"});
+  ASSERT_EQ(kr.status, 0) << kr.err;
+  EXPECT_NE(kr.err.find("resuming"), std::string::npos) << kr.err;
+  expect_same_run(whole, killed);
+
+  // Ctrl-C: the current generation is finished and checkpointed, exit 130, then resume.
+  const Child s = start(small_run(stopped));
+  wait_for(stopped / "checkpoint.json");
+  ::kill(s.pid, SIGINT);
+  const Finished sf = wait(s);
+  EXPECT_EQ(sf.status, 130) << sf.err;
+  EXPECT_NE(sf.err.find("snakebot evolve --resume " + stopped.string()), std::string::npos) << sf.err;
+  const Finished sr = run({"--resume", stopped.string(), "--quiet"});
+  ASSERT_EQ(sr.status, 0) << sr.err;
+  expect_same_run(whole, stopped);
+
+  // A finished run cannot be resumed, and its directory is not reused for a new run.
+  const Finished again = run({"--resume", whole.string()});
+  EXPECT_EQ(again.status, 2);
+  EXPECT_NE(again.err.find("already finished"), std::string::npos) << again.err;
+  const Finished reuse = run(small_run(whole));
+  EXPECT_EQ(reuse.status, 2);
+  EXPECT_NE(reuse.err.find("--resume"), std::string::npos) << reuse.err;
+}
+
+TEST_F(GpEvolveCli, ProgressLinesAndPreset) {
+  const fs::path dir = base / "progress";
+  const Finished f = run({"--preset", "sidewinding", "--set", "gp.population=6", "--set", "gp.generations=1",
+                          "--set", "trial.steps=20", "--out", dir.string()});
+  ASSERT_EQ(f.status, 0) << f.err;
+  EXPECT_NE(f.err.find("gen   0/1  best "), std::string::npos) << f.err;
+  EXPECT_NE(f.err.find("gen   1/1  best "), std::string::npos) << f.err;
+  EXPECT_NE(f.err.find(" new + "), std::string::npos) << f.err;
+  EXPECT_NE(f.err.find("eta <= "), std::string::npos) << f.err;
+  EXPECT_NE(slurp(dir / "config.toml").find("task = \"any\""), std::string::npos);
+}
+
+TEST_F(GpEvolveCli, BadInputIsOneLineAndStatusTwo) {
+  const fs::path empty = base / "empty";
+  fs::create_directories(empty);
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--resume", empty.string()}, "no checkpoint.json"},
+      {{"--resume", empty.string(), "--set", "gp.population=4"}, "cannot be combined with --resume"},
+      {{"--seed-genomes", (base / "missing").string(), "--out", (base / "x").string()}, "not a directory"},
+      {{"--seed-genomes", empty.string(), "--out", (base / "x").string()}, "no *.xml"},
+      {{"--preset", "tunnel", "--out", (base / "x").string()}, "unknown preset"},
+      {{"--preset", "sidewinding", "--config", "f.toml"}, "excludes"},
+      {{"--set", "gp.population=oops", "--out", (base / "x").string()}, "gp.population"},
+      {{"--threads", "0"}, "--threads"},
+  };
+  for (const auto& [args, expected] : cases) {
+    const Finished f = run(args);
+    EXPECT_EQ(f.status, 2) << args[0] << " " << f.err;
+    EXPECT_EQ(std::count(f.err.begin(), f.err.end(), '\n'), 1) << f.err;
+    EXPECT_NE(f.err.find(expected), std::string::npos) << f.err;
+  }
+  EXPECT_FALSE(fs::exists(base / "x"));  // nothing is created for a run that never starts
+}
+
+}  // namespace
