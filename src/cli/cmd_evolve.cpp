@@ -19,6 +19,9 @@
 #include "gp/run_output.h"
 #include "gp/seed_genomes.h"
 #include "tasks/evaluate.h"
+#ifdef SNAKEBOT_WITH_MPI
+#include "dist/island_command.h"
+#endif
 
 namespace snakebot::cli {
 namespace {
@@ -36,6 +39,9 @@ struct EvolveOptions {
   std::string resume;
   std::string seed_genomes;
   bool quiet = false;
+#ifdef SNAKEBOT_WITH_MPI
+  dist::IslandOptions islands;  // --islands and its settings (docs/CLUSTER.md)
+#endif
   CLI::App* command = nullptr;
   bool given(const char* option) const { return command->count(option) > 0; }
 };
@@ -67,6 +73,13 @@ Config new_run_config(const EvolveOptions& o) {
 }
 
 void run_evolve(const EvolveOptions& o) {
+#ifdef SNAKEBOT_WITH_MPI
+  if (o.islands.enabled) {
+    if (!o.resume.empty()) check_resume_options(o);
+    return dist::run_islands_command(o.islands, {o.resume, o.out.empty() ? default_out_dir() : o.out, o.seed_genomes,
+                                                 o.threads, o.quiet, [&o] { return new_run_config(o); }});
+  }
+#endif
   gp::RunState state;
   std::optional<gp::RunDirectory> run;
   if (!o.resume.empty()) {
@@ -125,6 +138,9 @@ void add_evolve_command(CLI::App& app) {
   cmd->add_option("--seed-genomes", opts->seed_genomes,
                   "Directory whose *.xml genomes (name order) fill the first slots of generation 0");
   cmd->add_flag("--quiet", opts->quiet, "No progress lines");
+#ifdef SNAKEBOT_WITH_MPI
+  opts->islands.add_to(*cmd);
+#endif
   cmd->callback([opts] { run_evolve(*opts); });
 }
 
