@@ -27,15 +27,16 @@ function addGround(scene, bounds, diameter) {
   bounds.getSize(size);
   const centre = new THREE.Vector3();
   bounds.getCenter(centre);
-  // Three times the extent of the trial, so that the ground reaches towards the horizon.
-  const side = Math.ceil((3 * Math.max(size.x, size.y)) / diameter) * diameter;
-  const ground = new THREE.Mesh(new THREE.PlaneGeometry(side, side),
+  const side = Math.ceil(Math.max(size.x, size.y) / diameter) * diameter;
+  // The ground reaches three times as far as the trial, towards the horizon; the grid of body diameters
+  // covers the trial.
+  const ground = new THREE.Mesh(new THREE.PlaneGeometry(3 * side, 3 * side),
                                 new THREE.MeshStandardMaterial({ color: 0xf3f1ea, roughness: 1 }));
   ground.position.set(centre.x, centre.y, 0);
   ground.receiveShadow = true;
   scene.add(ground);
   // GridHelper lies in the XZ plane; the ground here is XY.
-  const grid = new THREE.GridHelper(side, Math.round(side / diameter), 0xb9b4a6, 0xdcd8cc);
+  const grid = new THREE.GridHelper(side, Math.round(side / diameter), 0xcfc9b8, 0xcfc9b8);
   grid.rotation.x = Math.PI / 2;
   grid.position.set(centre.x, centre.y, 0.001);
   scene.add(grid);
@@ -50,7 +51,7 @@ function addLights(scene, bounds) {
   sun.position.set(centre.x - reach * 0.4, centre.y - reach * 0.6, reach * 1.5);
   sun.target.position.set(centre.x, centre.y, 0);
   sun.castShadow = true;
-  sun.shadow.mapSize.set(2048, 2048);
+  sun.shadow.mapSize.set(1024, 1024);
   Object.assign(sun.shadow.camera, { left: -reach, right: reach, top: reach, bottom: -reach, far: reach * 4 });
   scene.add(sun, sun.target);
 }
