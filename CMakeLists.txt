@@ -62,11 +62,17 @@ if(SNAKEBOT_TESTS)
   include(GoogleTest)
   gtest_discover_tests(snakebot_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   if(MPI_CXX_FOUND)
-    # Unit tests of the island model (one process).
+    # Unit tests of the island model (one process), then real `mpirun -np 2` runs checked by a script.
     file(GLOB DIST_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/dist/*.cpp)
     add_executable(snakebot_dist_tests ${DIST_TEST_SOURCES})
     target_link_libraries(snakebot_dist_tests PRIVATE snakebot_lib GTest::gtest_main)
     gtest_discover_tests(snakebot_dist_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+    foreach(case migration determinism resume corrupt single)
+      add_test(NAME islands.mpi.${case}
+               COMMAND ${CMAKE_SOURCE_DIR}/tests/dist/islands_mpi.sh ${case} $<TARGET_FILE:snakebot>
+                       ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/islands_mpi_${case})
+      set_tests_properties(islands.mpi.${case} PROPERTIES TIMEOUT 120 RESOURCE_LOCK mpi)
+    endforeach()
   endif()
 endif()
 
