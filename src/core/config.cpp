@@ -4,10 +4,13 @@
 
 #include <cmath>
 #include <functional>
+#include <map>
 #include <sstream>
+#include <stdexcept>
 #include <toml++/toml.h>
 
 
+#include "core/damage_spec.h"
 #include "core/error.h"
 #include "default_config_toml.h"
 
@@ -25,6 +28,13 @@ struct Field {
 template <class Section, class T>
 T& member(Config& c, Section Config::*section, T Section::*m) {
   return c.*section.*m;
+}
+
+// A TOML basic string with the escapes it needs, so that to_toml reads back.
+std::string toml_string(const std::string& s) {
+  std::ostringstream os;
+  os << toml::value<std::string>(s);
+  return os.str();
 }
 
 std::string describe(const toml::node& n) {
@@ -103,6 +113,22 @@ Field choice_field(std::string path, Section Config::*section, std::string Secti
   return f;
 }
 
+// A free string; its meaning is checked with the rest of the config (check_consistency). An integer is
+// taken as its decimal text, so that `--set damage.spec=3` means joint 3.
+template <class Section>
+Field string_field(std::string path, Section Config::*section, std::string Section::*m) {
+  Field f;
+  f.path = path;
+  f.set = [=](Config& c, const toml::node& n, const std::string& where) {
+    auto v = n.value_exact<std::string>();
+    if (!v && n.is_integer()) v = std::to_string(n.as_integer()->get());
+    if (!v) throw UserError(fmt::format("{}: {}: expected a string, got {}", where, path, describe(n)));
+    member(c, section, m) = *v;
+  };
+  f.get = [=](const Config& c) { return toml_string(c.*section.*m); };
+  return f;
+}
+
 const std::vector<Field>& fields() {
   using C = Config;
   static const std::vector<Field> all = {
@@ -127,7 +153,30 @@ const std::vector<Field>& fields() {
       real_field("validity.max_airborne_s", &C::validity, &ValidityParams::max_airborne_s, 0, 1e6),
       real_field("validity.max_com_rise_diameters", &C::validity, &ValidityParams::max_com_rise_diameters, 0, 1e6),
       real_field("validity.max_segment_speed", &C::validity, &ValidityParams::max_segment_speed, 0, 1e6),
-      choice_field("fitness.task", &C::fitness, &FitnessParams::task, {"any"}),
+      choice_field("world.name", &C::world, &WorldParams::name, {"flat", "boxes", "burial", "rugged", "pen", "tunnel"}),
+      i64_field("world.seed", &C::world, &WorldParams::seed, 0, std::numeric_limits<int64_t>::max()),
+      int_field("world.box_count", &C::world, &WorldParams::box_count, 0, 10000),
+      real_field("world.box_size_diameters", &C::world, &WorldParams::box_size_diameters, 0.05, 20),
+      real_field("world.box_mass", &C::world, &WorldParams::box_mass, 1e-3, 1e3),
+      real_field("world.settle_s", &C::world, &WorldParams::settle_s, 0, 60),
+      real_field("world.pile_gap_diameters", &C::world, &WorldParams::pile_gap_diameters, 0.5, 100),
+      int_field("world.pile_width_boxes", &C::world, &WorldParams::pile_width_boxes, 1, 100),
+      int_field("world.burial_width_boxes", &C::world, &WorldParams::burial_width_boxes, 1, 100),
+      int_field("world.rugged_count", &C::world, &WorldParams::rugged_count, 0, 100000),
+      real_field("world.rugged_min_diameters", &C::world, &WorldParams::rugged_min_diameters, 0.01, 20),
+      real_field("world.rugged_max_diameters", &C::world, &WorldParams::rugged_max_diameters, 0.01, 20),
+      real_field("world.rugged_half_extent_bodies", &C::world, &WorldParams::rugged_half_extent_bodies, 0.6, 100),
+      real_field("world.wall_thickness_diameters", &C::world, &WorldParams::wall_thickness_diameters, 0.05, 100),
+      real_field("world.pen_height_diameters", &C::world, &WorldParams::pen_height_diameters, 0.01, 100),
+      real_field("world.pen_margin_diameters", &C::world, &WorldParams::pen_margin_diameters, 0.1, 1000),
+      real_field("world.tunnel_width_diameters", &C::world, &WorldParams::tunnel_width_diameters, 1.1, 1000),
+      real_field("world.tunnel_length_bodies", &C::world, &WorldParams::tunnel_length_bodies, 0.1, 1000),
+      real_field("world.tunnel_height_diameters", &C::world, &WorldParams::tunnel_height_diameters, 0.01, 100),
+      string_field("damage.spec", &C::damage, &DamageParams::spec),
+      choice_field("fitness.task", &C::fitness, &FitnessParams::task, {"any", "forward", "tunnel", "head"}),
+      real_field("fitness.head_window", &C::fitness, &FitnessParams::head_window, 0.01, 1),
+      real_field("fitness.head_target_diameters", &C::fitness, &FitnessParams::head_target_diameters, 0.01, 1000),
+      real_field("fitness.head_drift_weight", &C::fitness, &FitnessParams::head_drift_weight, 0, 1e6),
       int_field("gp.population", &C::gp, &GpParams::population, 2, 1000000),
       int_field("gp.generations", &C::gp, &GpParams::generations, 0, 1000000),
       int_field("gp.stagnation", &C::gp, &GpParams::stagnation, 1, 1000000),
@@ -151,8 +200,11 @@ const Field* find_field(const std::string& path) {
   return nullptr;
 }
 
+// Where each key got its value last (a file, "--set k=v", a flag), for errors found after loading.
+using Sources = std::map<std::string, std::string>;
+
 // Applies every leaf of `table` (two levels: [section] key = value) to `config`.
-void apply_table(Config& config, const toml::table& table, const std::string& where) {
+void apply_table(Config& config, const toml::table& table, const std::string& where, Sources& sources) {
   for (const auto& [section, node] : table) {
     const auto* sub = node.as_table();
     if (!sub) throw UserError(fmt::format("{}: {}: unknown key (expected a [section])", where, section.str()));
@@ -161,6 +213,7 @@ void apply_table(Config& config, const toml::table& table, const std::string& wh
       const Field* f = find_field(path);
       if (!f) throw UserError(fmt::format("{}: {}: unknown key", where, path));
       f->set(config, value, where);
+      sources[path] = where;
     }
   }
 }
@@ -174,7 +227,7 @@ toml::table parse_toml(const std::string& text, const std::string& where) {
   }
 }
 
-void check_consistency(const Config& c, const std::string& where) {
+void check_consistency(const Config& c, const std::string& where, const Sources& sources) {
   if (c.gp.init_min_depth > c.gp.init_max_depth)
     throw UserError(fmt::format("{}: gp.init_min_depth ({}) exceeds gp.init_max_depth ({})", where,
                                 c.gp.init_min_depth, c.gp.init_max_depth));
@@ -184,13 +237,27 @@ void check_consistency(const Config& c, const std::string& where) {
   if (c.gp.elite >= c.gp.population)
     throw UserError(fmt::format("{}: gp.elite ({}) must be below gp.population ({})", where, c.gp.elite,
                                 c.gp.population));
+  if (c.world.rugged_min_diameters > c.world.rugged_max_diameters)
+    throw UserError(fmt::format("{}: world.rugged_min_diameters ({}) exceeds world.rugged_max_diameters ({})",
+                                where, c.world.rugged_min_diameters, c.world.rugged_max_diameters));
+  try {
+    damaged_joints(c.damage.spec, c.body.segments - 1);
+  } catch (const UserError& e) {
+    throw UserError(fmt::format("{}: damage.spec: {}", sources.at("damage.spec"), e.what()));
+  }
+  // The tunnel task measures the velocity inside and after the tunnel: without one it means nothing.
+  if (c.fitness.task == "tunnel" && c.world.name != "tunnel")
+    throw UserError(fmt::format("{}: fitness.task \"tunnel\" needs world.name \"tunnel\" (e.g. --world tunnel), not \"{}\"",
+                                sources.at("fitness.task"), c.world.name));
 }
 
 }  // namespace
 
-Config load_config(const std::vector<std::string>& files, const std::vector<std::string>& overrides) {
+Config load_config(const std::vector<std::string>& files, const std::vector<std::string>& overrides,
+                   const std::vector<FlagValue>& flags) {
   Config config;
-  apply_table(config, parse_toml(embedded::default_config_toml, "default.toml"), "default.toml");
+  Sources sources;
+  apply_table(config, parse_toml(embedded::default_config_toml, "default.toml"), "default.toml", sources);
   std::string last_source = "default.toml";
   for (const auto& file : files) {
     toml::table t;
@@ -200,7 +267,7 @@ Config load_config(const std::vector<std::string>& files, const std::vector<std:
       throw UserError(fmt::format("{}:{}:{}: {}", file, e.source().begin.line, e.source().begin.column,
                                   e.description()));
     }
-    apply_table(config, t, file);
+    apply_table(config, t, file, sources);
     last_source = file;
   }
   for (const auto& ov : overrides) {
@@ -219,9 +286,18 @@ Config load_config(const std::vector<std::string>& files, const std::vector<std:
       t = toml::table{{"v", value}};
     }
     f->set(config, *t.get("v"), where);
+    sources[path] = where;
     last_source = where;
   }
-  check_consistency(config, last_source);
+  for (const auto& flag : flags) {
+    std::string where = fmt::format("{} {}", flag.flag, flag.value);
+    const Field* f = find_field(flag.path);
+    if (!f) throw std::logic_error("load_config: flag " + flag.flag + " names no config key " + flag.path);
+    f->set(config, toml::value<std::string>(flag.value), where);
+    sources[flag.path] = where;
+    last_source = where;
+  }
+  check_consistency(config, last_source, sources);
   return config;
 }
 

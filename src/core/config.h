@@ -47,8 +47,41 @@ struct ValidityParams {
   double max_segment_speed{};
 };
 
+// The arena around the body: ground plus obstacles (docs/WORLDS.md). Sizes are in segment diameters,
+// extents in body lengths, so that the worlds scale with the body.
+struct WorldParams {
+  std::string name;              // flat, boxes, burial, rugged, pen, tunnel
+  long long seed{};              // the same seed builds the same world
+  int box_count{};               // boxes, burial: dynamic boxes (seed: 80)
+  double box_size_diameters{};   // edge of a box
+  double box_mass{};             // kg per box
+  double settle_s{};             // dynamic boxes settle this long, the body held still, before the trial
+  double pile_gap_diameters{};   // boxes: clear gap between the body's axis and each pile
+  int pile_width_boxes{};        // boxes: columns of a pile's bottom layer
+  int burial_width_boxes{};      // burial: columns of the bottom layer over the body
+  int rugged_count{};            // rugged: static obstacles (seed: 200)
+  double rugged_min_diameters{}; // rugged: obstacle edge, uniform in [min, max] (seed: 0.1 .. 1)
+  double rugged_max_diameters{};
+  double rugged_half_extent_bodies{};  // rugged: the square they are scattered over, around the start
+  double wall_thickness_diameters{};   // pen, tunnel
+  double pen_height_diameters{};       // seed: walls as high as one diameter
+  double pen_margin_diameters{};       // clear space between the body at rest and the walls
+  double tunnel_width_diameters{};     // clear width between the walls (seed: 3 diameters)
+  double tunnel_length_bodies{};
+  double tunnel_height_diameters{};
+};
+
+// Damaged joints lose both actuators (seed Section 3.3): "" none, "k:N" N joints spread evenly along the
+// body, or "3,7,11" explicit joint indices (core/damage_spec.h).
+struct DamageParams {
+  std::string spec;
+};
+
 struct FitnessParams {
-  std::string task;
+  std::string task;                 // any, forward, tunnel, head (docs/TASKS.md)
+  double head_window{};             // head: the final fraction of the trial the elevation is averaged over
+  double head_target_diameters{};   // head: the elevation that scores 100 (seed: ~3 diameters)
+  double head_drift_weight{};       // head: fitness lost per unit of centre-of-mass drift, relative to elevation
 };
 
 struct GpParams {         // seed Table 1
@@ -74,14 +107,25 @@ struct Config {
   PhysicsParams physics;
   TrialParams trial;
   ValidityParams validity;
+  WorldParams world;
+  DamageParams damage;
   FitnessParams fitness;
   GpParams gp;
 };
 
+// A string value given by a flag of its own (e.g. `--world boxes` for world.name): taken literally, and
+// named by the flag in error messages.
+struct FlagValue {
+  std::string flag;   // "--world"
+  std::string path;   // "world.name"
+  std::string value;  // "boxes"
+};
+
 // Builds a Config from the embedded defaults, then `files` in order, then `overrides`
-// ("section.key=value"). Throws UserError naming the file/flag, the key and the problem for unknown keys,
-// wrong types and out-of-range values.
-Config load_config(const std::vector<std::string>& files = {}, const std::vector<std::string>& overrides = {});
+// ("section.key=value"), then `flags`. Throws UserError naming the file/flag, the key and the problem for
+// unknown keys, wrong types, out-of-range values and inconsistent combinations.
+Config load_config(const std::vector<std::string>& files = {}, const std::vector<std::string>& overrides = {},
+                   const std::vector<FlagValue>& flags = {});
 
 // Every value of `config` as TOML, for DIR/config.toml; load_config({that file}) gives `config` back.
 std::string to_toml(const Config& config);
