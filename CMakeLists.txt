@@ -26,6 +26,24 @@ embed_text(${CMAKE_SOURCE_DIR}/configs/default.toml default_config_toml)
 embed_text(${CMAKE_SOURCE_DIR}/schema/genome.xsd genome_xsd)
 embed_text(${CMAKE_SOURCE_DIR}/configs/presets/sidewinding.toml preset_sidewinding_toml)
 
+# The report pages (docs/REPORT.md): web/build.mjs bundles three.js from web/node_modules (installed by
+# `npm ci --prefix web`, see README) into the page templates, which are compiled into the binary.
+find_program(NODE_EXECUTABLE node REQUIRED)
+foreach(package three esbuild playwright-core)
+  if(NOT EXISTS ${CMAKE_SOURCE_DIR}/web/node_modules/${package}/package.json)
+    message(FATAL_ERROR "web/node_modules/${package} is missing: run `npm ci --prefix web` first (README, set-up)")
+  endif()
+endforeach()
+file(GLOB WEB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/web/src/*.html ${CMAKE_SOURCE_DIR}/web/src/*.css
+     ${CMAKE_SOURCE_DIR}/web/src/replay/*.js)
+add_custom_command(
+  OUTPUT ${CMAKE_BINARY_DIR}/web/replay_page.html ${CMAKE_BINARY_DIR}/web/run_page.html
+  COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/web/build.mjs ${CMAKE_BINARY_DIR}/web
+  DEPENDS ${WEB_SOURCES} ${CMAKE_SOURCE_DIR}/web/build.mjs ${CMAKE_SOURCE_DIR}/web/package-lock.json
+  COMMENT "Building the report pages (three.js bundled by esbuild)")
+embed_text(${CMAKE_BINARY_DIR}/web/replay_page.html replay_page_html)
+embed_text(${CMAKE_BINARY_DIR}/web/run_page.html run_page_html)
+
 # One library holds everything but main(); the CLI, the tests and the benchmarks link it.
 file(GLOB_RECURSE SNAKEBOT_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/core/*.cpp ${CMAKE_SOURCE_DIR}/src/sim/*.cpp ${CMAKE_SOURCE_DIR}/src/gp/*.cpp

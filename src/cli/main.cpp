@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   snakebot::cli::add_validate_command(app);
   snakebot::cli::add_eval_command(app);
+  snakebot::cli::add_replay_command(app);
   snakebot::cli::add_evolve_command(app);
   try {
     app.parse(argc, argv);

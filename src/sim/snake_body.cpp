@@ -5,6 +5,11 @@
 
 namespace snakebot::sim {
 
+RestFootprint rest_footprint(const BodyParams& b) {
+  const double r = b.radius;
+  return {-r, r, -r, (2 * b.segments - 1) * r, 2 * r, {0, (b.segments - 1) * r, r}};
+}
+
 SnakeBody::SnakeBody(World& world, const Config& config) {
   const auto& b = config.body;
   const auto& a = config.actuator;
@@ -62,6 +67,22 @@ void SnakeBody::set_velocity(int j, double vel_h, double vel_v) {
 void SnakeBody::disable_joint(int j) {
   dJointSetAMotorParam(motors_[j], dParamFMax, 0);
   dJointSetAMotorParam(motors_[j], dParamFMax3, 0);
+}
+
+bool SnakeBody::joint_powered(int j) const {
+  return dJointGetAMotorParam(motors_[j], dParamFMax) > 0 || dJointGetAMotorParam(motors_[j], dParamFMax3) > 0;
+}
+
+void SnakeBody::hold(bool held) {
+  for (dBodyID b : spheres_) {
+    if (held) {
+      dBodySetKinematic(b);
+    } else {
+      dBodySetDynamic(b);  // restores the mass set at creation
+      dBodySetLinearVel(b, 0, 0, 0);
+      dBodySetAngularVel(b, 0, 0, 0);
+    }
+  }
 }
 
 }  // namespace snakebot::sim

@@ -9,9 +9,18 @@
 
 #include <vector>
 
+#include "sim/obstacle.h"
 #include "sim/world.h"
 
 namespace snakebot::sim {
+
+// Where the body lies before the trial, straight along +Y from the origin: segment i centred at
+// (0, 2 R i, R). The worlds are built around this box.
+struct RestFootprint {
+  double x_min, x_max, y_min, y_max, top;  // the bounding box of the spheres (bottom: the ground)
+  Vec3 com;
+};
+RestFootprint rest_footprint(const BodyParams& body);
 
 class SnakeBody {
  public:
@@ -28,6 +37,11 @@ class SnakeBody {
   void set_velocity(int j, double vel_h, double vel_v);
   // Switches joint j's actuators off (damage): FMax 0, the joint then only resists with its stops.
   void disable_joint(int j);
+  // Whether joint j's actuators still work (false after disable_joint), read from ODE.
+  bool joint_powered(int j) const;
+  // Held, the spheres are kinematic: gravity, joints and boxes landing on them do not move them (the
+  // burial world settles its boxes on the body this way). Released, they are dynamic again, at rest.
+  void hold(bool held);
 
   double mass() const { return total_mass_; }
 

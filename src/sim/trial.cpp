@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 #include "sim/ode_runtime.h"
-#include "sim/snake_body.h"
-#include "sim/world.h"
+#include "sim/scene.h"
 
 namespace snakebot::sim {
 namespace {
@@ -35,8 +35,9 @@ const char* check_state(const SnakeBody& body, double max_speed) {
   return nullptr;
 }
 
-void emit_frame(FrameSink* sink, int step, const SnakeBody& body, const std::vector<char>& touched) {
+void emit_frame(FrameSink* sink, int step, const Scene& scene, const std::vector<char>& touched) {
   if (!sink) return;
+  const SnakeBody& body = scene.body();
   Frame f;
   f.step = step;
   for (int i = 0; i < body.segments(); ++i) {
@@ -47,6 +48,7 @@ void emit_frame(FrameSink* sink, int step, const SnakeBody& body, const std::vec
     f.ground_contact.push_back(touched[i] != 0);
   }
   f.com = centre_of_mass(body);
+  f.obstacles = scene.world().dynamic_poses();
   sink->frame(f);
 }
 
@@ -58,8 +60,16 @@ void add_flag(TrialResult& r, const std::string& flag) {
 
 TrialResult run_trial(const Config& config, Controller& controller, FrameSink* sink) {
   TrialResult result;
-  World world(config);
-  SnakeBody body(world, config);
+  std::unique_ptr<Scene> scene;
+  try {
+    scene = std::make_unique<Scene>(config);  // settling boxes steps the physics too
+  } catch (const OdeFailure&) {
+    add_flag(result, "nonfinite");
+    result.valid = false;
+    return result;
+  }
+  World& world = scene->world();
+  SnakeBody& body = scene->body();
 
   const int joints = body.joints();
   const double stop = config.actuator.stop_deg * std::numbers::pi / 180.0;
@@ -71,7 +81,8 @@ TrialResult run_trial(const Config& config, Controller& controller, FrameSink* s
   std::vector<double> want_h(joints), want_v(joints);
   std::vector<char> touched(body.segments(), 1);
   result.com_start = centre_of_mass(body);
-  emit_frame(sink, 0, body, touched);
+  if (sink) sink->obstacles(world.obstacles());
+  emit_frame(sink, 0, *scene, touched);
 
   double airborne = 0;
   const char* failure = nullptr;
@@ -103,7 +114,7 @@ TrialResult run_trial(const Config& config, Controller& controller, FrameSink* s
         result.max_airborne_s = std::max(result.max_airborne_s, airborne);
         result.max_com_rise = std::max(result.max_com_rise, centre_of_mass(body)[2] - result.com_start[2]);
       }
-      if (!failure) emit_frame(sink, t + 1, body, touched);
+      if (!failure) emit_frame(sink, t + 1, *scene, touched);
     }
   } catch (const OdeFailure&) {
     failure = "nonfinite";
@@ -126,7 +137,6 @@ TrialResult run_trial(const Config& config, Controller& controller, FrameSink* s
   result.distance = std::hypot(dx, dy);
   result.velocity = result.distance / (config.trial.steps * config.trial.control_dt());
   result.heading_deg = result.distance > 1e-9 ? std::atan2(std::abs(dx), std::abs(dy)) * 180.0 / std::numbers::pi : 0;
-  result.fitness = result.valid ? kFitnessPer2Lengths * result.distance / (2 * config.body.length()) : 0;
   return result;
 }
 

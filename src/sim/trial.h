@@ -1,37 +1,44 @@
 #pragma once
 // The trial of seed Fig. 2: 180 control steps at 20 Hz; at each, every joint's desired angles come from the
-// controller, the servos follow them, and the physics is sub-stepped. Fitness is the velocity of the
-// centre of mass, normalized so that 100 = a displacement of twice the body length over the trial.
-#include <array>
+// controller, the servos follow them, and the physics is sub-stepped. It runs in the world and with the
+// damage of the config (sim::Scene) and measures the centre of mass; the fitness is the task's
+// (tasks::evaluate, docs/TASKS.md).
+#include <map>
 #include <string>
 #include <vector>
 
 #include "core/config.h"
 #include "sim/controller.h"
+#include "sim/obstacle.h"
 
 namespace snakebot::sim {
 
-using Vec3 = std::array<double, 3>;
-using Quat = std::array<double, 4>;  // ODE order: w, x, y, z
-
-// One control step of a recorded trial (for replay and figures).
+// One control step of a recorded trial (for replay, figures and the tasks).
 struct Frame {
   int step = 0;                       // control step index, 0 .. steps (the last is the final state)
   std::vector<Vec3> position;         // every segment's centre
   std::vector<Quat> orientation;      // every segment's orientation
   std::vector<bool> ground_contact;   // per segment: touching the ground or an obstacle during this step
   Vec3 com{};                         // centre of mass
+  // The dynamic obstacles' poses, in the order of the dynamic entries of FrameSink::obstacles (empty in
+  // worlds without dynamic boxes).
+  std::vector<ObstaclePose> obstacles;
 };
 
-// Receives the state of the body once before the first control step and after every control step.
+// Receives the world's obstacles once, then the state of the body before the first control step and
+// after every control step.
 class FrameSink {
  public:
   virtual ~FrameSink() = default;
+  // Called once before frame 0 with every obstacle of the world (static and dynamic, the latter at their
+  // settled start pose), in the order the per-frame poses of the dynamic ones use. Empty in the flat world.
+  virtual void obstacles(const std::vector<Obstacle>& /*all*/) {}
   virtual void frame(const Frame& f) = 0;
 };
 
 struct TrialResult {
-  double fitness = 0;       // normalized: 100 = 2 body lengths per trial; 0 when invalid
+  double fitness = 0;       // the task's fitness (tasks::evaluate), 100 = the task's target; 0 when invalid.
+                            // sim::run_trial alone leaves it 0.
   double distance = 0;      // horizontal (XY) displacement of the centre of mass over the trial
   double velocity = 0;      // distance / trial duration (units/s)
   double heading_deg = 0;   // angle of the displacement to the initial long axis (Y): 90 = sidewinding
@@ -42,10 +49,10 @@ struct TrialResult {
   double max_airborne_s = 0;       // longest time with no segment touching any support (s)
   double head_height_final = 0;    // height of the last segment (the head) at the end
   long long nonfinite_outputs = 0; // controller outputs that were NaN/inf and replaced by 0
+  // The task's own figures (docs/TASKS.md), e.g. "tunnel_inside_velocity", "head_elevation_diameters";
+  // empty for the any and forward tasks. Ordered, so that printing is stable.
+  std::map<std::string, double> extra;
 };
-
-// Normalizing coefficient: fitness = kFitnessPer2Lengths * distance / (2 * body length).
-inline constexpr double kFitnessPer2Lengths = 100.0;
 
 TrialResult run_trial(const Config& config, Controller& controller, FrameSink* sink = nullptr);
 

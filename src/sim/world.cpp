@@ -14,6 +14,11 @@ int segment_of(dGeomID g) { return static_cast<int>(reinterpret_cast<std::intptr
 
 std::atomic<long long> g_ode_ns{0};
 
+// A dynamic box slower than this for kSleepSteps physics steps goes to sleep.
+constexpr double kSleepSpeed = 0.05;  // units/s
+constexpr double kSleepSpin = 0.2;    // rad/s
+constexpr int kSleepSteps = 20;
+
 }  // namespace
 
 long long ode_time_ns() { return g_ode_ns.load(std::memory_order_relaxed); }
@@ -30,6 +35,8 @@ World::World(const Config& config)
   dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_), threading_);
   // A simple space: the body has 15 geoms; its pair order is the creation order, so it is deterministic.
   space_ = dSimpleSpaceCreate(nullptr);
+  statics_ = dHashSpaceCreate(nullptr);
+  dynamics_ = dHashSpaceCreate(nullptr);
   contacts_ = dJointGroupCreate(0);
   ground_ = dCreatePlane(space_, 0, 0, 1, 0);
 }
@@ -38,6 +45,8 @@ World::~World() {
   if (poisoned_) return;
   dJointGroupDestroy(contacts_);
   dSpaceDestroy(space_);  // destroys the geoms in it
+  dSpaceDestroy(statics_);
+  dSpaceDestroy(dynamics_);
   dWorldDestroy(world_);
   dThreadingFreeImplementation(threading_);
 }
@@ -52,10 +61,87 @@ bool World::any_supported() const {
   return false;
 }
 
+void World::add_obstacle(const Obstacle& box) {
+  dGeomID g = dCreateBox(box.dynamic ? dynamics_ : statics_, box.size[0], box.size[1], box.size[2]);
+  dQuaternion q = {box.orientation[0], box.orientation[1], box.orientation[2], box.orientation[3]};
+  if (box.dynamic) {
+    dBodyID b = dBodyCreate(world_);
+    dMass m;
+    dMassSetBoxTotal(&m, box.mass, box.size[0], box.size[1], box.size[2]);
+    dBodySetMass(b, &m);
+    // A box at rest sleeps (ODE's auto-disable) until something awake touches it: a resting pile then
+    // costs nothing, and only the boxes the body disturbs enter the solver. ODE's default thresholds
+    // (0.01 units/s, 0.01 rad/s) are below the millimetre-per-second jitter of the exact solver's
+    // redundant contacts in a stack, which would keep every pile awake for ever.
+    dBodySetAutoDisableFlag(b, 1);
+    dBodySetAutoDisableLinearThreshold(b, kSleepSpeed);
+    dBodySetAutoDisableAngularThreshold(b, kSleepSpin);
+    dBodySetAutoDisableSteps(b, kSleepSteps);
+    dGeomSetBody(g, b);
+  }
+  // With a body attached these set the body's pose.
+  dGeomSetPosition(g, box.position[0], box.position[1], box.position[2]);
+  dGeomSetQuaternion(g, q);
+  obstacles_.push_back(g);
+}
+
+std::vector<Obstacle> World::obstacles() const {
+  std::vector<Obstacle> out;
+  for (dGeomID g : obstacles_) {
+    Obstacle o;
+    dVector3 size;
+    dGeomBoxGetLengths(g, size);
+    const dReal* p = dGeomGetPosition(g);
+    dQuaternion q;
+    dGeomGetQuaternion(g, q);
+    o.size = {size[0], size[1], size[2]};
+    o.position = {p[0], p[1], p[2]};
+    o.orientation = {q[0], q[1], q[2], q[3]};
+    if (dBodyID b = dGeomGetBody(g)) {
+      dMass m;
+      dBodyGetMass(b, &m);
+      o.dynamic = true;
+      o.mass = m.mass;
+    }
+    out.push_back(o);
+  }
+  return out;
+}
+
+std::vector<ObstaclePose> World::dynamic_poses() const {
+  std::vector<ObstaclePose> out;
+  for (dGeomID g : obstacles_) {
+    dBodyID b = dGeomGetBody(g);
+    if (!b) continue;
+    const dReal* p = dBodyGetPosition(b);
+    const dReal* q = dBodyGetQuaternion(b);
+    out.push_back({{p[0], p[1], p[2]}, {q[0], q[1], q[2], q[3]}});
+  }
+  return out;
+}
+
 void World::near_callback(void* data, dGeomID a, dGeomID b) { static_cast<World*>(data)->collide_pair(a, b); }
+
+void World::collide_all() {
+  dSpaceCollide(space_, this, &World::near_callback);
+  // Empty spaces are skipped: the flat world then collides exactly as it did before obstacles existed.
+  const bool statics = dSpaceGetNumGeoms(statics_) > 0, dynamics = dSpaceGetNumGeoms(dynamics_) > 0;
+  auto* body = reinterpret_cast<dGeomID>(space_);
+  if (statics) dSpaceCollide2(body, reinterpret_cast<dGeomID>(statics_), this, &World::near_callback);
+  if (dynamics) {
+    dSpaceCollide2(body, reinterpret_cast<dGeomID>(dynamics_), this, &World::near_callback);
+    dSpaceCollide(dynamics_, this, &World::near_callback);
+    if (statics)
+      dSpaceCollide2(reinterpret_cast<dGeomID>(dynamics_), reinterpret_cast<dGeomID>(statics_), this,
+                     &World::near_callback);
+  }
+}
 
 void World::collide_pair(dGeomID a, dGeomID b) {
   dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
+  // Nothing awake on either side (the ground, static boxes, sleeping boxes): no contact to solve. ODE
+  // wakes a sleeping box when a contact joins it to an awake body, so such pairs are still found.
+  if ((!ba || !dBodyIsEnabled(ba)) && (!bb || !dBodyIsEnabled(bb))) return;
   // Neighbouring segments share a joint and overlap at rest: they must not collide (Table 2 body).
   if (ba && bb && dAreConnectedExcluding(ba, bb, dJointTypeContact)) return;
   int n = dCollide(a, b, static_cast<int>(scratch_.size()), &scratch_[0].geom, sizeof(dContact));
@@ -82,7 +168,7 @@ void World::step(double dt) {
   contact_cfm_ = spring_cfm(dt, contact_.stiffness, contact_.damping);
   auto start = std::chrono::steady_clock::now();
   try {
-    dSpaceCollide(space_, this, &World::near_callback);
+    collide_all();
     if (quick_)
       dWorldQuickStep(world_, dt);
     else

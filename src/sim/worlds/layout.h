@@ -1,0 +1,21 @@
+#pragma once
+// The worlds of seed Section 3 (docs/WORLDS.md): the obstacles around the body's rest pose, built from
+// config.world. The same config (including world.seed) builds the same list, box for box.
+#include <vector>
+
+#include "core/config.h"
+#include "sim/obstacle.h"
+
+namespace snakebot::sim {
+
+struct WorldLayout {
+  std::vector<Obstacle> obstacles;
+  // > 0 when the world has dynamic boxes: they fall into place for this long, the body held still,
+  // before the trial starts (sim::Scene).
+  double settle_s = 0;
+};
+
+// Dispatches on config.world.name; "flat" is the ground alone.
+WorldLayout build_world_layout(const Config& config);
+
+}  // namespace snakebot::sim

@@ -1,0 +1,33 @@
+#include "tasks/tunnel.h"
+
+#include <cmath>
+
+namespace snakebot::tasks {
+
+Tunnel::Tunnel(const Config& config)
+    : body_length_(config.body.length()), control_dt_(config.trial.control_dt()),
+      tunnel_(sim::worlds::tunnel_geometry(config)) {}
+
+void Tunnel::score(sim::TrialResult& r) const {
+  r.fitness = per_two_body_lengths(body_length_, std::abs(r.com_end[1] - r.com_start[1]));
+  if (com_.size() < 2) return;
+  const std::size_t last = com_.size() - 1;
+  std::size_t exit = last + 1;  // none
+  bool over_wall = false;
+  for (std::size_t k = 0; k <= last && exit > last; ++k) {
+    const double x = com_[k][0], y = com_[k][1];
+    if (y < tunnel_.y_min || y > tunnel_.y_max)
+      exit = k;
+    else if (x < tunnel_.x_min || x > tunnel_.x_max)
+      over_wall = true;
+  }
+  const std::size_t inside_end = exit > last ? last : exit;  // > 0: the COM starts in the tunnel's middle
+  r.extra["tunnel_inside_velocity"] = std::abs(com_[inside_end][1] - com_[0][1]) / (inside_end * control_dt_);
+  if (exit < last) {
+    r.extra["tunnel_after_velocity"] = std::abs(com_[last][1] - com_[exit][1]) / ((last - exit) * control_dt_);
+  }
+  if (exit <= last) r.extra["tunnel_exit_s"] = exit * control_dt_;
+  r.extra["tunnel_over_wall"] = over_wall ? 1.0 : 0.0;
+}
+
+}  // namespace snakebot::tasks

@@ -1,0 +1,77 @@
+// Damage (seed Section 3.3): which joints a spec names, and that a damaged joint's actuators do nothing.
+#include <gtest/gtest.h>
+
+#include "core/config.h"
+#include "core/damage_spec.h"
+#include "core/error.h"
+#include "gp/genome_xml.h"
+#include "sim/reference_gaits.h"
+#include "sim/scene.h"
+#include "tasks/evaluate.h"
+
+namespace snakebot {
+namespace {
+
+using V = std::vector<int>;
+
+TEST(Damage, CountsSpreadEvenlyAlongTheBody) {
+  EXPECT_EQ(damaged_joints("", 14), V{});
+  EXPECT_EQ(damaged_joints("k:0", 14), V{});
+  EXPECT_EQ(damaged_joints("k:1", 14), V{7});
+  EXPECT_EQ(damaged_joints("k:2", 14), (V{4, 9}));
+  EXPECT_EQ(damaged_joints("k:4", 14), (V{2, 5, 8, 11}));
+  EXPECT_EQ(damaged_joints("k:8", 14), (V{1, 2, 4, 6, 7, 9, 11, 12}));
+  EXPECT_EQ(damaged_joints("k:14", 14), (V{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13}));
+  EXPECT_EQ(damaged_joints("k:3", 4), (V{0, 2, 3}));  // 5/4, 10/4, 15/4 rounded half up, minus 1
+}
+
+TEST(Damage, ExplicitIndicesAreJoints) {
+  EXPECT_EQ(damaged_joints("3,7,11", 14), (V{3, 7, 11}));
+  EXPECT_EQ(damaged_joints("11,0", 14), (V{0, 11}));
+  EXPECT_EQ(damaged_joints("13", 14), V{13});
+}
+
+TEST(Damage, BadSpecsAreUserErrors) {
+  for (const char* bad : {"14", "99", "3,3", "k:15", "k:", "k:-1", "-1", "3,,4", "3,", " 3", "a", "k4", "1e3"})
+    EXPECT_THROW(damaged_joints(bad, 14), UserError) << bad;
+}
+
+TEST(Damage, DamagedJointsHaveTheirMotorsOff) {
+  Config c = load_config({}, {"damage.spec=\"2,9\""});
+  sim::Scene scene(c);
+  for (int j = 0; j < scene.body().joints(); ++j) EXPECT_EQ(scene.body().joint_powered(j), j != 2 && j != 9) << j;
+}
+
+// Commands the last joint to lift the head as far as the stop allows, the other joints to stay straight.
+class LiftHead : public sim::Controller {
+ public:
+  void desired_angles(int, std::span<double> h, std::span<double> v) override {
+    for (std::size_t j = 0; j < h.size(); ++j) h[j] = v[j] = 0;
+    h.back() = -0.87;
+  }
+};
+
+struct HeadHeight : sim::FrameSink {
+  double last = 0;
+  void frame(const sim::Frame& f) override { last = f.position.back()[2]; }
+};
+
+TEST(Damage, ADamagedJointExertsNoTorqueAndHangsUnderGravity) {
+  LiftHead lift;
+  HeadHeight healthy, damaged;
+  tasks::evaluate(load_config({}, {"trial.steps=40"}), lift, &healthy);
+  tasks::evaluate(load_config({}, {"trial.steps=40", "damage.spec=13"}), lift, &damaged);
+  EXPECT_GT(healthy.last, 0.2 + 0.1);         // the motor lifts the head
+  EXPECT_NEAR(damaged.last, 0.2, 1e-3);       // the limp joint lets it lie on the ground
+}
+
+TEST(Damage, ABodyWithEveryJointDamagedCannotMove) {
+  const gp::Genome g = gp::read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/sidewinding.xml");
+  auto r = tasks::evaluate(load_config({}, {"damage.spec=k:14", "trial.steps=60"}), g);
+  EXPECT_TRUE(r.valid);
+  EXPECT_LT(r.distance, 1e-3);
+  EXPECT_LT(r.max_com_rise, 1e-3);
+}
+
+}  // namespace
+}  // namespace snakebot
