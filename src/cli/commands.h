@@ -9,6 +9,7 @@ namespace snakebot::cli {
 void add_validate_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_replay_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 void add_evolve_command(CLI::App& app);
 
 }  // namespace snakebot::cli

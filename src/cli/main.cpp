@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   snakebot::cli::add_validate_command(app);
   snakebot::cli::add_eval_command(app);
   snakebot::cli::add_replay_command(app);
+  snakebot::cli::add_report_command(app);
   snakebot::cli::add_evolve_command(app);
   try {
     app.parse(argc, argv);

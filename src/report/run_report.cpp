@@ -1,0 +1,104 @@
+#include "report/run_report.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/config.h"
+#include "core/error.h"
+#include "gp/atomic_file.h"
+#include "gp/genome_xml.h"
+#include "report/convergence.h"
+#include "report/figures.h"
+#include "report/history_csv.h"
+#include "report/html.h"
+#include "report/record.h"
+#include "report/replay.h"
+#include "run_page_html.h"
+
+namespace snakebot::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_svg(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string figure(const std::string& id, const std::string& svg, const std::string& caption) {
+  return fmt::format("<figure id=\"{}\">\n{}<figcaption>{}</figcaption>\n</figure>\n", id, html::inline_svg(svg),
+                     html::escape(caption));
+}
+
+// The last generation's row, every column.
+std::string last_generation_table(const History& h) {
+  std::string rows;
+  for (std::size_t c = 0; c < h.columns.size(); ++c)
+    rows += fmt::format("<tr><th>{}</th><td class=\"num\">{}</td></tr>\n", html::escape(h.columns[c]),
+                        html::escape(h.rows.back()[c]));
+  return "<table class=\"facts\" id=\"last-generation\">\n<caption>The last generation (history.csv)</caption>\n" +
+         rows + "</table>\n";
+}
+
+std::string result_table(const nlohmann::ordered_json& result) {
+  const auto number = [&](const char* key, int decimals) {
+    return result.contains(key) ? fmt::format("{:.{}f}", result[key].get<double>(), decimals) : std::string("?");
+  };
+  const bool valid = result.value("valid", false);
+  const std::vector<std::string> flags = result.value("flags", std::vector<std::string>{});
+  return fmt::format(
+      "<table class=\"facts\" id=\"best-result\">\n"
+      "<tr><th>fitness</th><td class=\"num\">{}</td><td class=\"hint\">100 = 2 body lengths per trial</td></tr>\n"
+      "<tr><th>velocity</th><td class=\"num\">{}</td><td class=\"hint\">units/s</td></tr>\n"
+      "<tr><th>heading</th><td class=\"num\">{}</td><td class=\"hint\">degrees to the initial axis; 90 = "
+      "sidewinding</td></tr>\n"
+      "<tr><th>valid</th><td><span class=\"badge {}\">{}</span></td><td class=\"hint\">{}</td></tr>\n"
+      "</table>\n",
+      number("fitness", 2), number("velocity", 3), number("heading_deg", 1), valid ? "ok" : "bad",
+      valid ? "valid" : "invalid", html::escape(flags.empty() ? "" : fmt::format("{}", fmt::join(flags, ", "))));
+}
+
+}  // namespace
+
+void write_run_report(const std::string& run_dir) {
+  const fs::path dir(run_dir);
+  if (!fs::is_directory(dir)) throw UserError(run_dir + ": not a run directory");
+  const std::string history_path = (dir / "history.csv").string(), best_path = (dir / "best.xml").string(),
+                    config_path = (dir / "config.toml").string();
+  for (const std::string& p : {history_path, best_path, config_path})
+    if (!fs::exists(p)) throw UserError(p + ": missing (a run directory holds history.csv, best.xml, config.toml)");
+
+  const History history = read_history_csv(history_path);
+  const std::vector<double> best = history.numbers("best"), generation = history.numbers("generation");
+  const Config config = load_config({config_path});
+  const gp::Genome genome = gp::read_genome_file(best_path);
+
+  const Recording recording = record_trial(config, genome, best_path);
+  write_replay(recording, (dir / "replay").string());
+  const std::string run_name = fs::absolute(dir).lexically_normal().filename().string();
+  write_convergence_svg({history_path}, (dir / "convergence.svg").string(),
+                        {fmt::format("Fitness convergence: {}", run_name), {run_name}});
+
+  std::string page = embedded::run_page_html;
+  html::fill(page, "<!--@SNAKEBOT_TITLE@-->", html::escape("Snakebot run: " + run_name));
+  html::fill(page, "<!--@SNAKEBOT_SUBTITLE@-->",
+             html::escape(fmt::format("generations {}–{} · best fitness {:.2f}", generation.front(), generation.back(),
+                                      *std::max_element(best.begin(), best.end()))));
+  html::fill(page, "<!--@SNAKEBOT_CONVERGENCE@-->",
+             figure("figure-convergence", read_svg(dir / "convergence.svg"),
+                    "Best fitness per generation (seed Fig. 3a).") +
+                 last_generation_table(history));
+  html::fill(page, "<!--@SNAKEBOT_BEST@-->",
+             result_table(recording.result) + "<div class=\"figures\">\n" +
+                 figure("figure-top_view", top_view_svg(recording), "The best gait from above (seed Fig. 3b/c).") +
+                 "</div>\n");
+  gp::write_file_atomically((dir / "report.html").string(), page);
+}
+
+}  // namespace snakebot::report
