@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "cli/config_options.h"
 #include "cli/result_json.h"
+#include "cli/scenario_options.h"
 #include "gp/genome_xml.h"
 #include "tasks/evaluate.h"
 
@@ -16,10 +17,18 @@ struct EvalOptions {
   std::string genome;
   bool json = false;
   ConfigOptions config;
+  ScenarioOptions scenario;
 };
 
+// The task's own figures after the plain ones, e.g. "  tunnel_inside_velocity 0.412".
+std::string extras(const sim::TrialResult& r) {
+  std::string out;
+  for (const auto& [name, value] : r.extra) out += fmt::format("  {} {:.3f}", name, value);
+  return out;
+}
+
 void run_eval(const EvalOptions& o) {
-  Config config = o.config.load();
+  Config config = load_config(o.config.files, o.config.overrides, o.scenario.values());
   gp::Genome genome = gp::read_genome_file(o.genome);
   sim::TrialResult r = tasks::evaluate(config, genome);
   if (o.json) {
@@ -28,9 +37,9 @@ void run_eval(const EvalOptions& o) {
     fmt::print("{}\n", j.dump(2));
     return;
   }
-  fmt::print("{}: fitness {:.2f}  distance {:.3f}  velocity {:.3f}/s  heading {:.1f} deg  {}{}\n", o.genome,
+  fmt::print("{}: fitness {:.2f}  distance {:.3f}  velocity {:.3f}/s  heading {:.1f} deg  {}{}{}\n", o.genome,
              r.fitness, r.distance, r.velocity, r.heading_deg, r.valid ? "valid" : "INVALID",
-             r.flags.empty() ? "" : fmt::format(" [{}]", fmt::join(r.flags, ", ")));
+             r.flags.empty() ? "" : fmt::format(" [{}]", fmt::join(r.flags, ", ")), extras(r));
 }
 
 }  // namespace
@@ -41,6 +50,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("genome", opts->genome, "Genome XML file")->required();
   cmd->add_flag("--json", opts->json, "Print the result as one JSON object");
   opts->config.add_to(*cmd);
+  opts->scenario.add_to(*cmd);
   cmd->callback([opts] { run_eval(*opts); });
 }
 

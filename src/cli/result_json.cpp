@@ -16,6 +16,7 @@ nlohmann::ordered_json to_json(const sim::TrialResult& r) {
       {"max_airborne_s", r.max_airborne_s},
       {"head_height_final", r.head_height_final},
       {"nonfinite_outputs", r.nonfinite_outputs},
+      {"extra", r.extra},  // the task's own figures (docs/TASKS.md); {} for any and forward
   };
 }
 
