@@ -79,6 +79,10 @@ if(SNAKEBOT_TESTS)
   add_dependencies(snakebot_tests snakebot)
   include(GoogleTest)
   gtest_discover_tests(snakebot_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  # The replay page in headless Chromium (Debian package chromium), driven by web/node_modules/playwright-core.
+  add_test(NAME browser_report COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/browser/report_page.test.mjs
+           $<TARGET_FILE:snakebot> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/browser_report)
+  set_tests_properties(browser_report PROPERTIES TIMEOUT 600)
   if(MPI_CXX_FOUND)
     # Unit tests of the island model (one process), then real `mpirun -np 2` runs checked by a script.
     file(GLOB DIST_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/dist/*.cpp)
