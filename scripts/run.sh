@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The main job: install and build if needed, then evaluate the shipped sidewinding genome.
+# The main job: install and build if needed, then evolve a gait with the seed's defaults (Table 1).
+# Arguments are passed on to `snakebot evolve`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-./build/snakebot eval genomes/sidewinding.xml "$@"
+./build/snakebot evolve --preset sidewinding "$@"
