@@ -84,6 +84,24 @@ TEST(ReportReplayCli, MovingGenomeWithConfigOverrides) {
   EXPECT_NE(rec.at("config").get<std::string>().find("steps = 60"), std::string::npos);
 }
 
+TEST(ReportReplayCli, AWorldWithObstaclesIsRecordedWithTheirPoses) {
+  ScratchDir dir("replay_world");
+  const std::string genome = std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/sidewinding.xml";
+  const CliRun r = run_snakebot("replay '" + genome + "' --world boxes --set trial.steps=20 --out '" + (dir / "out") + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  expect_complete_replay(dir.path() / "out");
+  const nlohmann::json rec = nlohmann::json::parse(slurp(dir.path() / "out" / "recording.json"));
+  const nlohmann::json& obstacles = rec.at("world").at("obstacles");
+  ASSERT_FALSE(obstacles.empty());
+  std::size_t dynamic = 0;
+  for (const nlohmann::json& o : obstacles) dynamic += o.at("dynamic").get<bool>() ? 1 : 0;
+  EXPECT_GT(dynamic, 0u);  // the pile of boxes is pushed around
+  for (const nlohmann::json& f : rec.at("frames")) EXPECT_EQ(f.at("obstacles").size(), dynamic);
+  // Every box is drawn in the ground views.
+  EXPECT_EQ(count_class(slurp(dir.path() / "out" / "top_view.svg"), "obstacle"), static_cast<int>(obstacles.size()));
+  EXPECT_NE(rec.at("config").get<std::string>().find("name = \"boxes\""), std::string::npos);
+}
+
 TEST(ReportReplayCli, BadGenomeExitsTwoAndWritesNothing) {
   ScratchDir dir("replay_bad");
   for (const char* name : {"malformed.xml", "adf_in_genh.xml", "does_not_exist.xml"}) {
@@ -97,6 +115,11 @@ TEST(ReportReplayCli, BadGenomeExitsTwoAndWritesNothing) {
   const CliRun bad_config = run_snakebot("replay '" + std::string(SNAKEBOT_SOURCE_DIR) +
                                          "/genomes/motionless.xml' --set trial.stepz=3 --out '" + (dir / "out") + "'");
   EXPECT_EQ(bad_config.status, 2);
+  EXPECT_TRUE(listing(dir.path()).empty());
+  const CliRun bad_world = run_snakebot("replay '" + std::string(SNAKEBOT_SOURCE_DIR) +
+                                        "/genomes/motionless.xml' --world moon --out '" + (dir / "out") + "'");
+  EXPECT_EQ(bad_world.status, 2);
+  EXPECT_NE(bad_world.err.find("--world"), std::string::npos) << bad_world.err;
   EXPECT_TRUE(listing(dir.path()).empty());
   const CliRun no_out = run_snakebot("replay '" + std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/motionless.xml'");
   EXPECT_EQ(no_out.status, 2);
