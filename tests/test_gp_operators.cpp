@@ -73,6 +73,42 @@ TEST(GpOperators, TwentyThousandCrossoversGiveValidTypedChildren) {
   }
 }
 
+TEST(GpOperators, CrossoverWithoutSelectionKeepsTheMeanSize) {
+  // Generations of a population of 200 in which every member is the crossover child of two random
+  // members: no selection, so any steady change of the mean size is the operator's own bias. Choosing the
+  // point over both expressions' nodes together shrank the mean from ~19 to 2 (lone terminals) within 25
+  // generations; choosing the expression first keeps it within random drift.
+  for (std::uint64_t seed : {1, 2, 3}) {
+    GpParams gp = load_config().gp;
+    Rng rng(seed);
+    std::vector<Genome> pop = initial_population(rng, gp);
+    const auto mean_size = [&] {
+      double sum = 0;
+      for (const Genome& g : pop) sum += static_cast<double>(g.h.nodes.size() + g.v.nodes.size());
+      return sum / static_cast<double>(pop.size());
+    };
+    const double initial = mean_size();
+    for (int generation = 0; generation < 30; ++generation) {
+      std::vector<Genome> next;
+      for (std::size_t k = 0; k < pop.size(); ++k)
+        next.push_back(crossover(rng, pop[rng.below(pop.size())], pop[rng.below(pop.size())], TreeLimits::of(gp)));
+      pop = std::move(next);
+    }
+    EXPECT_GT(mean_size(), 0.4 * initial) << "seed " << seed;
+    EXPECT_LT(mean_size(), 2.5 * initial) << "seed " << seed;
+  }
+}
+
+TEST(GpOperators, PickNodeChoosesEitherExpressionEvenALoneTerminal) {
+  Genome g;
+  g.h.nodes = {Node{Op::Time}};
+  g.v.nodes = {Node{Op::Add}, Node{Op::Sin}, Node{Op::Adf}, Node{Op::Mul}, Node{Op::Pi}, Node{Op::Time}};
+  Rng rng(16);
+  int in_h = 0;
+  for (int k = 0; k < 20000; ++k) in_h += pick_node(rng, g).gene == Gene::H ? 1 : 0;
+  EXPECT_NEAR(in_h, 10000, 400);
+}
+
 TEST(GpOperators, CrossoverTakesTheSubtreeFromTheSameExpressionOfTheDonor) {
   // GenH of the donor holds only `time` leaves, its GenV only `ADF`: a child's GenH can only gain `time`,
   // its GenV only `ADF`, whatever the points.

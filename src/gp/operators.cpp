@@ -23,9 +23,6 @@ std::size_t nth_of_class(const Expr& e, bool function, std::size_t k) {
   throw std::logic_error("nth_of_class: k out of range");
 }
 
-// Whether to draw a function node, given how many there are.
-bool want_function(Rng& rng, std::size_t functions) { return functions > 0 && rng.chance(kFunctionPointRate); }
-
 Expr replace_subtree(const Expr& e, std::size_t i, const Expr& donor, std::size_t j) {
   const std::size_t end_i = subtree_end(e, i), end_j = subtree_end(donor, j);
   Expr out;
@@ -45,18 +42,13 @@ bool within(const Expr& e, const TreeLimits& limits) {
 
 std::size_t pick_node(Rng& rng, const Expr& e) {
   const std::size_t functions = count_functions(e);
-  if (want_function(rng, functions)) return nth_of_class(e, true, rng.below(functions));
+  if (functions > 0 && rng.chance(kFunctionPointRate)) return nth_of_class(e, true, rng.below(functions));
   return nth_of_class(e, false, rng.below(e.nodes.size() - functions));
 }
 
 NodeRef pick_node(Rng& rng, const Genome& g) {
-  const std::size_t fh = count_functions(g.h), fv = count_functions(g.v);
-  const bool function = want_function(rng, fh + fv);
-  const std::size_t in_h = function ? fh : g.h.nodes.size() - fh;
-  const std::size_t in_v = function ? fv : g.v.nodes.size() - fv;
-  const std::size_t k = rng.below(in_h + in_v);
-  if (k < in_h) return {Gene::H, nth_of_class(g.h, function, k)};
-  return {Gene::V, nth_of_class(g.v, function, k - in_h)};
+  const Gene gene = rng.chance(0.5) ? Gene::H : Gene::V;
+  return {gene, pick_node(rng, g.gene(gene))};
 }
 
 int node_depth(const Expr& e, std::size_t i) {

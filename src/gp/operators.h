@@ -23,9 +23,12 @@ struct NodeRef {
 };
 
 // Koza's crossover-point choice: with probability 0.9 a function node, otherwise a terminal (always a
-// terminal when there is no function node), uniform within that class. pick_node(Rng&, Genome&) draws
-// over the nodes of both expressions together, so the larger expression is hit more often.
+// terminal when there is no function node), uniform within that class.
 std::size_t pick_node(Rng& rng, const Expr& e);
+// The expression first, GenH or GenV with probability 1/2, then a node in it as above. Drawing over both
+// expressions' nodes together instead would be biased to shrink: a lone-terminal expression has no
+// function node, would almost never be chosen, and so could never grow back; with no selection at all the
+// population collapsed to lone terminals in ~25 generations (docs/GP.md "Crossover").
 NodeRef pick_node(Rng& rng, const Genome& g);
 
 // Depth of node i (the root is 1).
