@@ -127,7 +127,8 @@ TEST_F(GpEvolveCli, KilledOrInterruptedRunsResumeToTheUninterruptedResult) {
   EXPECT_TRUE(w.err.empty()) << w.err;  // --quiet
 
   // The run directory.
-  for (const char* f : {"config.toml", "history.csv", "best.xml", "best.json", "checkpoint.json"})
+  for (const char* f : {"config.toml", "history.csv", "best.xml", "best.json", "checkpoint.json",
+                        "convergence.svg", "report.html", "replay/report.html", "replay/top_view.svg"})
     EXPECT_TRUE(fs::exists(whole / f)) << f;
   const snakebot::Config config = snakebot::load_config({(whole / "config.toml").string()});
   EXPECT_EQ(config.gp.population, 16);

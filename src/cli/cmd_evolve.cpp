@@ -18,6 +18,7 @@
 #include "gp/engine.h"
 #include "gp/run_output.h"
 #include "gp/seed_genomes.h"
+#include "report/run_report.h"
 #include "tasks/evaluate.h"
 #ifdef SNAKEBOT_WITH_MPI
 #include "dist/island_command.h"
@@ -117,7 +118,11 @@ void run_evolve(const EvolveOptions& o) {
     std::fflush(stdout);
     std::exit(kInterruptedStatus);
   }
+  // The run's convergence figure, the best gait's replay and report.html (issue 5), from the files the
+  // run has just written, so `snakebot report DIR` would give the same.
+  report::write_run_report(run->dir());
   fmt::print("{}\n", summary_line(gp, state, run->dir()));
+  if (!o.quiet) fmt::print(stderr, "evolve: report in {}/report.html\n", run->dir());
 }
 
 }  // namespace
