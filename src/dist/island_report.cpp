@@ -13,29 +13,7 @@ using Json = nlohmann::ordered_json;
 // JSON has no NaN: nlohmann writes it as null (e.g. the heading of a snake that did not move).
 double number(const Json& j) { return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>(); }
 
-Json row_json(const gp::GenerationStats& s) {
-  return {{"generation", s.generation}, {"best", s.best}, {"mean", s.mean}, {"median", s.median},
-          {"worst", s.worst}, {"best_size", s.best_size}, {"mean_size", s.mean_size},
-          {"evaluations", s.evaluations}, {"cache_hits", s.cache_hits}, {"best_valid", s.best_valid},
-          {"best_heading_deg", s.best_heading_deg}, {"seconds", s.seconds}};
-}
 
-gp::GenerationStats row(const Json& j) {
-  gp::GenerationStats s;
-  s.generation = j.at("generation").get<int>();
-  s.best = number(j.at("best"));
-  s.mean = number(j.at("mean"));
-  s.median = number(j.at("median"));
-  s.worst = number(j.at("worst"));
-  s.best_size = j.at("best_size").get<int>();
-  s.mean_size = number(j.at("mean_size"));
-  s.evaluations = j.at("evaluations").get<int>();
-  s.cache_hits = j.at("cache_hits").get<int>();
-  s.best_valid = j.at("best_valid").get<bool>();
-  s.best_heading_deg = number(j.at("best_heading_deg"));
-  s.seconds = number(j.at("seconds"));
-  return s;
-}
 
 }  // namespace
 
@@ -44,7 +22,7 @@ std::string to_text(const IslandReport& r) {
   for (const MigrationRecord& m : r.arrivals)
     arrivals.push_back({{"generation", m.generation}, {"from", m.from}, {"to", m.to}, {"accepted", m.accepted},
                         {"reason", m.reason}});
-  const Json j = {{"row", row_json(r.row)},
+  const Json j = {{"row", gp::to_json(r.row)},
                   {"fitness", r.fitness},
                   {"best_valid", r.best_valid},
                   {"best_fitness", r.best_fitness},
@@ -62,7 +40,7 @@ std::string to_text(const IslandReport& r) {
 IslandReport island_report_from_text(const std::string& text) {
   const Json j = Json::parse(text);
   IslandReport r;
-  r.row = row(j.at("row"));
+  r.row = gp::generation_stats_from_json(j.at("row"));
   for (const Json& f : j.at("fitness")) r.fitness.push_back(number(f));
   r.best_valid = j.at("best_valid").get<bool>();
   r.best_fitness = number(j.at("best_fitness"));

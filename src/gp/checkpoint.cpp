@@ -51,31 +51,7 @@ sim::TrialResult trial_result(const Json& j) {
   return r;
 }
 
-Json stats_json(const GenerationStats& s) {
-  return {{"generation", s.generation}, {"best", s.best},
-          {"mean", s.mean},             {"median", s.median},
-          {"worst", s.worst},           {"best_size", s.best_size},
-          {"mean_size", s.mean_size},   {"evaluations", s.evaluations},
-          {"cache_hits", s.cache_hits}, {"best_valid", s.best_valid},
-          {"best_heading_deg", s.best_heading_deg}, {"seconds", s.seconds}};
-}
 
-GenerationStats stats(const Json& j) {
-  GenerationStats s;
-  s.generation = j.at("generation").get<int>();
-  s.best = number(j.at("best"));
-  s.mean = number(j.at("mean"));
-  s.median = number(j.at("median"));
-  s.worst = number(j.at("worst"));
-  s.best_size = j.at("best_size").get<int>();
-  s.mean_size = number(j.at("mean_size"));
-  s.evaluations = j.at("evaluations").get<int>();
-  s.cache_hits = j.at("cache_hits").get<int>();
-  s.best_valid = j.at("best_valid").get<bool>();
-  s.best_heading_deg = number(j.at("best_heading_deg"));
-  s.seconds = number(j.at("seconds"));
-  return s;
-}
 
 }  // namespace
 
@@ -96,7 +72,7 @@ std::string checkpoint_json(const std::string& config_toml, const RunState& s) {
   j["population"] = Json::array();
   for (const Genome& g : s.population) j["population"].push_back(genome_to_xml(g));
   j["history"] = Json::array();
-  for (const GenerationStats& row : s.history) j["history"].push_back(stats_json(row));
+  for (const GenerationStats& row : s.history) j["history"].push_back(to_json(row));
   j["cache"] = Json::array();
   for (const auto& [key, result] : s.cache) j["cache"].push_back({{"key", key}, {"result", cli::to_json(result)}});
   return j.dump(1) + "\n";
@@ -134,7 +110,7 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
     const Json& pop = j.at("population");
     for (std::size_t i = 0; i < pop.size(); ++i)
       s.population.push_back(parse_genome_xml(pop.at(i).get<std::string>(), fmt::format("{} (population[{}])", source, i)));
-    for (const Json& row : j.at("history")) s.history.push_back(stats(row));
+    for (const Json& row : j.at("history")) s.history.push_back(generation_stats_from_json(row));
     for (const Json& entry : j.at("cache"))
       s.cache.emplace(entry.at("key").get<std::string>(), trial_result(entry.at("result")));
     if (s.population.empty()) throw unusable("empty population");

@@ -1,6 +1,7 @@
 #include "gp/generation_stats.h"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -30,6 +31,34 @@ GenerationStats summarize(int generation, std::span<const Individual> pop, std::
   s.cache_hits = static_cast<int>(n) - evaluations;
   s.best_valid = pop[best].result.valid;
   s.best_heading_deg = pop[best].result.heading_deg;
+  return s;
+}
+
+nlohmann::ordered_json to_json(const GenerationStats& s) {
+  return {{"generation", s.generation}, {"best", s.best}, {"mean", s.mean}, {"median", s.median},
+          {"worst", s.worst}, {"best_size", s.best_size}, {"mean_size", s.mean_size},
+          {"evaluations", s.evaluations}, {"cache_hits", s.cache_hits}, {"best_valid", s.best_valid},
+          {"best_heading_deg", s.best_heading_deg}, {"seconds", s.seconds}};
+}
+
+GenerationStats generation_stats_from_json(const nlohmann::ordered_json& j) {
+  // JSON has no NaN: nlohmann writes it as null (e.g. the heading of a snake that did not move).
+  auto number = [](const nlohmann::ordered_json& x) {
+    return x.is_null() ? std::numeric_limits<double>::quiet_NaN() : x.get<double>();
+  };
+  GenerationStats s;
+  s.generation = j.at("generation").get<int>();
+  s.best = number(j.at("best"));
+  s.mean = number(j.at("mean"));
+  s.median = number(j.at("median"));
+  s.worst = number(j.at("worst"));
+  s.best_size = j.at("best_size").get<int>();
+  s.mean_size = number(j.at("mean_size"));
+  s.evaluations = j.at("evaluations").get<int>();
+  s.cache_hits = j.at("cache_hits").get<int>();
+  s.best_valid = j.at("best_valid").get<bool>();
+  s.best_heading_deg = number(j.at("best_heading_deg"));
+  s.seconds = number(j.at("seconds"));
   return s;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 // One row of history.csv: what a generation achieved and what it cost.
+#include <nlohmann/json.hpp>
 #include <span>
 
 #include "gp/individual.h"
@@ -21,5 +22,9 @@ struct GenerationStats {
 
 // `best` is the index of the generation's best member (gp::ranking's first).
 GenerationStats summarize(int generation, std::span<const Individual> pop, std::size_t best, int evaluations);
+
+// The JSON form of a row, as checkpoints and island reports store it; NaN (written as null) reads back as NaN.
+nlohmann::ordered_json to_json(const GenerationStats& s);
+GenerationStats generation_stats_from_json(const nlohmann::ordered_json& j);
 
 }  // namespace snakebot::gp
