@@ -25,6 +25,9 @@ include(cmake/embed.cmake)
 embed_text(${CMAKE_SOURCE_DIR}/configs/default.toml default_config_toml)
 embed_text(${CMAKE_SOURCE_DIR}/schema/genome.xsd genome_xsd)
 embed_text(${CMAKE_SOURCE_DIR}/configs/presets/sidewinding.toml preset_sidewinding_toml)
+embed_text(${CMAKE_SOURCE_DIR}/configs/presets/forward.toml preset_forward_toml)
+embed_text(${CMAKE_SOURCE_DIR}/configs/presets/tunnel.toml preset_tunnel_toml)
+embed_text(${CMAKE_SOURCE_DIR}/configs/presets/head.toml preset_head_toml)
 
 # The report pages (docs/REPORT.md): web/build.mjs bundles three.js from web/node_modules (installed by
 # `npm ci --prefix web`, see README) into the page templates, which are compiled into the binary.
@@ -47,7 +50,8 @@ embed_text(${CMAKE_BINARY_DIR}/web/run_page.html run_page_html)
 # One library holds everything but main(); the CLI, the tests and the benchmarks link it.
 file(GLOB_RECURSE SNAKEBOT_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/core/*.cpp ${CMAKE_SOURCE_DIR}/src/sim/*.cpp ${CMAKE_SOURCE_DIR}/src/gp/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/tasks/*.cpp ${CMAKE_SOURCE_DIR}/src/report/*.cpp ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
+     ${CMAKE_SOURCE_DIR}/src/tasks/*.cpp ${CMAKE_SOURCE_DIR}/src/report/*.cpp ${CMAKE_SOURCE_DIR}/src/experiment/*.cpp
+     ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 list(REMOVE_ITEM SNAKEBOT_SOURCES ${CMAKE_SOURCE_DIR}/src/cli/main.cpp)
 add_library(snakebot_lib STATIC ${SNAKEBOT_SOURCES} ${EMBEDDED_SOURCES})
 target_include_directories(snakebot_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/embedded)

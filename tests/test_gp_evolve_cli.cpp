@@ -193,7 +193,7 @@ TEST_F(GpEvolveCli, BadInputIsOneLineAndStatusTwo) {
       {{"--resume", empty.string(), "--set", "gp.population=4"}, "cannot be combined with --resume"},
       {{"--seed-genomes", (base / "missing").string(), "--out", (base / "x").string()}, "not a directory"},
       {{"--seed-genomes", empty.string(), "--out", (base / "x").string()}, "no *.xml"},
-      {{"--preset", "tunnel", "--out", (base / "x").string()}, "unknown preset"},
+      {{"--preset", "nonsense", "--out", (base / "x").string()}, "unknown preset"},
       {{"--preset", "sidewinding", "--config", "f.toml"}, "excludes"},
       {{"--set", "gp.population=oops", "--out", (base / "x").string()}, "gp.population"},
       {{"--threads", "0"}, "--threads"},

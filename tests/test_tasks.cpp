@@ -1,7 +1,9 @@
 // The tasks of docs/TASKS.md: each fitness is its definition on constructed trials, and means what it
 // should on real ones.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -33,8 +35,11 @@ sim::Frame frame(int step, sim::Vec3 com, double head_z = 0.2) {
   return f;
 }
 
+// The seed's definition: displacement over the whole trial.
+const std::string kWholeTrial = "fitness.measure_from=0";
+
 TEST(Tasks, AnyIsTheDisplacementPerTwoBodyLengths) {
-  auto task = make_task(load_config());
+  auto task = make_task(load_config({}, {kWholeTrial}));
   auto r = moved({0, 2.8, 0.2}, {-3, 2.8 - 4, 0.2});  // 5 units
   task->score(r);
   EXPECT_DOUBLE_EQ(r.fitness, 100.0 * 5 / 12);
@@ -42,7 +47,7 @@ TEST(Tasks, AnyIsTheDisplacementPerTwoBodyLengths) {
 }
 
 TEST(Tasks, ForwardCountsOnlyTheLongAxisEitherWay) {
-  auto task = make_task(load_config({}, {"fitness.task=forward"}));
+  auto task = make_task(load_config({}, {"fitness.task=forward", kWholeTrial}));
   auto ahead = moved({0, 2.8, 0.2}, {-3, 2.8 + 4, 0.2}), back = moved({0, 2.8, 0.2}, {3, 2.8 - 4, 0.2});
   auto sideways = moved({0, 2.8, 0.2}, {6, 2.8, 0.2});
   task->score(ahead);
@@ -56,7 +61,7 @@ TEST(Tasks, ForwardCountsOnlyTheLongAxisEitherWay) {
 TEST(Tasks, TunnelGivesTheVelocityInsideAndAfter) {
   // The default tunnel: y from 2.8 - 6 to 2.8 + 6. Inside 0.1 per step (2 units/s); the centre of mass
   // leaves at step 61 (y = 8.9), then 0.02 per step (0.4 units/s) to the end, step 180.
-  const Config c = load_config({}, {"world.name=tunnel", "fitness.task=tunnel"});
+  const Config c = load_config({}, {"world.name=tunnel", "fitness.task=tunnel", kWholeTrial});
   auto task = make_task(c);
   double y = 2.8;
   for (int t = 0; t <= 180; ++t) {
@@ -87,6 +92,34 @@ TEST(Tasks, TunnelWithoutAnExitOrOverAWall) {
   EXPECT_FALSE(r.extra.contains("tunnel_exit_s"));
   EXPECT_EQ(q.extra.at("tunnel_over_wall"), 1.0);
   EXPECT_DOUBLE_EQ(q.fitness, 0.0);
+}
+
+TEST(Tasks, TheMeasuredPartStartsAtMeasureFromAndIsScaledToTheWholeTrial) {
+  // measure_from 0.5 of 180 steps: from frame 90. A body that moves 3 units in the first half and 1 in the
+  // second scores as if it kept up the second half's velocity for the whole trial: 2 units.
+  for (const char* name : {"any", "forward"}) {
+    auto task = make_task(load_config({}, {std::string("fitness.task=") + name, "fitness.measure_from=0.5"}));
+    for (int t = 0; t <= 180; ++t) task->frame(frame(t, {0, t <= 90 ? 2.8 + 3.0 * t / 90 : 5.8 + 1.0 * (t - 90) / 90, 0.2}));
+    auto r = moved({0, 2.8, 0.2}, {0, 6.8, 0.2});
+    task->score(r);
+    EXPECT_DOUBLE_EQ(r.fitness, 100.0 * 2 / 12) << name;
+  }
+}
+
+TEST(Tasks, AFixedPostureReachedEarlyScoresLittleWithTheDefaults) {
+  // A posture that shifts the centre of mass 3 units while the body settles in the first half of the trial,
+  // then holds still: worth 25 with the seed's whole-trial measure, nothing with the default measure.
+  auto whole = make_task(load_config({}, {kWholeTrial})), measured = make_task(load_config());
+  for (int t = 0; t <= 180; ++t) {
+    const auto f = frame(t, {std::min(t, 80) * 3.0 / 80, 2.8, 0.2});
+    whole->frame(f);
+    measured->frame(f);
+  }
+  auto a = moved({0, 2.8, 0.2}, {3, 2.8, 0.2}), b = a;
+  whole->score(a);
+  measured->score(b);
+  EXPECT_DOUBLE_EQ(a.fitness, 25.0);
+  EXPECT_DOUBLE_EQ(b.fitness, 0.0);
 }
 
 TEST(Tasks, HeadScoresTheHeldElevationMinusTheDrift) {
@@ -127,6 +160,27 @@ sim::TrialResult eval_file(const std::string& genome, const std::vector<std::str
   return evaluate(load_config({}, sets), gp::read_genome_file(kGenomes + genome));
 }
 
+TEST(Tasks, TheConfirmingTrialKeepsTheLowerFitnessAndBothFigures) {
+  const auto single = eval_file("sidewinding.xml", {"fitness.confirm_finer=0"});
+  const auto finer = eval_file("sidewinding.xml", {"fitness.confirm_finer=0", "physics.substeps=20"});
+  const auto confirmed = eval_file("sidewinding.xml", {});  // default: confirm_finer = 2
+  EXPECT_EQ(confirmed.extra.at("fitness_first"), single.fitness);
+  EXPECT_EQ(confirmed.extra.at("fitness_confirm"), finer.fitness);
+  EXPECT_EQ(confirmed.fitness, std::min(single.fitness, finer.fitness));
+  EXPECT_EQ(confirmed.distance, single.distance);  // the result describes the first trial
+  EXPECT_TRUE(single.extra.empty());
+}
+
+TEST(Tasks, TheCoilThatWonUnderTheWholeTrialMeasureIsWorthLittleUnderTheDefaults) {
+  const auto coil = gp::read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/tests/data/coil_posture.xml");
+  const auto seed_measure = evaluate(load_config({}, {kWholeTrial, "fitness.confirm_finer=0"}), coil);
+  const auto defaults = evaluate(load_config(), coil);
+  const auto sidewinder = eval_file("sidewinding.xml", {});
+  EXPECT_GT(seed_measure.fitness, 20.0);  // what the first full run's best scored: 26.1
+  EXPECT_LT(defaults.fitness, 5.0);
+  EXPECT_GT(sidewinder.fitness, 10 * defaults.fitness);
+}
+
 TEST(Tasks, OnRealTrialsForwardPenalizesSidewindingAndHeadRewardsTheHandPosture) {
   const auto any = eval_file("sidewinding.xml", {}), forward = eval_file("sidewinding.xml", {"fitness.task=forward"});
   EXPECT_EQ(forward.distance, any.distance);  // the same trial...
@@ -140,7 +194,8 @@ TEST(Tasks, OnRealTrialsForwardPenalizesSidewindingAndHeadRewardsTheHandPosture)
 }
 
 TEST(Tasks, TheTunnelTaskReportsItsVelocitiesOnARealTrial) {
-  const auto r = eval_file("sidewinding.xml", {"world.name=tunnel", "fitness.task=tunnel", "trial.steps=60"});
+  const auto r = eval_file("sidewinding.xml",
+                           {"world.name=tunnel", "fitness.task=tunnel", "trial.steps=60", kWholeTrial, "fitness.confirm_finer=0"});
   ASSERT_TRUE(r.valid);
   EXPECT_DOUBLE_EQ(r.fitness, 100.0 * std::abs(r.com_end[1] - r.com_start[1]) / 12);
   EXPECT_GT(r.extra.at("tunnel_inside_velocity"), 0.0);

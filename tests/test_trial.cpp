@@ -50,7 +50,8 @@ TEST(Trial, LateralUndulationMovesForward) {
 }
 
 TEST(Trial, FitnessIsNormalizedToTwoBodyLengths) {
-  auto r = eval_file("sidewinding.xml");
+  // The seed's definition: the whole trial, one trial (docs/TASKS.md).
+  auto r = eval_file("sidewinding.xml", {"fitness.measure_from=0", "fitness.confirm_finer=0"});
   EXPECT_DOUBLE_EQ(r.fitness, 100.0 * r.distance / 12.0);  // body length 15 x 0.4 = 6
   EXPECT_DOUBLE_EQ(r.velocity, r.distance / 9.0);          // 180 steps x 50 ms
 }

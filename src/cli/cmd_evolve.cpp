@@ -13,13 +13,12 @@
 #include "cli/config_options.h"
 #include "cli/evolve_progress.h"
 #include "cli/preset.h"
+#include "cli/scenario_options.h"
 #include "cli/stop_signal.h"
 #include "core/error.h"
-#include "gp/engine.h"
+#include "experiment/evolve_run.h"
 #include "gp/run_output.h"
 #include "gp/seed_genomes.h"
-#include "report/run_report.h"
-#include "tasks/evaluate.h"
 #ifdef SNAKEBOT_WITH_MPI
 #include "dist/island_command.h"
 #endif
@@ -34,6 +33,7 @@ constexpr int kInterruptedStatus = 130;
 struct EvolveOptions {
   std::string preset;
   ConfigOptions config;
+  ScenarioOptions scenario;  // --world, --damage, --task
   long long seed = 0;
   int threads = 1;
   std::string out;
@@ -58,7 +58,8 @@ std::string default_out_dir() {
 
 // A resumed run is defined by its directory; options that would change it are refused, not ignored.
 void check_resume_options(const EvolveOptions& o) {
-  for (const char* option : {"--preset", "--config", "--set", "--seed", "--out", "--seed-genomes"})
+  for (const char* option :
+       {"--preset", "--config", "--set", "--world", "--damage", "--task", "--seed", "--out", "--seed-genomes"})
     if (o.given(option))
       throw UserError(fmt::format("--resume {}: {} cannot be combined with --resume (the run continues with the "
                                   "configuration and population saved in its directory)",
@@ -70,7 +71,7 @@ Config new_run_config(const EvolveOptions& o) {
   if (!o.preset.empty()) overrides = preset_overrides(o.preset);
   overrides.insert(overrides.end(), o.config.overrides.begin(), o.config.overrides.end());
   if (o.given("--seed")) overrides.push_back(fmt::format("gp.seed={}", o.seed));
-  return load_config(o.config.files, overrides);
+  return load_config(o.config.files, overrides, o.scenario.values());
 }
 
 void run_evolve(const EvolveOptions& o) {
@@ -100,27 +101,15 @@ void run_evolve(const EvolveOptions& o) {
                o.resume.empty() ? "starting" : "resuming", run->dir(), state.generation, gp.population,
                gp.generations, gp.seed, o.threads);
 
-  bool finished = false;
-  {
-    gp::Engine engine(gp, [&config](const gp::Genome& g) { return tasks::evaluate(config, g); }, o.threads);
-    const StopSignal stop;
-    finished = engine.run(
-        state,
-        [&](const gp::RunState& s, std::span<const gp::Individual> evaluated) {
-          run->record(s, evaluated);
-          if (!o.quiet) fmt::print(stderr, "{}\n", progress_line(gp, s));
-        },
-        [&stop] { return stop.requested(); });
-  }
+  const StopSignal stop;
+  const bool finished =
+      experiment::evolve(*run, state, {o.threads, o.quiet, "", [&stop] { return stop.requested(); }});
   if (!finished) {
     fmt::print(stderr, "evolve: stopped after generation {}; continue with: snakebot evolve --resume {}\n",
                state.generation - 1, run->dir());
     std::fflush(stdout);
     std::exit(kInterruptedStatus);
   }
-  // The run's convergence figure, the best gait's replay and report.html (issue 5), from the files the
-  // run has just written, so `snakebot report DIR` would give the same.
-  report::write_run_report(run->dir());
   fmt::print("{}\n", summary_line(gp, state, run->dir()));
   if (!o.quiet) fmt::print(stderr, "evolve: report in {}/report.html\n", run->dir());
 }
@@ -134,6 +123,7 @@ void add_evolve_command(CLI::App& app) {
   opts->threads = static_cast<int>(tbb::info::default_concurrency());
   cmd->add_option("--preset", opts->preset, "Named experiment settings (sidewinding = the defaults)");
   opts->config.add_to(*cmd);
+  opts->scenario.add_to(*cmd);
   cmd->get_option("--preset")->excludes(cmd->get_option("--config"));
   cmd->add_option("--seed", opts->seed, "Random seed of the run (overrides gp.seed)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--threads", opts->threads, "Parallel trials (default: all cores); results do not depend on it")

@@ -11,5 +11,6 @@ void add_eval_command(CLI::App& app);
 void add_replay_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_evolve_command(CLI::App& app);
+void add_experiment_command(CLI::App& app);
 
 }  // namespace snakebot::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   snakebot::cli::add_replay_command(app);
   snakebot::cli::add_report_command(app);
   snakebot::cli::add_evolve_command(app);
+  snakebot::cli::add_experiment_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

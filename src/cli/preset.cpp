@@ -7,7 +7,10 @@
 #include <utility>
 
 #include "core/error.h"
+#include "preset_forward_toml.h"
+#include "preset_head_toml.h"
 #include "preset_sidewinding_toml.h"
+#include "preset_tunnel_toml.h"
 
 namespace snakebot::cli {
 namespace {
@@ -16,6 +19,9 @@ namespace {
 const std::vector<std::pair<std::string, const char*>>& presets() {
   static const std::vector<std::pair<std::string, const char*>> all = {
       {"sidewinding", embedded::preset_sidewinding_toml},
+      {"forward", embedded::preset_forward_toml},
+      {"tunnel", embedded::preset_tunnel_toml},
+      {"head", embedded::preset_head_toml},
   };
   return all;
 }

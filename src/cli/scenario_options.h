@@ -1,7 +1,7 @@
 #pragma once
 // The flags that pick what a trial runs in and for (docs/WORLDS.md, docs/TASKS.md): --world NAME,
 // --damage LIST, --task NAME. Each sets one config string (world.name, damage.spec, fitness.task) after
-// --config and --set, and names itself in errors. For eval now; evolve and experiment can add them the same way.
+// --config and --set, and names itself in errors. On eval, replay, evolve and experiment.
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>

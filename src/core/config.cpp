@@ -174,6 +174,8 @@ const std::vector<Field>& fields() {
       real_field("world.tunnel_height_diameters", &C::world, &WorldParams::tunnel_height_diameters, 0.01, 100),
       string_field("damage.spec", &C::damage, &DamageParams::spec),
       choice_field("fitness.task", &C::fitness, &FitnessParams::task, {"any", "forward", "tunnel", "head"}),
+      int_field("fitness.confirm_finer", &C::fitness, &FitnessParams::confirm_finer, 0, 16),
+      real_field("fitness.measure_from", &C::fitness, &FitnessParams::measure_from, 0, 0.9),
       real_field("fitness.head_window", &C::fitness, &FitnessParams::head_window, 0.01, 1),
       real_field("fitness.head_target_diameters", &C::fitness, &FitnessParams::head_target_diameters, 0.01, 1000),
       real_field("fitness.head_drift_weight", &C::fitness, &FitnessParams::head_drift_weight, 0, 1e6),

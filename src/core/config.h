@@ -79,6 +79,8 @@ struct DamageParams {
 
 struct FitnessParams {
   std::string task;                 // any, forward, tunnel, head (docs/TASKS.md)
+  double measure_from{};            // any/forward/tunnel: displacement counted from this fraction of the trial
+  int confirm_finer{};              // the confirming trial's sub-steps = this x physics.substeps; 0 = none
   double head_window{};             // head: the final fraction of the trial the elevation is averaged over
   double head_target_diameters{};   // head: the elevation that scores 100 (seed: ~3 diameters)
   double head_drift_weight{};       // head: fitness lost per unit of centre-of-mass drift, relative to elevation

@@ -1,6 +1,14 @@
 #pragma once
 // The fitness evaluation of seed Fig. 2: run the trial in the config's world with its damage
 // (sim::Scene), score it by the config's task (tasks::make_task, docs/TASKS.md).
+//
+// With fitness.confirm_finer = F > 0, a valid trial that scored above 0 is run again with F times the
+// physics sub-steps (the confirming trial) and the result is the first trial's with
+//   fitness = the lower of the two fitnesses; valid = both valid, flags of an invalid confirming trial
+//   added as "confirm:FLAG"; extra["fitness_first"], extra["fitness_confirm"] = the two fitnesses.
+// Evolution selects the luckiest of thousands of trials, so a gait whose speed depends on the step size
+// (chaotic bang-bang gaits, integrator artefacts) would otherwise win on a number the physics does not
+// give it (docs/TASKS.md "Confirming trial"). The sink sees the first trial only.
 #include "core/config.h"
 #include "gp/genome.h"
 #include "sim/controller.h"
@@ -8,9 +16,10 @@
 
 namespace snakebot::tasks {
 
-// Any controller (hand-designed gaits and postures, tests).
+// Any controller (hand-designed gaits and postures, tests). Its desired angles must depend on (t, j) only:
+// the confirming trial asks it again.
 sim::TrialResult evaluate(const Config& config, sim::Controller& controller, sim::FrameSink* sink = nullptr);
-// A genome: its controller, and the count of its non-finite outputs in the result.
+// A genome: its controller, and the count of its non-finite outputs (in the first trial) in the result.
 sim::TrialResult evaluate(const Config& config, const gp::Genome& genome, sim::FrameSink* sink = nullptr);
 
 }  // namespace snakebot::tasks

@@ -1,7 +1,7 @@
 #pragma once
 // forward (seed Section 3.1, Fig. 5: "velocity in forward (non-sidewinding) direction only"): only the
 // displacement along the body's initial long axis (Y) counts, head first or tail first alike (|dy|), with
-// the same normalization as any: 100 = two body lengths along the axis.
+// the same normalization and measured part of the trial as any.
 #include <cmath>
 
 #include "tasks/task.h"
@@ -10,9 +10,9 @@ namespace snakebot::tasks {
 
 class Forward : public Task {
  public:
-  explicit Forward(const Config& config) : body_length_(config.body.length()) {}
+  explicit Forward(const Config& config) : Task(config), body_length_(config.body.length()) {}
   void score(sim::TrialResult& r) const override {
-    r.fitness = per_two_body_lengths(body_length_, std::abs(r.com_end[1] - r.com_start[1]));
+    r.fitness = per_two_body_lengths(body_length_, std::abs(measured_displacement(r)[1]));
   }
 
  private:

@@ -6,13 +6,14 @@
 namespace snakebot::tasks {
 
 HeadElevation::HeadElevation(const Config& config)
-    : first_step_(config.trial.steps -
+    : Task(config),
+      first_step_(config.trial.steps -
                   std::max(1, static_cast<int>(std::lround(config.fitness.head_window * config.trial.steps))) + 1),
       radius_(config.body.radius), body_length_(config.body.length()),
       target_(config.fitness.head_target_diameters * 2 * config.body.radius),
       drift_weight_(config.fitness.head_drift_weight) {}
 
-void HeadElevation::frame(const sim::Frame& f) {
+void HeadElevation::watch(const sim::Frame& f) {
   if (f.step < first_step_) return;
   sum_ += f.position.back()[2] - radius_;
   ++count_;

@@ -17,7 +17,7 @@ namespace snakebot::tasks {
 class HeadElevation : public Task {
  public:
   explicit HeadElevation(const Config& config);
-  void frame(const sim::Frame& f) override;
+  void watch(const sim::Frame& f) override;
   void score(sim::TrialResult& r) const override;
 
  private:

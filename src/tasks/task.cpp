@@ -1,5 +1,6 @@
 #include "tasks/task.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "tasks/any_direction.h"
@@ -8,6 +9,22 @@
 #include "tasks/tunnel.h"
 
 namespace snakebot::tasks {
+
+Task::Task(const Config& config)
+    : start_step_(static_cast<int>(std::lround(config.fitness.measure_from * config.trial.steps))),
+      scale_(static_cast<double>(config.trial.steps) / (config.trial.steps - start_step_)) {}
+
+void Task::frame(const sim::Frame& f) {
+  if (f.step == start_step_) start_com_ = f.com;
+  watch(f);
+}
+
+sim::Vec3 Task::measured_displacement(const sim::TrialResult& r) const {
+  if (start_step_ == 0) return {r.com_end[0] - r.com_start[0], r.com_end[1] - r.com_start[1], 0};
+  // A valid trial shows every frame; scoring one whose start frame was not seen is a programming error.
+  if (!start_com_) throw std::logic_error("Task: the frame where the measured part begins was not seen");
+  return {(r.com_end[0] - (*start_com_)[0]) * scale_, (r.com_end[1] - (*start_com_)[1]) * scale_, 0};
+}
 
 std::unique_ptr<Task> make_task(const Config& config) {
   const std::string& name = config.fitness.task;

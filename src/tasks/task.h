@@ -3,6 +3,7 @@
 // scores the trial. One per file: any_direction, forward, tunnel, head_elevation; make_task picks the one
 // named by config.fitness.task.
 #include <memory>
+#include <optional>
 
 #include "core/config.h"
 #include "sim/trial.h"
@@ -11,11 +12,26 @@ namespace snakebot::tasks {
 
 class Task : public sim::FrameSink {
  public:
-  // Most tasks need only the trial's summary; those that need the path override this.
-  void frame(const sim::Frame&) override {}
+  explicit Task(const Config& config);
+  // Notes the centre of mass where the measured part of the trial begins, then shows the frame to watch().
+  void frame(const sim::Frame& f) final;
   // Sets r.fitness (and any figures of the task in r.extra) for a valid trial whose frames this task saw.
   // Invalid trials are not scored: their fitness stays 0.
   virtual void score(sim::TrialResult& r) const = 0;
+
+ protected:
+  // Most tasks need only the trial's summary; those that need the path override this.
+  virtual void watch(const sim::Frame&) {}
+  // The centre of mass's displacement over the measured part of the trial (fitness.measure_from to the
+  // end), multiplied by steps / measured steps: the velocity of the measured part, expressed as the
+  // displacement over a whole trial at that velocity, so that 100 keeps meaning two body lengths per trial.
+  // With measure_from = 0 (the seed's definition) it is com_end - com_start.
+  sim::Vec3 measured_displacement(const sim::TrialResult& r) const;
+
+ private:
+  int start_step_;   // the control step the measured part begins at (0 = the whole trial)
+  double scale_;     // steps / (steps - start_step_)
+  std::optional<sim::Vec3> start_com_;
 };
 
 std::unique_ptr<Task> make_task(const Config& config);

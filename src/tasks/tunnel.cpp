@@ -5,11 +5,11 @@
 namespace snakebot::tasks {
 
 Tunnel::Tunnel(const Config& config)
-    : body_length_(config.body.length()), control_dt_(config.trial.control_dt()),
+    : Task(config), body_length_(config.body.length()), control_dt_(config.trial.control_dt()),
       tunnel_(sim::worlds::tunnel_geometry(config)) {}
 
 void Tunnel::score(sim::TrialResult& r) const {
-  r.fitness = per_two_body_lengths(body_length_, std::abs(r.com_end[1] - r.com_start[1]));
+  r.fitness = per_two_body_lengths(body_length_, std::abs(measured_displacement(r)[1]));
   if (com_.size() < 2) return;
   const std::size_t last = com_.size() - 1;
   std::size_t exit = last + 1;  // none

@@ -1,5 +1,5 @@
 #pragma once
-// tunnel (seed Section 3.1, Fig. 6): forward fitness (as the forward task) in the tunnel world, plus the
+// tunnel (seed Section 3.1, Fig. 6): forward fitness (as the forward task, the same measured part) in the tunnel world, plus the
 // velocities the seed describes: fast inside the tunnel, dropping once the body clears it. From the
 // centre of mass at every control step:
 //   tunnel_inside_velocity  |dy| / time from the start to the first step the COM is outside the tunnel's
@@ -20,7 +20,7 @@ namespace snakebot::tasks {
 class Tunnel : public Task {
  public:
   explicit Tunnel(const Config& config);
-  void frame(const sim::Frame& f) override { com_.push_back(f.com); }
+  void watch(const sim::Frame& f) override { com_.push_back(f.com); }
   void score(sim::TrialResult& r) const override;
 
  private:

@@ -1,0 +1,105 @@
+// snakebot experiment NAME: one of the seed's experiments (Section 3) with its summary beside the seed's
+// figures (docs/EXPERIMENTS.md). Ctrl-C stops after the current generation; the same command continues.
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <tbb/info.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+
+#include "cli/commands.h"
+#include "cli/config_options.h"
+#include "cli/scenario_options.h"
+#include "cli/stop_signal.h"
+#include "experiment/experiment.h"
+
+namespace snakebot::cli {
+namespace {
+
+constexpr int kInterruptedStatus = 130;  // as evolve
+
+struct Options {
+  experiment::ExperimentOptions experiment;
+  int runs = 0;
+  ConfigOptions config;
+  ScenarioOptions scenario;
+  CLI::App* command = nullptr;
+};
+
+// Single quotes where the shell would otherwise split or expand.
+std::string shell_word(const std::string& w) {
+  if (!w.empty() && w.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=.,:/@%") ==
+                        std::string::npos)
+    return w;
+  std::string out = "'";
+  for (char c : w) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// The command that reproduces this experiment, with every option that shapes it spelled out.
+std::string command_line(const Options& o) {
+  const auto& e = o.experiment;
+  std::vector<std::string> words = {"snakebot", "experiment", e.name};
+  if (e.runs) words.insert(words.end(), {"--runs", fmt::format("{}", *e.runs)});
+  if (e.name != "robustness" && e.name != "serpenoid") words.insert(words.end(), {"--seed", fmt::format("{}", e.seed)});
+  words.insert(words.end(), {"--out", e.out});
+  if (!e.from.empty()) words.insert(words.end(), {"--from", e.from});
+  if (e.name == "robustness") words.insert(words.end(), {"--world-seeds", fmt::format("{}", e.world_seeds)});
+  if (e.name == "serpenoid" || e.name == "sidewinding")
+    words.insert(words.end(), {"--grid-levels", fmt::format("{}", e.grid_levels)});
+  for (const auto& f : o.config.files) words.insert(words.end(), {"--config", f});
+  for (const auto& s : o.config.overrides) words.insert(words.end(), {"--set", s});
+  for (const auto& f : o.scenario.values()) words.insert(words.end(), {f.flag, f.value});
+  std::vector<std::string> quoted;
+  for (const auto& w : words) quoted.push_back(shell_word(w));
+  return fmt::format("{}", fmt::join(quoted, " "));
+}
+
+void run(Options& o) {
+  auto& e = o.experiment;
+  if (o.command->count("--runs")) e.runs = o.runs;
+  if (e.out.empty()) e.out = "runs/experiment-" + e.name;
+  e.config_files = o.config.files;
+  e.overrides = o.config.overrides;
+  e.scenario = o.scenario.values();
+  e.command_line = command_line(o);
+  const StopSignal stop;
+  e.stop_requested = [&stop] { return stop.requested(); };
+  try {
+    experiment::run_experiment(e);
+  } catch (const experiment::Interrupted&) {
+    fmt::print(stderr, "experiment: stopped; continue with: {}\n", e.command_line);
+    std::fflush(stdout);
+    std::exit(kInterruptedStatus);
+  }
+  fmt::print("{}/summary.md\n", e.out);
+}
+
+}  // namespace
+
+void add_experiment_command(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("experiment", "Run one of the seed's experiments and summarise it (docs/EXPERIMENTS.md)");
+  o->command = cmd;
+  auto& e = o->experiment;
+  e.threads = static_cast<int>(tbb::info::default_concurrency());
+  cmd->add_option("name", e.name, fmt::format("{}", fmt::join(experiment::experiment_names(), " | ")))->required();
+  cmd->add_option("--runs", o->runs, "Independent GP runs (default 10; adaptation: per damage level, default 4)");
+  cmd->add_option("--seed", e.seed, "gp.seed of the first run; run i uses seed + i (default 1)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--out", e.out, "Experiment directory (default runs/experiment-NAME)");
+  cmd->add_option("--from", e.from, "robustness, adaptation (required), forward, tunnel (comparison): a sidewinding experiment's directory");
+  cmd->add_option("--world-seeds", e.world_seeds, "robustness: worlds of each obstacle kind (world.seed 1..N)")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--grid-levels", e.grid_levels, "serpenoid, sidewinding: values per serpenoid parameter")
+      ->check(CLI::Range(1, 12));
+  cmd->add_option("--threads", e.threads, "Parallel trials (default: all cores); results do not depend on it")
+      ->check(CLI::Range(1, 4096));
+  cmd->add_flag("--quiet", e.quiet, "No progress lines");
+  o->config.add_to(*cmd);
+  o->scenario.add_to(*cmd);
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace snakebot::cli

@@ -1,0 +1,104 @@
+// adaptation (seed Section 3.3, Fig. 12a): for 1, 2, 4 and 8 damaged joints (spread evenly, both
+// actuators dead), GP runs whose first generation holds the healthy gaits of --from plus random genomes;
+// the best damaged fitness as a share of the best healthy fitness, per generation and at the end.
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "core/damage_spec.h"
+#include "core/error.h"
+#include "experiment/experiments.h"
+#include "experiment/gait_source.h"
+#include "experiment/parallel_trials.h"
+#include "experiment/runs.h"
+#include "experiment/seed_figures.h"
+#include "gp/atomic_file.h"
+#include "gp/genome_xml.h"
+#include "report/convergence.h"
+#include "tasks/evaluate.h"
+
+namespace snakebot::experiment {
+namespace {
+
+// The mean over the runs of best/healthy per generation; a run that ended keeps its last best (a GP run's
+// best never gets worse, so this is what it would have shown had it gone on).
+std::vector<double> mean_recovery(const std::vector<RunRecord>& runs, double healthy) {
+  std::size_t length = 0;
+  for (const auto& r : runs) length = std::max(length, r.best_per_generation.size());
+  std::vector<double> mean(length, 0);
+  for (const auto& r : runs)
+    for (std::size_t g = 0; g < length; ++g)
+      mean[g] += 100.0 * r.best_per_generation[std::min(g, r.best_per_generation.size() - 1)] / healthy / runs.size();
+  return mean;
+}
+
+}  // namespace
+
+void adaptation_experiment(const ExperimentOptions& o, const Config& config, Summary& s) {
+  const std::vector<Gait> gaits = gaits_from(o.from);
+  if (static_cast<int>(gaits.size()) >= config.gp.population)
+    throw UserError(fmt::format("--from {}: {} gaits do not leave room for random genomes in a population of {}",
+                                o.from, gaits.size(), config.gp.population));
+  // The healthy gaits as the seed genomes of every run, and their healthy fitness under this configuration.
+  const std::string seeds_dir = o.out + "/seeds";
+  std::filesystem::create_directories(seeds_dir);
+  std::vector<gp::Genome> genomes;
+  for (std::size_t i = 0; i < gaits.size(); ++i) {
+    genomes.push_back(gp::read_genome_file(gaits[i].genome_path));
+    gp::write_genome_file(fmt::format("{}/gait_{:02d}.xml", seeds_dir, i + 1), genomes.back(),
+                          {{"source", gaits[i].genome_path}});
+  }
+  std::vector<std::function<sim::TrialResult()>> jobs;
+  for (const auto& g : genomes) jobs.push_back([&config, &g] { return tasks::evaluate(config, g); });
+  const auto healthy_results = run_trials(jobs, o.threads);
+  double healthy = 0;
+  for (const auto& r : healthy_results) healthy = std::max(healthy, r.fitness);
+  if (healthy <= 0) throw UserError(fmt::format("--from {}: none of its gaits moves on the healthy body", o.from));
+
+  const int count = o.runs.value_or(4);
+  s.paragraph(fmt::format("{} healthy gaits from {} (best healthy fitness {:.3f} under this configuration) seed "
+                          "generation 0 of every run, with {} random genomes; {} runs per damage level (gp.seed "
+                          "{} ..). Recovery = best damaged fitness / best healthy fitness; its mean over the runs "
+                          "per generation is recovery.svg and recovery_kN.csv.",
+                          gaits.size(), o.from, healthy, config.gp.population - static_cast<int>(gaits.size()),
+                          count, o.seed));
+  s.figure({"best healthy fitness", fixed(healthy, 3), "not given as a number", "the best of the seeded gaits"});
+  Table t{"adaptation", "Recovery per damage level",
+          {"damaged_joints", "joints", "recovery_gen0_pct", "recovery_final_pct", "sd", "generation_reaching_100",
+           "seed"},
+          {}};
+  std::vector<std::string> curves, labels;
+  for (std::size_t level = 0; level < std::size(seed::kDamageLevels); ++level) {
+    const int k = seed::kDamageLevels[level];
+    std::vector<std::string> overrides = o.overrides;
+    overrides.push_back(fmt::format("damage.spec=k:{}", k));
+    const Config damaged = load_config(o.config_files, overrides, o.scenario);
+    const auto runs = run_series(fmt::format("{}/k{}", o.out, k), count, damaged, seeds_dir, o, fmt::format("k={} ", k));
+    const std::vector<double> curve = mean_recovery(runs, healthy);
+    std::vector<double> finals;
+    for (const auto& r : runs) finals.push_back(100.0 * r.best / healthy);
+    const Stats final_stats = stats_of(finals);
+    const auto reached = std::find_if(curve.begin(), curve.end(), [](double v) { return v >= 100.0; });
+    std::vector<std::vector<std::string>> rows;
+    for (std::size_t g = 0; g < curve.size(); ++g) rows.push_back({fmt::format("{}", g), fmt::format("{}", curve[g])});
+    const std::string path = fmt::format("{}/recovery_k{}.csv", o.out, k);
+    gp::write_file_atomically(path, csv_table({"generation", "best"}, rows));
+    curves.push_back(path);
+    labels.push_back(fmt::format("{} damaged", k));
+    const std::string joints = fmt::format("{}", fmt::join(damaged_joints(damaged.damage.spec, damaged.body.segments - 1), " "));
+    const std::string reached_text =
+        reached == curve.end() ? "not reached" : fmt::format("{}", reached - curve.begin());
+    t.rows.push_back({fmt::format("{}", k), joints, fixed(curve.front(), 1), fixed(final_stats.mean, 1),
+                      fixed(final_stats.sd, 1), reached_text, seed::kRecovery[level]});
+    s.figure({fmt::format("recovery with {} damaged joint{} (%)", k, k > 1 ? "s" : ""), mean_sd_range(final_stats, 1),
+              seed::kRecovery[level],
+              fmt::format("generation 0: {:.1f} %; mean reaches 100 %: {}", curve.front(), reached_text)});
+  }
+  report::write_convergence_svg(curves, o.out + "/recovery.svg",
+                                {"Recovery from damage (% of the best healthy fitness)", labels});
+  s.table(t);
+}
+
+}  // namespace snakebot::experiment

@@ -1,0 +1,159 @@
+// sidewinding, forward, tunnel and head (seed Section 3.1): independent seeded GP runs of one task, their
+// best gaits, convergence, and the comparisons the seed draws.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <optional>
+#include <set>
+
+#include "experiment/experiments.h"
+#include "experiment/gait_source.h"
+#include "experiment/runs.h"
+#include "experiment/seed_figures.h"
+#include "experiment/serpenoid.h"
+#include "report/convergence.h"
+
+namespace snakebot::experiment {
+namespace {
+
+constexpr double kSidewindingHeading = 60;  // heading_deg at or above this counts as sidewinding
+
+std::vector<double> column(const std::vector<RunRecord>& runs, double RunRecord::*field) {
+  std::vector<double> v;
+  for (const auto& r : runs) v.push_back(r.*field);
+  return v;
+}
+
+std::vector<double> extra_column(const std::vector<RunRecord>& runs, const std::string& key) {
+  std::vector<double> v;
+  for (const auto& r : runs)
+    if (auto it = r.extra.find(key); it != r.extra.end()) v.push_back(it->second);
+  return v;
+}
+
+Table runs_table(const std::vector<RunRecord>& runs, const std::string& experiment_dir) {
+  std::set<std::string> extras;
+  for (const auto& r : runs)
+    for (const auto& [k, v] : r.extra) extras.insert(k);
+  Table t{"runs", "Runs", {"run", "seed", "best_fitness", "best_generation", "generations", "stop", "heading_deg",
+                           "sidewinding", "valid", "fitness_4x_substeps", "seconds"}, {}};
+  t.columns.insert(t.columns.end(), extras.begin(), extras.end());
+  for (const auto& r : runs) {
+    std::vector<std::string> row = {std::filesystem::relative(r.dir, experiment_dir).string(),
+                                    fmt::format("{}", r.seed),
+                                    fixed(r.best, 3),
+                                    fmt::format("{}", r.best_generation),
+                                    fmt::format("{}", r.generations),
+                                    r.stop,
+                                    fixed(r.heading_deg, 1),
+                                    r.heading_deg >= kSidewindingHeading ? "yes" : "no",
+                                    r.valid ? "yes" : "no",
+                                    fixed(r.fine_step_fitness, 3),
+                                    fixed(r.seconds, 0)};
+    for (const auto& k : extras) row.push_back(r.extra.count(k) ? fixed(r.extra.at(k), 3) : "");
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+// The mean best fitness of the sidewinding experiment in --from, for the comparisons the seed draws.
+std::optional<Stats> sidewinding_baseline(const ExperimentOptions& o) {
+  if (o.from.empty()) return std::nullopt;
+  std::vector<double> best;
+  for (const Gait& g : gaits_from(o.from)) {
+    if (!g.config) continue;
+    best.push_back(read_run(std::filesystem::path(g.genome_path).parent_path().string()).best);
+  }
+  if (best.empty()) return std::nullopt;
+  return stats_of(best);
+}
+
+void compare_with_sidewinding(const ExperimentOptions& o, const Stats& ours, const char* seed_words, Summary& s) {
+  const auto baseline = sidewinding_baseline(o);
+  if (!baseline) {
+    s.figure({"mean best / sidewinding mean best", "n/a", seed_words, "give --from DIR of a sidewinding experiment"});
+    return;
+  }
+  s.figure({"sidewinding mean best fitness (--from)", mean_sd_range(*baseline), seed::kSidewindingFitness, o.from});
+  s.figure({"mean best / sidewinding mean best", fixed(ours.mean / baseline->mean, 3), seed_words, ""});
+}
+
+}  // namespace
+
+void evolving_experiment(const ExperimentOptions& o, const Config& config, Summary& s) {
+  const int count = o.runs.value_or(10);
+  const std::vector<RunRecord> runs = run_series(o.out + "/runs", count, config, "", o, "");
+
+  std::vector<std::string> histories, labels;
+  for (const auto& r : runs) {
+    histories.push_back(r.dir + "/history.csv");
+    labels.push_back(fmt::format("seed {}", r.seed));
+  }
+  report::write_convergence_svg(histories, o.out + "/convergence.svg",
+                                {fmt::format("Fitness convergence, {} runs of {}", count, o.name), labels});
+
+  const Stats best = stats_of(column(runs, &RunRecord::best));
+  const Stats fine = stats_of(column(runs, &RunRecord::fine_step_fitness));
+  const Stats heading = stats_of(column(runs, &RunRecord::heading_deg));
+  std::vector<double> generations;
+  int sidewinders = 0, valid = 0;
+  double seconds = 0;
+  for (const auto& r : runs) {
+    generations.push_back(r.generations);
+    sidewinders += r.heading_deg >= kSidewindingHeading;
+    valid += r.valid;
+    seconds += r.seconds;
+  }
+  s.paragraph(fmt::format("{} independent GP runs (gp.seed {} .. {}), task `{}`, world `{}`; population {}, up to {} "
+                          "generations. Convergence of every run: convergence.svg; each run's own report: "
+                          "runs/run_NN/report.html.",
+                          count, o.seed, o.seed + count - 1, config.fitness.task, config.world.name,
+                          config.gp.population, config.gp.generations));
+  s.figure({"runs", fmt::format("{}", count), "10", ""});
+  s.figure({"best fitness per run", mean_sd_range(best), seed::kSidewindingFitness,
+            "mean +- sd (min .. max); 100 = two body lengths per trial"});
+  s.figure({"best fitness at 4x physics sub-steps", mean_sd_range(fine), "not in the seed",
+            "the same gaits re-evaluated; a large drop means an integrator artefact"});
+  s.figure({"valid best gaits", fmt::format("{}/{}", valid, count), "not in the seed", ""});
+  s.figure({"generations used", mean_sd_range(stats_of(generations), 1), "up to 31 (Table 1)", "incl. generation 0"});
+  s.figure({"wall time of the runs", fmt::format("{:.0f} s", seconds), "not in the seed",
+            fmt::format("{} threads", o.threads)});
+
+  if (o.name == "sidewinding") {
+    s.figure({"runs whose best sidewinds (heading_deg >= 60)", fmt::format("{}/{}", sidewinders, count),
+              seed::kSidewindingRuns, "heading: angle of the displacement to the initial long axis"});
+    s.figure({"heading_deg of the best gaits", mean_sd_range(heading, 1), "~90 (sidewinding)", ""});
+    const SerpenoidSearch serpenoid = tune_serpenoid(config, o.grid_levels, o.threads, o.out + "/serpenoid");
+    const double tuned = serpenoid.tuned_score();
+    s.figure({"tuned serpenoid fitness (best human design)", fixed(tuned), seed::kSerpenoid,
+              fmt::format("grid of {} points, serpenoid/best.xml", serpenoid.grid.size())});
+    s.figure({"evolved mean best / tuned serpenoid", tuned > 0 ? fixed(best.mean / tuned, 3) : "n/a", seed::kSerpenoid, ""});
+    s.figure({"evolved max best / tuned serpenoid", tuned > 0 ? fixed(best.max / tuned, 3) : "n/a", seed::kSerpenoid, ""});
+  } else if (o.name == "forward") {
+    s.figure({"heading_deg of the best gaits", mean_sd_range(heading, 1), "forward (~0)", "0 = along the long axis"});
+    compare_with_sidewinding(o, best, seed::kForward, s);
+  } else if (o.name == "tunnel") {
+    const Stats inside = stats_of(extra_column(runs, "tunnel_inside_velocity"));
+    const Stats after = stats_of(extra_column(runs, "tunnel_after_velocity"));
+    int over = 0;
+    for (double v : extra_column(runs, "tunnel_over_wall")) over += v > 0;
+    s.figure({"velocity inside the tunnel (units/s)", mean_sd_range(inside, 3), "fast (Fig. 6b)", "tunnel_inside_velocity"});
+    s.figure({"velocity after clearing it (units/s)", mean_sd_range(after, 3), seed::kTunnelAfter,
+              fmt::format("tunnel_after_velocity, {} of {} runs left the tunnel", after.n, count)});
+    s.figure({"after / inside", after.n > 0 && inside.mean > 0 ? fixed(after.mean / inside.mean, 3) : "n/a",
+              seed::kTunnelAfter, "mean over mean"});
+    s.figure({"best gaits that climbed over a wall", fmt::format("{}/{}", over, count), "not in the seed", ""});
+    compare_with_sidewinding(o, best, seed::kTunnelVsSidewinding, s);
+  } else if (o.name == "head") {
+    const Stats diam = stats_of(extra_column(runs, "head_elevation_diameters"));
+    const Stats pct = stats_of(extra_column(runs, "head_elevation_pct_length"));
+    const Stats drift = stats_of(extra_column(runs, "head_drift"));
+    s.figure({"head elevation, best run (diameters)", fixed(diam.max), seed::kHeadDiameters, "mean over the final 20 %"});
+    s.figure({"head elevation per run (diameters)", mean_sd_range(diam), seed::kHeadDiameters, ""});
+    s.figure({"head elevation, best run (% of length)", fixed(pct.max, 1), seed::kHeadPercent, ""});
+    s.figure({"centre-of-mass drift (units)", mean_sd_range(drift, 3), "\"standstill\"", "head_drift"});
+  }
+  s.table(runs_table(runs, o.out));
+}
+
+}  // namespace snakebot::experiment

@@ -1,0 +1,33 @@
+#pragma once
+// What `snakebot experiment NAME ...` was asked for (docs/EXPERIMENTS.md). Filled by cli/cmd_experiment.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/config.h"
+
+namespace snakebot::experiment {
+
+struct ExperimentOptions {
+  std::string name;                        // sidewinding, forward, tunnel, head, robustness, adaptation, serpenoid
+  std::optional<int> runs;                 // evolving runs (per damage level for adaptation); default per experiment
+  long long seed = 1;                      // run i (0-based) uses gp.seed = seed + i
+  std::string out;                         // the experiment directory
+  std::string from;                        // robustness/adaptation: where the healthy gaits come from; forward/tunnel: the sidewinding baseline
+  int world_seeds = 3;                     // robustness: worlds built per obstacle world (world.seed 1..N)
+  int grid_levels = 3;                     // serpenoid: values per parameter
+  int threads = 1;
+  bool quiet = false;
+  std::vector<std::string> config_files;   // --config
+  std::vector<std::string> overrides;      // --set
+  std::vector<FlagValue> scenario;         // --world/--damage/--task
+  std::string command_line;                // as typed, for "Reproduce"
+  std::function<bool()> stop_requested = [] { return false; };
+};
+
+// Thrown when a stop was requested (Ctrl-C): the experiment's finished runs are kept and the same command
+// continues it.
+struct Interrupted {};
+
+}  // namespace snakebot::experiment

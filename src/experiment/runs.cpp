@@ -1,0 +1,113 @@
+#include "experiment/runs.h"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/error.h"
+#include "experiment/evolve_run.h"
+#include "gp/checkpoint.h"
+#include "gp/genome_xml.h"
+#include "gp/run_output.h"
+#include "gp/seed_genomes.h"
+#include "gp/termination.h"
+#include "report/history_csv.h"
+#include "report/run_report.h"
+#include "tasks/evaluate.h"
+
+namespace fs = std::filesystem;
+
+namespace snakebot::experiment {
+namespace {
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw UserError(fmt::format("{}: cannot read", path));
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw UserError(fmt::format("{}: not JSON: {}", path, e.what()));
+  }
+}
+
+// A run whose checkpoint says a termination rule fired. If it was stopped while writing its report, the
+// report is written now.
+bool finished(const std::string& dir) {
+  const std::string checkpoint = dir + "/checkpoint.json";
+  if (!fs::exists(checkpoint) || !gp::read_checkpoint(checkpoint).state.stopped) return false;
+  if (!fs::exists(dir + "/report.html")) report::write_run_report(dir);
+  return true;
+}
+
+}  // namespace
+
+std::string run_dir(const std::string& base, int index) { return fmt::format("{}/run_{:02d}", base, index + 1); }
+
+double fine_step_fitness(const Config& config, const std::string& genome_path) {
+  Config fine = config;
+  fine.physics.substeps *= 4;
+  fine.fitness.confirm_finer = 0;  // this trial alone
+  return tasks::evaluate(fine, gp::read_genome_file(genome_path)).fitness;
+}
+
+RunRecord read_run(const std::string& dir) {
+  RunRecord r;
+  r.dir = dir;
+  const Config config = load_config({dir + "/config.toml"});
+  r.seed = config.gp.seed;
+  try {
+    const nlohmann::json best = read_json(dir + "/best.json");
+    r.best = best.at("fitness").get<double>();
+    r.best_generation = best.at("generation").get<int>();
+    r.heading_deg = best.at("heading_deg").get<double>();
+    r.valid = best.at("valid").get<bool>();
+    r.distance = best.at("distance").get<double>();
+    for (const auto& [key, value] : best.at("extra").items()) r.extra[key] = value.get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw UserError(fmt::format("{}/best.json: {}", dir, e.what()));
+  }
+  const report::History history = report::read_history_csv(dir + "/history.csv");
+  r.best_per_generation = history.numbers("best");
+  r.generations = static_cast<int>(r.best_per_generation.size());
+  for (double t : history.numbers("seconds")) r.seconds += t;
+  const gp::Checkpoint checkpoint = gp::read_checkpoint(dir + "/checkpoint.json");
+  r.stop = checkpoint.state.stopped ? gp::describe(*checkpoint.state.stopped, config.gp) : "not finished";
+  r.fine_step_fitness = fine_step_fitness(config, dir + "/best.xml");
+  return r;
+}
+
+std::vector<RunRecord> run_series(const std::string& base, int count, const Config& config,
+                                  const std::string& seed_genomes, const ExperimentOptions& options,
+                                  const std::string& label) {
+  std::vector<RunRecord> records;
+  for (int i = 0; i < count; ++i) {
+    const std::string dir = run_dir(base, i);
+    Config run_config = config;
+    run_config.gp.seed = options.seed + i;
+    const std::string run_label = fmt::format("{}run {}/{} ", label, i + 1, count);
+    if (!finished(dir)) {
+      gp::RunState state;
+      std::optional<gp::RunDirectory> run;
+      if (fs::exists(dir + "/checkpoint.json")) {
+        run = gp::RunDirectory::resume(dir, state);
+        if (to_toml(run->config()) != to_toml(run_config))
+          throw UserError(fmt::format("{}: holds a run of another configuration; choose another --out", dir));
+      } else {
+        std::vector<gp::Genome> seeds;
+        if (!seed_genomes.empty()) seeds = gp::load_seed_genomes(seed_genomes, run_config.gp);
+        run = gp::RunDirectory::create(dir, run_config);
+        state = gp::new_run(run_config.gp, std::move(seeds));
+      }
+      if (!options.quiet) fmt::print(stderr, "experiment: {}in {}\n", run_label, dir);
+      if (!evolve(*run, state, {options.threads, options.quiet, run_label, options.stop_requested}))
+        throw Interrupted{};
+    }
+    records.push_back(read_run(dir));
+  }
+  return records;
+}
+
+}  // namespace snakebot::experiment

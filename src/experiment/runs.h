@@ -1,0 +1,49 @@
+#pragma once
+// A series of independent seeded GP runs of one configuration, each in its own run directory
+// DIR/runs/run_NN (docs/EXPERIMENTS.md), and what each achieved, read back from the files it wrote.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/config.h"
+#include "experiment/options.h"
+
+namespace snakebot::experiment {
+
+struct RunRecord {
+  std::string dir;
+  long long seed = 0;
+  double best = 0;                 // best.json fitness
+  int best_generation = 0;
+  int generations = 0;             // generations evaluated (history.csv rows)
+  std::string stop;                // why it ended (termination rule)
+  double heading_deg = 0;
+  bool valid = false;
+  double distance = 0;
+  std::map<std::string, double> extra;  // the task's figures of the best
+  double fine_step_fitness = 0;    // the best re-evaluated at 4x the physics sub-steps
+  std::vector<double> best_per_generation;
+  double seconds = 0;              // wall time of its generations (history.csv)
+};
+
+// The run directories of a series: BASE/run_01 .. run_NN.
+std::string run_dir(const std::string& base, int index);
+
+// Runs `count` GP runs of `config` with gp.seed = options.seed + i into BASE/run_NN, seeding each with
+// `seed_genomes` (may be empty). A run that already finished in its directory is kept as it is, one that
+// was interrupted is resumed from its checkpoint, so the same command continues an interrupted
+// experiment. Throws Interrupted when options.stop_requested() fires.
+std::vector<RunRecord> run_series(const std::string& base, int count, const Config& config,
+                                  const std::string& seed_genomes, const ExperimentOptions& options,
+                                  const std::string& label);
+
+// A finished run's record from its directory (best.json, history.csv, checkpoint.json, config.toml); also
+// re-evaluates its best at 4x finer physics. Throws snakebot::UserError for missing or unreadable files.
+RunRecord read_run(const std::string& dir);
+
+// Re-evaluates a genome under `config` with 4x its physics sub-steps: an evolved gait whose fitness
+// changes much exploits the integrator, not the physics (docs/MODEL.md "Step size").
+double fine_step_fitness(const Config& config, const std::string& genome_path);
+
+}  // namespace snakebot::experiment

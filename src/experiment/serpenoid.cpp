@@ -1,0 +1,141 @@
+#include "experiment/serpenoid.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <numbers>
+#include <numeric>
+
+#include "core/error.h"
+#include "experiment/experiments.h"
+#include "experiment/parallel_trials.h"
+#include "experiment/seed_figures.h"
+#include "gp/atomic_file.h"
+#include "gp/genome_xml.h"
+#include "tasks/evaluate.h"
+
+namespace snakebot::experiment {
+namespace {
+
+std::vector<double> levels_over(double lo, double hi, int levels) {
+  if (levels == 1) return {(lo + hi) / 2};
+  std::vector<double> v;
+  for (int i = 0; i < levels; ++i) v.push_back(lo + (hi - lo) * i / (levels - 1));
+  return v;
+}
+
+std::string params_text(const sim::SerpenoidParams& p) {
+  return fmt::format("amp_h {:.3f}, amp_v {:.3f}, omega_t {:.3f}/step, omega_s {:.3f}/joint, phase {:.3f}", p.amp_h,
+                     p.amp_v, p.omega_t, p.omega_s, p.phase);
+}
+
+constexpr std::size_t kRechecked = 10;
+
+}  // namespace
+
+double SerpenoidSearch::tuned_score() const {
+  const SerpenoidPoint& p = grid.at(tuned);
+  return std::min(p.fitness, p.fine_step_fitness);
+}
+
+std::vector<sim::SerpenoidParams> serpenoid_grid(int levels) {
+  std::vector<sim::SerpenoidParams> grid;
+  for (double ah : levels_over(0.1, 0.6, levels))
+    for (double av : levels_over(0.1, 0.6, levels))
+      for (double wt : levels_over(0.1, 0.4, levels))
+        for (double ws : levels_over(0.4, 1.2, levels))
+          for (double ph : levels_over(0, std::numbers::pi, levels)) grid.push_back({ah, av, wt, ws, ph});
+  return grid;
+}
+
+std::string serpenoid_genome_xml(const sim::SerpenoidParams& p) {
+  // {} prints a double in its shortest round-trip form, so the genome holds exactly these parameters; the
+  // phase is written as a multiple of Pi because the schema keeps constants within [-2, 2].
+  const std::string wave = fmt::format(
+      "<add><mul><const value=\"{}\"/><time/></mul><mul><const value=\"{}\"/><segment_ID/></mul></add>", p.omega_t,
+      p.omega_s);
+  return fmt::format(
+      "<genome>\n  <GenH><mul><const value=\"{}\"/><sin>{}</sin></mul></GenH>\n"
+      "  <GenV><mul><const value=\"{}\"/><sin><add>{}<mul><const value=\"{}\"/><Pi/></mul></add></sin></mul></GenV>\n"
+      "</genome>\n",
+      p.amp_h, wave, p.amp_v, wave, p.phase / std::numbers::pi);
+}
+
+SerpenoidSearch tune_serpenoid(const Config& config, int levels, int threads, const std::string& dir) {
+  SerpenoidSearch search;
+  std::vector<gp::Genome> genomes;
+  for (const auto& p : serpenoid_grid(levels)) {
+    search.grid.push_back({p});
+    genomes.push_back(gp::parse_genome_xml(serpenoid_genome_xml(p), "serpenoid"));
+  }
+  std::vector<std::function<sim::TrialResult()>> jobs;
+  for (const auto& g : genomes) jobs.push_back([&config, &g] { return tasks::evaluate(config, g); });
+  const auto results = run_trials(jobs, threads);
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    search.grid[i].fitness = results[i].fitness;
+    search.grid[i].heading_deg = results[i].heading_deg;
+    search.grid[i].valid = results[i].valid;
+  }
+  // The fittest points (ties: grid order), re-evaluated at 4x the sub-steps.
+  std::vector<std::size_t> order(search.grid.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return search.grid[a].fitness > search.grid[b].fitness; });
+  order.resize(std::min(order.size(), kRechecked));
+  Config fine = config;
+  fine.physics.substeps *= 4;
+  fine.fitness.confirm_finer = 0;  // this trial alone
+  jobs.clear();
+  for (std::size_t i : order) jobs.push_back([&fine, &genomes, i] { return tasks::evaluate(fine, genomes[i]); });
+  const auto fine_results = run_trials(jobs, threads);
+  for (std::size_t k = 0; k < order.size(); ++k) search.grid[order[k]].fine_step_fitness = fine_results[k].fitness;
+  search.tuned = order.front();
+  for (std::size_t i : order)
+    if (std::min(search.grid[i].fitness, search.grid[i].fine_step_fitness) > search.tuned_score()) search.tuned = i;
+
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw UserError(fmt::format("{}: cannot create: {}", dir, ec.message()));
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& p : search.grid)
+    rows.push_back({fmt::format("{}", p.params.amp_h), fmt::format("{}", p.params.amp_v),
+                    fmt::format("{}", p.params.omega_t), fmt::format("{}", p.params.omega_s),
+                    fmt::format("{}", p.params.phase), fmt::format("{}", p.fitness), fmt::format("{:.2f}", p.heading_deg),
+                    p.valid ? "1" : "0", p.fine_step_fitness < 0 ? "" : fmt::format("{}", p.fine_step_fitness)});
+  gp::write_file_atomically(dir + "/grid.csv", csv_table({"amp_h", "amp_v", "omega_t", "omega_s", "phase", "fitness",
+                                                          "heading_deg", "valid", "fitness_4x_substeps"},
+                                                         rows));
+  const SerpenoidPoint& t = search.grid[search.tuned];
+  gp::write_genome_file(dir + "/best.xml", genomes[search.tuned],
+                        {{"name", "tuned-serpenoid"},
+                         {"note", params_text(t.params)},
+                         {"fitness", fmt::format("{}", t.fitness)},
+                         {"heading_deg", fmt::format("{}", t.heading_deg)}});
+  return search;
+}
+
+void add_serpenoid_figures(const SerpenoidSearch& search, Summary& summary) {
+  const SerpenoidPoint& t = search.grid[search.tuned];
+  int valid = 0;
+  for (const auto& p : search.grid) valid += p.valid;
+  summary.figure({"grid points (valid)", fmt::format("{} ({})", search.grid.size(), valid), seed::kSerpenoid,
+                  "grid.csv"});
+  summary.figure({"tuned serpenoid fitness", fixed(t.fitness), seed::kSerpenoid,
+                  "best of the 10 fittest by min(fitness, fitness at 4x sub-steps); best.xml"});
+  summary.figure({"tuned serpenoid fitness at 4x sub-steps", fixed(t.fine_step_fitness), seed::kSerpenoid, ""});
+  summary.figure({"tuned serpenoid heading_deg", fixed(t.heading_deg, 1), seed::kSerpenoid, "90 = sidewinding"});
+  summary.figure({"tuned serpenoid parameters", params_text(t.params), seed::kSerpenoid, ""});
+}
+
+void serpenoid_experiment(const ExperimentOptions& o, const Config& config, Summary& s) {
+  const SerpenoidSearch search = tune_serpenoid(config, o.grid_levels, o.threads, o.out);
+  s.paragraph(fmt::format("The compound serpenoid GenH = amp_h sin(omega_t time + omega_s segment_ID), GenV = amp_v "
+                          "sin(omega_t time + omega_s segment_ID + phase) on a grid of {} values per parameter "
+                          "({} gaits), task `{}`. Every point is in grid.csv; the tuned gait in best.xml "
+                          "(`snakebot replay best.xml --out replay` shows it).",
+                          o.grid_levels, search.grid.size(), config.fitness.task));
+  add_serpenoid_figures(search, s);
+}
+
+}  // namespace snakebot::experiment

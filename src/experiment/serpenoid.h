@@ -1,0 +1,42 @@
+#pragma once
+// The best human design on the same model (docs/EXPERIMENTS.md "serpenoid"): a grid search over the
+// compound-serpenoid sidewinding gait (sim/reference_gaits.h)
+//   GenH = amp_h sin(omega_t time + omega_s segment_ID),  GenV = amp_v sin(omega_t time + omega_s segment_ID + phase)
+// each grid point written as a genome and evaluated like any evolved one. The tuned gait is the best of
+// the ten fittest points by the lower of its fitness and its fitness at 4x finer physics, so that a
+// step-size artefact cannot win.
+#include <string>
+#include <vector>
+
+#include "core/config.h"
+#include "experiment/summary.h"
+#include "sim/reference_gaits.h"
+
+namespace snakebot::experiment {
+
+struct SerpenoidPoint {
+  sim::SerpenoidParams params;
+  double fitness = 0, heading_deg = 0;
+  bool valid = false;
+  double fine_step_fitness = -1;  // only for the ten fittest; -1 = not re-evaluated
+};
+
+struct SerpenoidSearch {
+  std::vector<SerpenoidPoint> grid;  // in grid order
+  std::size_t tuned = 0;             // index of the tuned gait in grid
+  double tuned_score() const;        // min(fitness, fine_step_fitness) of the tuned gait
+};
+
+// `levels` values per parameter, evenly spaced over amp_h, amp_v in [0.1, 0.6] rad, omega_t in [0.1, 0.4]
+// rad/step, omega_s in [0.4, 1.2] rad/joint, phase in [0, pi] (one level: the middle of each range).
+std::vector<sim::SerpenoidParams> serpenoid_grid(int levels);
+
+// The genome of one serpenoid gait.
+std::string serpenoid_genome_xml(const sim::SerpenoidParams& p);
+
+// Evaluates the grid under `config` and writes into `dir`: grid.csv (every point), best.xml (the tuned gait)
+// and, for the serpenoid experiment, adds its figures to `summary` when given.
+SerpenoidSearch tune_serpenoid(const Config& config, int levels, int threads, const std::string& dir);
+void add_serpenoid_figures(const SerpenoidSearch& search, Summary& summary);
+
+}  // namespace snakebot::experiment

@@ -1,0 +1,216 @@
+// `snakebot experiment` on tiny budgets (population 6-12, 1 generation, 20-step trials): the summaries
+// exist, have the seed's figure on each row, and their numbers are the ones the run directories hold; the
+// same command continues or rewrites, another one is refused; bad input is one line and exit status 2.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "support/run_cli.h"
+
+namespace snakebot {
+namespace {
+
+namespace fs = std::filesystem;
+using test::run_snakebot;
+using test::slurp;
+
+const std::string kTiny = "--set gp.population=6 --set gp.generations=1 --set trial.steps=20 --threads 2 --quiet";
+
+// RFC 4180 rows (quoted cells may hold commas).
+std::vector<std::vector<std::string>> read_csv(const fs::path& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(slurp(path));
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells(1);
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      const char c = line[i];
+      if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') cells.back() += '"', ++i;
+      else if (c == '"') quoted = !quoted;
+      else if (c == ',' && !quoted) cells.emplace_back();
+      else cells.back() += c;
+    }
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+// summary.csv as figure -> {ours, seed}.
+std::map<std::string, std::pair<std::string, std::string>> figures(const fs::path& dir) {
+  const auto rows = read_csv(dir / "summary.csv");
+  EXPECT_EQ(rows.at(0), (std::vector<std::string>{"figure", "ours", "seed", "note"}));
+  std::map<std::string, std::pair<std::string, std::string>> out;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i].size(), 4u) << dir;
+    EXPECT_FALSE(rows[i].at(2).empty()) << "no seed figure on row " << rows[i].at(0);
+    out[rows[i].at(0)] = {rows[i].at(1), rows[i].at(2)};
+  }
+  return out;
+}
+
+nlohmann::json best_json(const fs::path& run) { return nlohmann::json::parse(slurp(run / "best.json")); }
+
+std::string two(double v) { return fmt::format("{:.2f}", v); }
+
+class ExperimentCli : public ::testing::Test {
+ protected:
+  // One tiny sidewinding experiment for the whole suite: the others start from it.
+  static void SetUpTestSuite() {
+    base_ = fs::temp_directory_path() / ("snakebot_experiment_" + std::to_string(::getpid()));
+    fs::remove_all(base_);
+    sidewinding_ = base_ / "sidewinding";
+    command_ = "experiment sidewinding --runs 2 --seed 3 --grid-levels 1 --out '" + sidewinding_.string() + "' " + kTiny;
+    first_ = run_snakebot(command_);
+  }
+  static void TearDownTestSuite() { fs::remove_all(base_); }
+  static inline fs::path base_, sidewinding_;
+  static inline std::string command_;
+  static inline test::CliRun first_;
+};
+
+TEST_F(ExperimentCli, SidewindingSummaryIsComputedFromItsRuns) {
+  ASSERT_EQ(first_.status, 0) << first_.err;
+  for (const char* f : {"summary.md", "summary.csv", "runs.csv", "convergence.svg", "experiment.json",
+                        "serpenoid/grid.csv", "serpenoid/best.xml", "runs/run_01/report.html", "runs/run_02/best.xml"})
+    EXPECT_TRUE(fs::exists(sidewinding_ / f)) << f;
+  std::vector<double> best;
+  int sidewinders = 0;
+  for (const char* run : {"runs/run_01", "runs/run_02"}) {
+    const auto j = best_json(sidewinding_ / run);
+    best.push_back(j.at("fitness").get<double>());
+    sidewinders += j.at("heading_deg").get<double>() >= 60;
+  }
+  const auto fig = figures(sidewinding_);
+  const double mean = (best[0] + best[1]) / 2;
+  EXPECT_EQ(fig.at("best fitness per run").first.substr(0, two(mean).size()), two(mean));
+  EXPECT_EQ(fig.at("runs whose best sidewinds (heading_deg >= 60)").first, fmt::format("{}/2", sidewinders));
+  EXPECT_EQ(fig.at("runs whose best sidewinds (heading_deg >= 60)").second, "10/10 (Sec. 3.1)");
+  EXPECT_EQ(fig.at("runs").first, "2");
+  // The runs use seeds 3 and 4, and the per-run table says what their best.json files say.
+  const auto runs = read_csv(sidewinding_ / "runs.csv");
+  ASSERT_EQ(runs.size(), 3u);
+  EXPECT_EQ(runs[1][1], "3");
+  EXPECT_EQ(runs[2][1], "4");
+  EXPECT_EQ(runs[1][2], fmt::format("{:.3f}", best[0]));
+  // The tuned serpenoid's best.xml scores what the summary says.
+  const auto tuned = run_snakebot("eval '" + (sidewinding_ / "serpenoid/best.xml").string() +
+                                  "' --json --set trial.steps=20");
+  ASSERT_EQ(tuned.status, 0) << tuned.err;
+  EXPECT_EQ(fig.at("tuned serpenoid fitness (best human design)").first,
+            two(nlohmann::json::parse(tuned.out).at("fitness").get<double>()));
+  EXPECT_NE(slurp(sidewinding_ / "summary.md").find("snakebot experiment sidewinding --runs 2 --seed 3"), std::string::npos);
+}
+
+TEST_F(ExperimentCli, TheSameCommandKeepsFinishedRunsAndAnotherIsRefused) {
+  ASSERT_EQ(first_.status, 0) << first_.err;
+  const auto history = slurp(sidewinding_ / "runs/run_01/history.csv");
+  const auto time = fs::last_write_time(sidewinding_ / "runs/run_01/history.csv");
+  const auto summary = slurp(sidewinding_ / "summary.csv");
+  const auto again = run_snakebot(command_);
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(fs::last_write_time(sidewinding_ / "runs/run_01/history.csv"), time);  // not run again
+  EXPECT_EQ(slurp(sidewinding_ / "runs/run_01/history.csv"), history);
+  // Same figures (the wall-time row is the sum of the runs' own times, also unchanged).
+  EXPECT_EQ(slurp(sidewinding_ / "summary.csv"), summary);
+
+  const auto other = run_snakebot("experiment sidewinding --runs 3 --seed 3 --grid-levels 1 --out '" +
+                                  sidewinding_.string() + "' " + kTiny);
+  EXPECT_EQ(other.status, 2);
+  EXPECT_NE(other.err.find("other settings"), std::string::npos) << other.err;
+  EXPECT_EQ(std::count(other.err.begin(), other.err.end(), '\n'), 1) << other.err;
+}
+
+TEST_F(ExperimentCli, RobustnessKeepsTheFlatFitnessOfEachRunAndAveragesTheWorlds) {
+  ASSERT_EQ(first_.status, 0) << first_.err;
+  const fs::path out = base_ / "robustness";
+  const auto r = run_snakebot("experiment robustness --world-seeds 1 --from '" + sidewinding_.string() + "' --out '" +
+                              out.string() + "' --threads 2 --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = read_csv(out / "robustness.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"gait", "flat_fitness", "boxes_pct", "burial_pct", "rugged_pct",
+                                                "pen_pct", "mean_pct"}));
+  // Each gait is re-evaluated on flat ground under its own run's configuration: its evolved fitness.
+  EXPECT_EQ(rows[1][1], fmt::format("{:.3f}", best_json(sidewinding_ / "runs/run_01").at("fitness").get<double>()));
+  double sum = 0;
+  for (int w = 2; w <= 5; ++w) sum += std::stod(rows[1][w]);
+  EXPECT_NEAR(std::stod(rows[1][6]), sum / 4, 0.06);
+  const auto fig = figures(out);
+  EXPECT_EQ(fig.at("velocity kept, mean of the four worlds (%)").second,
+            "60-80 % of the flat-ground velocity, on average (Sec. 3.2)");
+  EXPECT_NEAR(std::stod(fig.at("velocity kept, mean of the four worlds (%)").first),
+              (std::stod(rows[1][6]) + std::stod(rows[2][6])) / 2, 0.1);
+}
+
+TEST_F(ExperimentCli, AdaptationRecoveryIsTheDamagedBestOverTheHealthyBest) {
+  ASSERT_EQ(first_.status, 0) << first_.err;
+  const fs::path out = base_ / "adaptation";
+  const auto r = run_snakebot("experiment adaptation --runs 1 --from '" + sidewinding_.string() + "' --out '" +
+                              out.string() + "' " + kTiny);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = read_csv(out / "adaptation.csv");
+  ASSERT_EQ(rows.size(), 5u);  // k = 1, 2, 4, 8
+  EXPECT_EQ(rows[1][0], "1");
+  EXPECT_EQ(rows[1][1], "7");  // the middle joint
+  EXPECT_EQ(rows[4][1], "1 2 4 6 7 9 11 12");
+  EXPECT_EQ(rows[3][6], "77 %");
+  // Healthy best = the better seeded gait under this configuration = the better run's best.
+  const double healthy = std::max(best_json(sidewinding_ / "runs/run_01").at("fitness").get<double>(),
+                                  best_json(sidewinding_ / "runs/run_02").at("fitness").get<double>());
+  const double damaged = best_json(out / "k2/run_01").at("fitness").get<double>();
+  EXPECT_EQ(rows[2][3], fmt::format("{:.1f}", 100 * damaged / healthy));
+  EXPECT_TRUE(fs::exists(out / "recovery.svg"));
+  EXPECT_TRUE(fs::exists(out / "seeds/gait_02.xml"));
+  EXPECT_EQ(read_csv(out / "recovery_k2.csv").size(), 3u);  // header + generations 0 and 1
+}
+
+TEST(ExperimentCliInput, BadInputIsOneLineAndStatusTwo) {
+  const fs::path missing = fs::temp_directory_path() / "snakebot_no_such_dir";
+  const std::string genomes = std::string(SNAKEBOT_SOURCE_DIR) + "/genomes";
+  fs::remove_all(fs::temp_directory_path() / "snakebot_bad_experiment");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"experiment nonsense", "unknown experiment"},
+      {"experiment robustness", "needs --from"},
+      {"experiment robustness --runs 3 --from '" + genomes + "'", "--runs does not apply"},
+      {"experiment adaptation --from '" + missing.string() + "'", "not a directory"},
+      {"experiment head --from '" + genomes + "'", "--from does not apply"},
+      {"experiment tunnel --world flat", "sets world.name itself"},
+      {"experiment sidewinding --runs 0", "at least 1"},
+      {"experiment sidewinding --set gp.population=x", "gp.population"},
+  };
+  for (const auto& [args, message] : cases) {
+    const auto r = run_snakebot(args + " --out '" + (fs::temp_directory_path() / "snakebot_bad_experiment").string() + "'");
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "snakebot_bad_experiment"));
+}
+
+TEST(ExperimentCliSerpenoid, TheGridHasEveryPointAndTheTunedGaitIsOneOfTheTenFittest) {
+  const fs::path out = fs::temp_directory_path() / ("snakebot_serpenoid_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const auto r = run_snakebot("experiment serpenoid --grid-levels 2 --out '" + out.string() +
+                              "' --set trial.steps=20 --threads 2 --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto grid = read_csv(out / "grid.csv");
+  ASSERT_EQ(grid.size(), 1u + 32);  // 2^5 points
+  int rechecked = 0;
+  for (std::size_t i = 1; i < grid.size(); ++i) rechecked += !grid[i][8].empty();
+  EXPECT_EQ(rechecked, 10);
+  const auto fig = figures(out);
+  EXPECT_EQ(fig.at("grid points (valid)").first.substr(0, 2), "32");
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace snakebot
