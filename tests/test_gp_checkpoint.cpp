@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "cli/result_json.h"
+#include "sim/trial_json.h"
 #include "core/config.h"
 #include "core/error.h"
 #include "gp/checkpoint.h"
@@ -55,7 +55,7 @@ RunState sample_state() {
 }
 
 void expect_same_result(const sim::TrialResult& a, const sim::TrialResult& b) {
-  EXPECT_EQ(cli::to_json(a).dump(), cli::to_json(b).dump());
+  EXPECT_EQ(sim::to_json(a).dump(), sim::to_json(b).dump());
 }
 
 TEST(GpCheckpoint, RoundTripsTheWholeState) {

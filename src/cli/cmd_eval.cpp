@@ -5,7 +5,7 @@
 
 #include "cli/commands.h"
 #include "cli/config_options.h"
-#include "cli/result_json.h"
+#include "sim/trial_json.h"
 #include "cli/scenario_options.h"
 #include "gp/genome_xml.h"
 #include "tasks/evaluate.h"

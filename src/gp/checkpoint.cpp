@@ -9,49 +9,16 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "cli/result_json.h"
 #include "core/error.h"
 #include "gp/atomic_file.h"
 #include "gp/genome_xml.h"
+#include "sim/trial_json.h"
 
 namespace snakebot::gp {
 namespace {
 
 using Json = nlohmann::ordered_json;
 constexpr const char* kFormat = "snakebot-evolve-checkpoint";
-
-// JSON has no NaN: nlohmann writes it as null, so null reads back as NaN.
-double number(const Json& j) { return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>(); }
-
-sim::Vec3 vec3(const Json& j) { return {number(j.at(0)), number(j.at(1)), number(j.at(2))}; }
-
-// The inverse of cli::to_json(TrialResult), which is also the form of best.json and eval --json. A key
-// it does not know is an error: a field added to to_json but not here would otherwise be lost on resume,
-// and the checkpoint round-trip test catches it this way.
-sim::TrialResult trial_result(const Json& j) {
-  static const std::set<std::string> kKnown = {
-      "fitness",      "distance",     "velocity",       "heading_deg",       "valid",             "flags", "com_start",
-      "com_end",      "max_com_rise", "max_airborne_s", "head_height_final", "nonfinite_outputs", "extra"};
-  for (const auto& item : j.items())
-    if (!kKnown.contains(item.key())) throw std::invalid_argument("unknown trial result field \"" + item.key() + "\"");
-  sim::TrialResult r;
-  r.fitness = number(j.at("fitness"));
-  r.distance = number(j.at("distance"));
-  r.velocity = number(j.at("velocity"));
-  r.heading_deg = number(j.at("heading_deg"));
-  r.valid = j.at("valid").get<bool>();
-  r.flags = j.at("flags").get<std::vector<std::string>>();
-  r.com_start = vec3(j.at("com_start"));
-  r.com_end = vec3(j.at("com_end"));
-  r.max_com_rise = number(j.at("max_com_rise"));
-  r.max_airborne_s = number(j.at("max_airborne_s"));
-  r.head_height_final = number(j.at("head_height_final"));
-  r.nonfinite_outputs = j.at("nonfinite_outputs").get<long long>();
-  for (const auto& [name, value] : j.at("extra").items()) r.extra[name] = number(value);
-  return r;
-}
-
-
 
 }  // namespace
 
@@ -66,7 +33,7 @@ std::string checkpoint_json(const std::string& config_toml, const RunState& s) {
   j["stale"] = s.stale;
   if (s.best)
     j["best"] = {{"generation", s.best_generation}, {"genome", genome_to_xml(s.best->genome)},
-                 {"result", cli::to_json(s.best->result)}};
+                 {"result", sim::to_json(s.best->result)}};
   else
     j["best"] = nullptr;
   j["population"] = Json::array();
@@ -74,7 +41,7 @@ std::string checkpoint_json(const std::string& config_toml, const RunState& s) {
   j["history"] = Json::array();
   for (const GenerationStats& row : s.history) j["history"].push_back(to_json(row));
   j["cache"] = Json::array();
-  for (const auto& [key, result] : s.cache) j["cache"].push_back({{"key", key}, {"result", cli::to_json(result)}});
+  for (const auto& [key, result] : s.cache) j["cache"].push_back({{"key", key}, {"result", sim::to_json(result)}});
   return j.dump(1) + "\n";
 }
 
@@ -103,7 +70,7 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
       Individual best;
       best.genome = parse_genome_xml(b.at("genome").get<std::string>(), source + " (best)");
       best.key = canonical(best.genome);
-      best.result = trial_result(b.at("result"));
+      best.result = sim::trial_result_from_json(b.at("result"));
       s.best = std::move(best);
       s.best_generation = b.at("generation").get<int>();
     }
@@ -112,7 +79,7 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
       s.population.push_back(parse_genome_xml(pop.at(i).get<std::string>(), fmt::format("{} (population[{}])", source, i)));
     for (const Json& row : j.at("history")) s.history.push_back(generation_stats_from_json(row));
     for (const Json& entry : j.at("cache"))
-      s.cache.emplace(entry.at("key").get<std::string>(), trial_result(entry.at("result")));
+      s.cache.emplace(entry.at("key").get<std::string>(), sim::trial_result_from_json(entry.at("result")));
     if (s.population.empty()) throw unusable("empty population");
     return c;
   } catch (const nlohmann::json::exception& e) {

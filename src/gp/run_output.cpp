@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "cli/result_json.h"
+#include "sim/trial_json.h"
 #include "core/error.h"
 #include "gp/atomic_file.h"
 #include "gp/checkpoint.h"
@@ -86,7 +86,7 @@ void RunDirectory::record(const RunState& state, std::span<const Individual> eva
                     meta(config_, row.generation, gen_best.result));
   write_file_atomically(path("history.csv"), history_csv(state.history));
   write_genome_file(path("best.xml"), state.best->genome, meta(config_, state.best_generation, state.best->result));
-  nlohmann::ordered_json best = cli::to_json(state.best->result);
+  nlohmann::ordered_json best = sim::to_json(state.best->result);
   best["genome"] = "best.xml";
   best["generation"] = state.best_generation;
   write_file_atomically(path("best.json"), best.dump(2) + "\n");

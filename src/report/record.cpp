@@ -1,6 +1,6 @@
 #include "report/record.h"
 
-#include "cli/result_json.h"
+#include "sim/trial_json.h"
 #include "tasks/evaluate.h"
 
 namespace snakebot::report {
@@ -14,7 +14,7 @@ Recording record_trial(const Config& config, const gp::Genome& genome, const std
   r.segments = config.body.segments;
   r.radius = config.body.radius;
   r.config_toml = to_toml(config);
-  r.result = cli::to_json(result);  // the same object `eval --json` prints
+  r.result = sim::to_json(result);  // the same object `eval --json` prints
   r.obstacles = recorder.take_obstacles();
   r.frames = recorder.take_frames();
   return r;
