@@ -109,15 +109,18 @@ void evolving_experiment(const ExperimentOptions& o, const Config& config, Summa
                           "runs/run_NN/report.html.",
                           count, o.seed, o.seed + count - 1, config.fitness.task, config.world.name,
                           config.gp.population, config.gp.generations));
-  s.figure({"runs", fmt::format("{}", count), "10", ""});
-  s.figure({"best fitness per run", mean_sd_range(best), seed::kSidewindingFitness,
+  // Where the seed shows the convergence of this experiment's runs.
+  const std::string seed_figure = o.name == "sidewinding" ? "Fig. 3a" : o.name == "forward" ? "Fig. 5" :
+                                  o.name == "tunnel"      ? "Fig. 6a" : "Fig. 7";
+  s.figure({"runs", fmt::format("{}", count), o.name == "head" ? "not stated" : "10", ""});
+  s.figure({"best fitness per run", mean_sd_range(best), "not given as a number (" + seed_figure + ")",
             "mean +- sd (min .. max); 100 = two body lengths per trial"});
   s.figure({"best fitness at 4x physics sub-steps", mean_sd_range(fine), "not in the seed",
             "the same gaits re-evaluated; a large drop means an integrator artefact"});
   s.figure({"valid best gaits", fmt::format("{}/{}", valid, count), "not in the seed", ""});
   s.figure({"generations used", mean_sd_range(stats_of(generations), 1), "up to 31 (Table 1)", "incl. generation 0"});
   s.figure({"wall time of the runs", fmt::format("{:.0f} s", seconds), "not in the seed",
-            fmt::format("{} threads", o.threads)});
+            fmt::format("threads: {}", o.threads)});
 
   if (o.name == "sidewinding") {
     s.figure({"runs whose best sidewinds (heading_deg >= 60)", fmt::format("{}/{}", sidewinders, count),

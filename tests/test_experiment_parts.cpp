@@ -1,0 +1,111 @@
+// The pieces of src/experiment/ on their own: summary tables and statistics, the serpenoid grid and its
+// genomes, where --from finds its gaits.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "core/error.h"
+#include "experiment/gait_source.h"
+#include "experiment/serpenoid.h"
+#include "experiment/summary.h"
+#include "gp/genome_controller.h"
+#include "gp/genome_xml.h"
+#include "sim/reference_gaits.h"
+
+namespace snakebot::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(ExperimentSummary, CsvQuotesOnlyWhatNeedsIt) {
+  EXPECT_EQ(csv_cell("plain 1.5"), "plain 1.5");
+  EXPECT_EQ(csv_cell("a, b"), "\"a, b\"");
+  EXPECT_EQ(csv_cell("say \"hi\""), "\"say \"\"hi\"\"\"");
+  EXPECT_EQ(csv_table({"x", "y"}, {{"1", "a,b"}}), "x,y\n1,\"a,b\"\n");
+  EXPECT_THROW(csv_table({"x", "y"}, {{"1"}}), std::logic_error);
+}
+
+TEST(ExperimentSummary, StatisticsAreTheSampleOnes) {
+  const Stats s = stats_of({2, 4, 4, 4, 5, 5, 7, 9});
+  EXPECT_EQ(s.n, 8);
+  EXPECT_DOUBLE_EQ(s.mean, 5.0);
+  EXPECT_NEAR(s.sd, std::sqrt(32.0 / 7), 1e-12);  // n - 1 in the denominator
+  EXPECT_EQ(s.min, 2);
+  EXPECT_EQ(s.max, 9);
+  EXPECT_EQ(mean_sd_range(s), "5.00 +- 2.14 (2.00 .. 9.00)");
+  EXPECT_EQ(stats_of({3}).sd, 0.0);
+  EXPECT_EQ(mean_sd(stats_of({})), "n/a");
+}
+
+TEST(ExperimentSummary, MarkdownHasEveryFigureWithTheSeedsBesideIt) {
+  Summary s("Experiment `x`");
+  s.paragraph("What ran.");
+  s.figure({"best | fitness", "1.00", "10/10", "note"});
+  s.table({"runs", "Runs", {"run", "best"}, {{"run_01", "1.0"}}});
+  s.command("snakebot experiment x");
+  const std::string md = s.markdown();
+  EXPECT_NE(md.find("# Experiment `x`"), std::string::npos);
+  EXPECT_NE(md.find("| best \\| fitness | 1.00 | 10/10 | note |"), std::string::npos);  // '|' escaped
+  EXPECT_NE(md.find("| run_01 | 1.0 |"), std::string::npos);
+  EXPECT_NE(md.find("snakebot experiment x"), std::string::npos);
+  EXPECT_EQ(s.figures_csv(), "figure,ours,seed,note\nbest | fitness,1.00,10/10,note\n");
+}
+
+TEST(ExperimentSerpenoid, TheGridSpansTheRangesAndOneLevelIsTheMiddle) {
+  EXPECT_EQ(serpenoid_grid(3).size(), 243u);
+  const auto one = serpenoid_grid(1);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_DOUBLE_EQ(one[0].amp_h, 0.35);
+  EXPECT_DOUBLE_EQ(one[0].omega_t, 0.25);
+  EXPECT_DOUBLE_EQ(one[0].omega_s, 0.8);
+  EXPECT_DOUBLE_EQ(one[0].phase, std::numbers::pi / 2);
+  const auto two = serpenoid_grid(2);
+  EXPECT_DOUBLE_EQ(two.front().amp_h, 0.1);
+  EXPECT_DOUBLE_EQ(two.back().amp_h, 0.6);
+  EXPECT_DOUBLE_EQ(two.back().phase, std::numbers::pi);
+}
+
+TEST(ExperimentSerpenoid, ItsGenomeGivesTheSerpenoidsAngles) {
+  const sim::SerpenoidParams p{0.45, 0.2, 0.15, 1.1, 2.0};
+  const gp::Genome g = gp::parse_genome_xml(serpenoid_genome_xml(p), "test");  // schema-valid
+  gp::GenomeController genome(g);
+  sim::SerpenoidController reference(p);
+  std::vector<double> h1(14), v1(14), h2(14), v2(14);
+  for (int t : {0, 7, 179}) {
+    genome.desired_angles(t, h1, v1);
+    reference.desired_angles(t, h2, v2);
+    for (int j = 0; j < 14; ++j) {
+      EXPECT_NEAR(h1[j], h2[j], 1e-12);
+      EXPECT_NEAR(v1[j], v2[j], 1e-12);
+    }
+  }
+}
+
+TEST(ExperimentGaits, FromAnExperimentARunOrAGenomeDirectory) {
+  const fs::path base = fs::temp_directory_path() / ("snakebot_gaits_" + std::to_string(::getpid()));
+  fs::remove_all(base);
+  for (const char* run : {"exp/runs/run_02", "exp/runs/run_01"}) {
+    fs::create_directories(base / run);
+    std::ofstream(base / run / "best.xml") << "<genome/>";
+    std::ofstream(base / run / "config.toml") << "";
+  }
+  const auto from_experiment = gaits_from((base / "exp").string());
+  ASSERT_EQ(from_experiment.size(), 2u);
+  EXPECT_EQ(from_experiment[0].name, "run_01");  // in name order
+  EXPECT_TRUE(from_experiment[0].config.has_value());
+  EXPECT_EQ(gaits_from((base / "exp/runs/run_02").string()).size(), 1u);
+  const auto genomes = gaits_from(std::string(SNAKEBOT_SOURCE_DIR) + "/genomes");
+  EXPECT_GE(genomes.size(), 4u);
+  EXPECT_FALSE(genomes[0].config.has_value());
+  fs::create_directories(base / "empty");
+  EXPECT_THROW(gaits_from((base / "empty").string()), UserError);
+  EXPECT_THROW(gaits_from((base / "missing").string()), UserError);
+  EXPECT_THROW(gaits_from(""), UserError);
+  fs::remove_all(base);
+}
+
+}  // namespace
+}  // namespace snakebot::experiment
