@@ -7,8 +7,10 @@
 #include <fstream>
 #include <numbers>
 
+#include "core/config.h"
 #include "core/error.h"
 #include "experiment/gait_source.h"
+#include "experiment/runs.h"
 #include "experiment/serpenoid.h"
 #include "experiment/summary.h"
 #include "gp/genome_controller.h"
@@ -82,6 +84,20 @@ TEST(ExperimentSerpenoid, ItsGenomeGivesTheSerpenoidsAngles) {
       EXPECT_NEAR(v1[j], v2[j], 1e-12);
     }
   }
+}
+
+TEST(ExperimentRuns, JointSpreadTellsATravellingWaveFromJointsInUnison) {
+  const fs::path dir = fs::temp_directory_path() / ("snakebot_spread_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  // An evolved rolling gait (sidewinding experiment, seed 9): every joint the same angles.
+  std::ofstream(dir / "unison.xml") << "<genome><GenH><cos><time/></cos></GenH><GenV><sin><add><Pi/><time/></add></sin></GenV></genome>";
+  const Config config = load_config();
+  EXPECT_LT(joint_spread(config, (dir / "unison.xml").string()), 1e-12);
+  // The shipped serpenoid: a wave of 0.8 rad per joint, amplitude 0.3 -> spread close to 2 x 0.3.
+  const double wave = joint_spread(config, std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/sidewinding.xml");
+  EXPECT_GT(wave, 0.5);
+  EXPECT_LE(wave, 0.6 + 1e-12);
+  fs::remove_all(dir);
 }
 
 TEST(ExperimentGaits, FromAnExperimentARunOrAGenomeDirectory) {

@@ -17,6 +17,7 @@ namespace snakebot::experiment {
 namespace {
 
 constexpr double kSidewindingHeading = 60;  // heading_deg at or above this counts as sidewinding
+constexpr double kUnisonSpread = 0.05;      // rad: joints commanded within this of each other move in unison
 
 std::vector<double> column(const std::vector<RunRecord>& runs, double RunRecord::*field) {
   std::vector<double> v;
@@ -36,7 +37,7 @@ Table runs_table(const std::vector<RunRecord>& runs, const std::string& experime
   for (const auto& r : runs)
     for (const auto& [k, v] : r.extra) extras.insert(k);
   Table t{"runs", "Runs", {"run", "seed", "best_fitness", "best_generation", "generations", "stop", "heading_deg",
-                           "sidewinding", "valid", "fitness_4x_substeps", "seconds"}, {}};
+                           "sidewinding", "joint_spread_rad", "valid", "fitness_4x_substeps", "seconds"}, {}};
   t.columns.insert(t.columns.end(), extras.begin(), extras.end());
   for (const auto& r : runs) {
     std::vector<std::string> row = {std::filesystem::relative(r.dir, experiment_dir).string(),
@@ -47,6 +48,7 @@ Table runs_table(const std::vector<RunRecord>& runs, const std::string& experime
                                     r.stop,
                                     fixed(r.heading_deg, 1),
                                     r.heading_deg >= kSidewindingHeading ? "yes" : "no",
+                                    fixed(r.joint_spread_rad, 3),
                                     r.valid ? "yes" : "no",
                                     fixed(r.fine_step_fitness, 3),
                                     fixed(r.seconds, 0)};
@@ -126,6 +128,12 @@ void evolving_experiment(const ExperimentOptions& o, const Config& config, Summa
     s.figure({"runs whose best sidewinds (heading_deg >= 60)", fmt::format("{}/{}", sidewinders, count),
               seed::kSidewindingRuns, "heading: angle of the displacement to the initial long axis"});
     s.figure({"heading_deg of the best gaits", mean_sd_range(heading, 1), "~90 (sidewinding)", ""});
+    int rolling = 0;
+    for (const auto& r : runs)
+      rolling += r.heading_deg >= kSidewindingHeading && r.joint_spread_rad < kUnisonSpread;
+    s.figure({"...of which every joint moves in unison (a rolling arc, no wave along the body)",
+              fmt::format("{}/{}", rolling, sidewinders), "not in the seed (Fig. 4: \"a rolling helix\")",
+              fmt::format("joint_spread_rad < {} (runs.csv; docs/EXPERIMENTS.md)", kUnisonSpread)});
     const SerpenoidSearch serpenoid = tune_serpenoid(config, o.grid_levels, o.threads, o.out + "/serpenoid");
     const double tuned = serpenoid.tuned_score();
     s.figure({"tuned serpenoid fitness (best human design)", fixed(tuned), seed::kSerpenoid,

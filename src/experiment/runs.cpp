@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <numbers>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -10,6 +12,7 @@
 #include "core/error.h"
 #include "experiment/evolve_run.h"
 #include "gp/checkpoint.h"
+#include "gp/genome_controller.h"
 #include "gp/genome_xml.h"
 #include "gp/run_output.h"
 #include "gp/seed_genomes.h"
@@ -53,6 +56,23 @@ double fine_step_fitness(const Config& config, const std::string& genome_path) {
   return tasks::evaluate(fine, gp::read_genome_file(genome_path)).fitness;
 }
 
+double joint_spread(const Config& config, const std::string& genome_path) {
+  gp::GenomeController controller(gp::read_genome_file(genome_path));
+  const int joints = config.body.segments - 1;
+  const double stop = config.actuator.stop_deg * std::numbers::pi / 180;
+  std::vector<double> h(joints), v(joints);
+  double sum = 0;
+  for (int t = 0; t < config.trial.steps; ++t) {
+    controller.desired_angles(t, h, v);
+    for (auto* angles : {&h, &v}) {
+      for (double& a : *angles) a = std::clamp(a, -stop, stop);
+      const auto [lo, hi] = std::minmax_element(angles->begin(), angles->end());
+      sum += (*hi - *lo) / 2;  // the mean of the two actuators' spreads
+    }
+  }
+  return sum / config.trial.steps;
+}
+
 RunRecord read_run(const std::string& dir) {
   RunRecord r;
   r.dir = dir;
@@ -76,6 +96,7 @@ RunRecord read_run(const std::string& dir) {
   const gp::Checkpoint checkpoint = gp::read_checkpoint(dir + "/checkpoint.json");
   r.stop = checkpoint.state.stopped ? gp::describe(*checkpoint.state.stopped, config.gp) : "not finished";
   r.fine_step_fitness = fine_step_fitness(config, dir + "/best.xml");
+  r.joint_spread_rad = joint_spread(config, dir + "/best.xml");
   return r;
 }
 

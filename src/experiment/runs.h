@@ -23,6 +23,7 @@ struct RunRecord {
   double distance = 0;
   std::map<std::string, double> extra;  // the task's figures of the best
   double fine_step_fitness = 0;    // the best re-evaluated at 4x the physics sub-steps
+  double joint_spread_rad = 0;     // how differently the best commands its joints (joint_spread)
   std::vector<double> best_per_generation;
   double seconds = 0;              // wall time of its generations (history.csv)
 };
@@ -41,6 +42,12 @@ std::vector<RunRecord> run_series(const std::string& base, int count, const Conf
 // A finished run's record from its directory (best.json, history.csv, checkpoint.json, config.toml); also
 // re-evaluates its best at 4x finer physics. Throws snakebot::UserError for missing or unreadable files.
 RunRecord read_run(const std::string& dir);
+
+// The mean over the trial's control steps of the spread (max - min over the joints) of the desired
+// angles, clamped to the stops, of both actuators, in radians. About 0 when every joint is commanded the
+// same angles at every step: the body then bends into one uniform arc whose plane turns -- it rolls
+// sideways, which heading_deg alone cannot tell from sidewinding's travelling wave.
+double joint_spread(const Config& config, const std::string& genome_path);
 
 // Re-evaluates a genome under `config` with 4x its physics sub-steps: an evolved gait whose fitness
 // changes much exploits the integrator, not the physics (docs/MODEL.md "Step size").
