@@ -53,13 +53,15 @@ void write_convergence_svg(const std::vector<std::string>& history_csv_paths, co
       "set title {}\n"
       "set xlabel 'generation'\n"
       "set ylabel 'best fitness (100 = 2 body lengths per trial)'\n"
-      "set key bottom right\n"
+      "set key {}\n"
       "set grid lc rgb '#dddddd'\n"
       "set yrange [0:*]\n"
       "set xrange [0:{}]\n"
       "set xtics 0, {}\n"  // generations are whole numbers: whole ticks
       "{}plot {}\n",
-      gnuplot_quote(tmp_svg), gnuplot_quote(options.title), std::max(1.0, last_generation),
+      gnuplot_quote(tmp_svg), gnuplot_quote(options.title),
+      // A few curves leave room for their legend inside; many would hide under it.
+      history_csv_paths.size() > 4 ? "outside right top" : "bottom right", std::max(1.0, last_generation),
       std::max(1.0, svg::tick_step(last_generation)), data, plots);
   try {
     run_gnuplot(script, out_svg);
