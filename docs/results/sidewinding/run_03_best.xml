@@ -1,0 +1,36 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="3" generation="9" fitness="21.20710249423236" valid="true" heading_deg="88.05278058132814"/>
+  <GenH>
+    <cos>
+      <add>
+        <time/>
+        <time/>
+      </add>
+    </cos>
+  </GenH>
+  <GenV>
+    <div>
+      <sin>
+        <ADF/>
+      </sin>
+      <sub>
+        <add>
+          <sub>
+            <segment_ID/>
+            <ADF/>
+          </sub>
+          <sin>
+            <ADF/>
+          </sin>
+        </add>
+        <cos>
+          <add>
+            <Pi/>
+            <time/>
+          </add>
+        </cos>
+      </sub>
+    </div>
+  </GenV>
+</genome>
