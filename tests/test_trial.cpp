@@ -56,6 +56,19 @@ TEST(Trial, FitnessIsNormalizedToTwoBodyLengths) {
   EXPECT_DOUBLE_EQ(r.velocity, r.distance / 9.0);          // 180 steps x 50 ms
 }
 
+TEST(Trial, TheShippedEvolvedGaitSidewindsFasterThanTheSerpenoidAtEveryStepSize) {
+  // genomes/evolved_sidewinding.xml: the best of a full Table 1 run (docs/RESULTS.md). If the model changes
+  // under it, this says so.
+  const auto evolved = eval_file("evolved_sidewinding.xml");
+  const auto finer = eval_file("evolved_sidewinding.xml", {"physics.substeps=40", "fitness.confirm_finer=0"});
+  const auto serpenoid = eval_file("sidewinding.xml");
+  ASSERT_TRUE(evolved.valid);
+  EXPECT_NEAR(evolved.fitness, 87.06, 0.01);
+  EXPECT_GT(evolved.heading_deg, 60.0);
+  EXPECT_NEAR(finer.fitness, evolved.fitness, 0.1 * evolved.fitness);
+  EXPECT_GT(evolved.fitness, serpenoid.fitness);
+}
+
 TEST(Trial, TwoEvaluationsAreBitIdentical) {
   EXPECT_TRUE(same(eval_file("sidewinding.xml"), eval_file("sidewinding.xml")));
 }
