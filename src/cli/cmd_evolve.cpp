@@ -26,10 +26,6 @@
 namespace snakebot::cli {
 namespace {
 
-// The conventional status of a process stopped by SIGINT (128 + 2), used after a clean stop too, so that
-// scripts can tell an interrupted run from a finished one.
-constexpr int kInterruptedStatus = 130;
-
 struct EvolveOptions {
   std::string preset;
   ConfigOptions config;

@@ -17,8 +17,6 @@
 namespace snakebot::cli {
 namespace {
 
-constexpr int kInterruptedStatus = 130;  // as evolve
-
 struct Options {
   experiment::ExperimentOptions experiment;
   int runs = 0;

@@ -4,6 +4,11 @@
 // restores the default action and re-raises, ending the process at once.
 namespace snakebot::cli {
 
+// The exit status of a long command stopped this way: the conventional status of a process stopped by
+// SIGINT (128 + 2), used after a clean stop too, so that scripts can tell an interrupted run from a
+// finished one.
+inline constexpr int kInterruptedStatus = 130;
+
 class StopSignal {
  public:
   StopSignal();   // installs the handlers

@@ -58,7 +58,8 @@ Table runs_table(const std::vector<RunRecord>& runs, const std::string& experime
   return t;
 }
 
-// The mean best fitness of the sidewinding experiment in --from, for the comparisons the seed draws.
+// The mean best fitness of the sidewinding experiment in --from, for the comparisons the seed draws (read
+// from its files: nothing is simulated again).
 std::optional<Stats> sidewinding_baseline(const ExperimentOptions& o) {
   if (o.from.empty()) return std::nullopt;
   std::vector<double> best;

@@ -49,11 +49,15 @@ bool finished(const std::string& dir) {
 
 std::string run_dir(const std::string& base, int index) { return fmt::format("{}/run_{:02d}", base, index + 1); }
 
-double fine_step_fitness(const Config& config, const std::string& genome_path) {
+Config fine_step_config(const Config& config) {
   Config fine = config;
   fine.physics.substeps *= 4;
   fine.fitness.confirm_finer = 0;  // this trial alone
-  return tasks::evaluate(fine, gp::read_genome_file(genome_path)).fitness;
+  return fine;
+}
+
+double fine_step_fitness(const Config& config, const std::string& genome_path) {
+  return tasks::evaluate(fine_step_config(config), gp::read_genome_file(genome_path)).fitness;
 }
 
 double joint_spread(const Config& config, const std::string& genome_path) {
@@ -95,6 +99,12 @@ RunRecord read_run(const std::string& dir) {
   for (double t : history.numbers("seconds")) r.seconds += t;
   const gp::Checkpoint checkpoint = gp::read_checkpoint(dir + "/checkpoint.json");
   r.stop = checkpoint.state.stopped ? gp::describe(*checkpoint.state.stopped, config.gp) : "not finished";
+  return r;
+}
+
+RunRecord read_and_recheck_run(const std::string& dir) {
+  RunRecord r = read_run(dir);
+  const Config config = load_config({dir + "/config.toml"});
   r.fine_step_fitness = fine_step_fitness(config, dir + "/best.xml");
   r.joint_spread_rad = joint_spread(config, dir + "/best.xml");
   return r;
@@ -126,7 +136,7 @@ std::vector<RunRecord> run_series(const std::string& base, int count, const Conf
       if (!evolve(*run, state, {options.threads, options.quiet, run_label, options.stop_requested}))
         throw Interrupted{};
     }
-    records.push_back(read_run(dir));
+    records.push_back(read_and_recheck_run(dir));
   }
   return records;
 }

@@ -39,9 +39,12 @@ std::vector<RunRecord> run_series(const std::string& base, int count, const Conf
                                   const std::string& seed_genomes, const ExperimentOptions& options,
                                   const std::string& label);
 
-// A finished run's record from its directory (best.json, history.csv, checkpoint.json, config.toml); also
-// re-evaluates its best at 4x finer physics. Throws snakebot::UserError for missing or unreadable files.
+// A finished run's record from its directory (best.json, history.csv, checkpoint.json, config.toml), without
+// the figures that need its best gait evaluated. Throws snakebot::UserError for missing or unreadable files.
 RunRecord read_run(const std::string& dir);
+
+// read_run, plus the best re-evaluated at 4x finer physics and its joint spread.
+RunRecord read_and_recheck_run(const std::string& dir);
 
 // The mean over the trial's control steps of the spread (max - min over the joints) of the desired
 // angles, clamped to the stops, of both actuators, in radians. About 0 when every joint is commanded the
@@ -49,8 +52,10 @@ RunRecord read_run(const std::string& dir);
 // sideways, which heading_deg alone cannot tell from sidewinding's travelling wave.
 double joint_spread(const Config& config, const std::string& genome_path);
 
-// Re-evaluates a genome under `config` with 4x its physics sub-steps: an evolved gait whose fitness
-// changes much exploits the integrator, not the physics (docs/MODEL.md "Step size").
+// `config` with 4x its physics sub-steps and a single trial per evaluation (no confirming trial): the re-check
+// of a best gait; one whose fitness changes much exploits the integrator, not the physics (docs/MODEL.md
+// "Step size").
+Config fine_step_config(const Config& config);
 double fine_step_fitness(const Config& config, const std::string& genome_path);
 
 }  // namespace snakebot::experiment

@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "experiment/experiments.h"
 #include "experiment/parallel_trials.h"
+#include "experiment/runs.h"
 #include "experiment/seed_figures.h"
 #include "gp/atomic_file.h"
 #include "gp/genome_xml.h"
@@ -83,9 +84,7 @@ SerpenoidSearch tune_serpenoid(const Config& config, int levels, int threads, co
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return search.grid[a].fitness > search.grid[b].fitness; });
   order.resize(std::min(order.size(), kRechecked));
-  Config fine = config;
-  fine.physics.substeps *= 4;
-  fine.fitness.confirm_finer = 0;  // this trial alone
+  const Config fine = fine_step_config(config);
   jobs.clear();
   for (std::size_t i : order) jobs.push_back([&fine, &genomes, i] { return tasks::evaluate(fine, genomes[i]); });
   const auto fine_results = run_trials(jobs, threads);
