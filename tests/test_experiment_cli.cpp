@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "support/run_cli.h"
+#include "test_report_support.h"
 
 namespace snakebot {
 namespace {
@@ -176,7 +177,8 @@ TEST_F(ExperimentCli, AdaptationRecoveryIsTheDamagedBestOverTheHealthyBest) {
 TEST(ExperimentCliInput, BadInputIsOneLineAndStatusTwo) {
   const fs::path missing = fs::temp_directory_path() / "snakebot_no_such_dir";
   const std::string genomes = std::string(SNAKEBOT_SOURCE_DIR) + "/genomes";
-  fs::remove_all(fs::temp_directory_path() / "snakebot_bad_experiment");
+  const test::ScratchDir scratch("bad_experiment");
+  const fs::path out = scratch.path() / "out";
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"experiment nonsense", "unknown experiment"},
       {"experiment robustness", "needs --from"},
@@ -188,17 +190,17 @@ TEST(ExperimentCliInput, BadInputIsOneLineAndStatusTwo) {
       {"experiment sidewinding --set gp.population=x", "gp.population"},
   };
   for (const auto& [args, message] : cases) {
-    const auto r = run_snakebot(args + " --out '" + (fs::temp_directory_path() / "snakebot_bad_experiment").string() + "'");
+    const auto r = run_snakebot(args + " --out '" + out.string() + "'");
     EXPECT_EQ(r.status, 2) << args;
     EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
   }
-  EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "snakebot_bad_experiment"));
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(ExperimentCliSerpenoid, TheGridHasEveryPointAndTheTunedGaitIsOneOfTheTenFittest) {
-  const fs::path out = fs::temp_directory_path() / ("snakebot_serpenoid_" + std::to_string(::getpid()));
-  fs::remove_all(out);
+  const test::ScratchDir scratch("serpenoid");
+  const fs::path out = scratch.path() / "grid";
   const auto r = run_snakebot("experiment serpenoid --grid-levels 2 --out '" + out.string() +
                               "' --set trial.steps=20 --threads 2 --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -209,7 +211,6 @@ TEST(ExperimentCliSerpenoid, TheGridHasEveryPointAndTheTunedGaitIsOneOfTheTenFit
   EXPECT_EQ(rechecked, 10);
   const auto fig = figures(out);
   EXPECT_EQ(fig.at("grid points (valid)").first.substr(0, 2), "32");
-  fs::remove_all(out);
 }
 
 }  // namespace

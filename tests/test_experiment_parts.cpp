@@ -16,6 +16,7 @@
 #include "gp/genome_controller.h"
 #include "gp/genome_xml.h"
 #include "sim/reference_gaits.h"
+#include "test_report_support.h"
 
 namespace snakebot::experiment {
 namespace {
@@ -87,8 +88,8 @@ TEST(ExperimentSerpenoid, ItsGenomeGivesTheSerpenoidsAngles) {
 }
 
 TEST(ExperimentRuns, JointSpreadTellsATravellingWaveFromJointsInUnison) {
-  const fs::path dir = fs::temp_directory_path() / ("snakebot_spread_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const test::ScratchDir scratch("spread");
+  const fs::path& dir = scratch.path();
   // An evolved rolling gait (sidewinding experiment, seed 9): every joint the same angles.
   std::ofstream(dir / "unison.xml") << "<genome><GenH><cos><time/></cos></GenH><GenV><sin><add><Pi/><time/></add></sin></GenV></genome>";
   const Config config = load_config();
@@ -97,12 +98,11 @@ TEST(ExperimentRuns, JointSpreadTellsATravellingWaveFromJointsInUnison) {
   const double wave = joint_spread(config, std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/sidewinding.xml");
   EXPECT_GT(wave, 0.5);
   EXPECT_LE(wave, 0.6 + 1e-12);
-  fs::remove_all(dir);
 }
 
 TEST(ExperimentGaits, FromAnExperimentARunOrAGenomeDirectory) {
-  const fs::path base = fs::temp_directory_path() / ("snakebot_gaits_" + std::to_string(::getpid()));
-  fs::remove_all(base);
+  const test::ScratchDir scratch("gaits");
+  const fs::path& base = scratch.path();
   for (const char* run : {"exp/runs/run_02", "exp/runs/run_01"}) {
     fs::create_directories(base / run);
     std::ofstream(base / run / "best.xml") << "<genome/>";
@@ -120,7 +120,6 @@ TEST(ExperimentGaits, FromAnExperimentARunOrAGenomeDirectory) {
   EXPECT_THROW(gaits_from((base / "empty").string()), UserError);
   EXPECT_THROW(gaits_from((base / "missing").string()), UserError);
   EXPECT_THROW(gaits_from(""), UserError);
-  fs::remove_all(base);
 }
 
 }  // namespace
