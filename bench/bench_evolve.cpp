@@ -1,7 +1,8 @@
 // The cost of evolution, generation by generation: a population of random genomes (ramped half-and-half,
-// as in generation 0) evaluated by the engine's ParallelEvaluator on 1 and on 2 threads, and the breeding
-// of a 200-member generation. Counters: evals_per_s (trials per wall second) and ode_share (time inside
-// ODE collide + step over wall time x threads: the part of the machine's time that is physics).
+// as in generation 0) scored by gp::Engine on 1 and on 2 threads, and the breeding of a 200-member
+// generation. Counters: genomes_per_s and trials_per_s (first and confirming trials) per wall second, and
+// ode_share (time inside ODE collide + step over wall time x threads: the part of the machine's time that
+// is physics). docs/PERFORMANCE.md has the figures.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -9,7 +10,7 @@
 
 #include "core/config.h"
 #include "gp/breed.h"
-#include "gp/parallel_eval.h"
+#include "gp/engine.h"
 #include "gp/tree_gen.h"
 #include "sim/world.h"
 #include "tasks/evaluate.h"
@@ -28,27 +29,45 @@ std::vector<gp::Genome> random_genomes(int count) {
   return gp::initial_population(rng, gp);
 }
 
-void BM_EvaluateGeneration(benchmark::State& state) {
+// A generation's scoring as gp::Engine does it (first trials in parallel, then the confirming trials the
+// ranking needs), of kBatch random genomes with an empty cache. Arg 0: threads; arg 1: fitness.confirm_top
+// in percent (100 = every genome confirmed); arg 2: 1 = without the exact savings (every trial run to its
+// full length), for comparison.
+void BM_ScoreGeneration(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
-  const Config config = load_config();
+  Config config = load_config();
+  config.fitness.confirm_top = static_cast<double>(state.range(1)) / 100.0;
+  const bool full_length = state.range(2) != 0;
   const std::vector<gp::Genome> genomes = random_genomes(kBatch);
-  std::vector<const gp::Genome*> batch;
-  for (const gp::Genome& g : genomes) batch.push_back(&g);
-  gp::ParallelEvaluator evaluate([&](const gp::Genome& g) { return tasks::evaluate(config, g); }, threads);
+  gp::Evaluator scoring = tasks::genome_evaluator(config);
+  if (full_length)
+    scoring.first = [&config](const gp::Genome& g) { return tasks::first_trial(config, g, {.to_full_length = true}); };
+  gp::Engine engine(config.gp, scoring, threads);
   double wall = 0;
-  long long ode_ns = 0;
+  long long ode_ns = 0, trials = 0;
   for (auto _ : state) {
+    gp::FitnessCache cache;
+    int simulated = 0, confirmed = 0;
     const long long ode0 = sim::ode_time_ns();
     const auto t0 = std::chrono::steady_clock::now();
-    const auto results = evaluate(batch);
+    const auto pop = engine.evaluate(genomes, cache, simulated, &confirmed);
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ode_ns += sim::ode_time_ns() - ode0;
-    benchmark::DoNotOptimize(results.data());
+    trials += simulated + confirmed;
+    benchmark::DoNotOptimize(pop.data());
   }
-  state.counters["evals_per_s"] = static_cast<double>(state.iterations()) * kBatch / wall;
+  state.counters["genomes_per_s"] = static_cast<double>(state.iterations()) * kBatch / wall;
+  state.counters["trials_per_s"] = static_cast<double>(trials) / wall;
   state.counters["ode_share"] = ode_ns * 1e-9 / (wall * threads);
 }
-BENCHMARK(BM_EvaluateGeneration)->Arg(1)->Arg(2)->Iterations(2)->UseRealTime()->Unit(benchmark::kSecond);
+BENCHMARK(BM_ScoreGeneration)
+    ->Args({1, 100, 0})
+    ->Args({2, 100, 0})
+    ->Args({2, 100, 1})
+    ->Args({2, 25, 0})
+    ->Iterations(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kSecond);
 
 // The GP's own work per generation (selection, crossover, mutation of 200 offspring), for comparison
 // with the ~20 s that 200 trials take on two cores.

@@ -45,6 +45,10 @@ struct ValidityParams {
   double max_airborne_s{};
   double max_com_rise_diameters{};
   double max_segment_speed{};
+  // Where the launch rule is judged in the worlds with obstacles a body can be lifted by or fall off
+  // (boxes, burial, rugged, pen): "flat" = on flat ground, in a trial of its own; "trial" = in the
+  // trial itself. The flat and tunnel worlds always judge it in the trial (docs/MODEL.md "Validity").
+  std::string launch_world;
 };
 
 // The arena around the body: ground plus obstacles (docs/WORLDS.md). Sizes are in segment diameters,
@@ -81,6 +85,7 @@ struct FitnessParams {
   std::string task;                 // any, forward, tunnel, head (docs/TASKS.md)
   double measure_from{};            // any/forward/tunnel: displacement counted from this fraction of the trial
   int confirm_finer{};              // the confirming trial's sub-steps = this x physics.substeps; 0 = none
+  double confirm_top{};             // evolution: the share of a generation, from the best, confirmed exactly
   double head_window{};             // head: the final fraction of the trial the elevation is averaged over
   double head_target_diameters{};   // head: the elevation that scores 100 (seed: ~3 diameters)
   double head_drift_weight{};       // head: fitness lost per unit of centre-of-mass drift, relative to elevation

@@ -162,7 +162,7 @@ void run_islands(const World& w, const ArchipelagoDirectory& dir, ArchipelagoRec
   const Config& config = dir.config();
   const GpParams local = island_gp(config.gp, w.rank);
   const std::string config_toml = to_toml(config);
-  gp::Engine engine(local, [&config](const gp::Genome& g) { return tasks::evaluate(config, g); }, run.threads);
+  gp::Engine engine(local, tasks::genome_evaluator(config), run.threads);
   for (;;) {
     MigrationCost cost;
     std::vector<MigrationRecord> arrivals;

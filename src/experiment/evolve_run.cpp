@@ -14,7 +14,7 @@ bool evolve(const gp::RunDirectory& run, gp::RunState& state, const EvolveRunOpt
   const Config& config = run.config();
   bool finished = false;
   {
-    gp::Engine engine(config.gp, [&config](const gp::Genome& g) { return tasks::evaluate(config, g); },
+    gp::Engine engine(config.gp, tasks::genome_evaluator(config),
                       options.threads);
     finished = engine.run(
         state,

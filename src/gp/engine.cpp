@@ -1,7 +1,10 @@
 #include "gp/engine.h"
 
 #include <chrono>
+#include <algorithm>
+#include <cmath>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "gp/breed.h"
 #include "gp/selection.h"
@@ -16,23 +19,61 @@ RunState new_run(const GpParams& gp, std::vector<Genome> seeds) {
   return state;
 }
 
-Engine::Engine(const GpParams& gp, Evaluator evaluate, int threads) : gp_(gp), parallel_(std::move(evaluate), threads) {}
+Engine::Engine(const GpParams& gp, Evaluator evaluate, int threads)
+    : gp_(gp), evaluate_(std::move(evaluate)), parallel_(threads) {}
 
-std::vector<Individual> Engine::evaluate(const std::vector<Genome>& population, FitnessCache& cache, int& simulated) {
+std::vector<Individual> Engine::evaluate(const std::vector<Genome>& population, FitnessCache& cache, int& simulated,
+                                         int* confirmed) {
   std::vector<Individual> pop(population.size());
-  std::vector<const Genome*> todo;               // distinct genomes not in the cache, first occurrence first
+  std::vector<const Genome*> todo;  // distinct genomes not in the cache, first occurrence first
+  std::vector<std::pair<std::string, const Genome*>> distinct;  // every distinct genome, first occurrence first
   std::unordered_map<std::string, std::size_t> todo_index;
+  std::unordered_set<std::string> seen;
   for (std::size_t i = 0; i < population.size(); ++i) {
     pop[i].genome = population[i];
     pop[i].key = canonical(population[i]);
+    if (seen.insert(pop[i].key).second) distinct.emplace_back(pop[i].key, &population[i]);
     if (!cache.contains(pop[i].key) && todo_index.emplace(pop[i].key, todo.size()).second)
       todo.push_back(&population[i]);
   }
-  const std::vector<sim::TrialResult> results = parallel_(todo);
+  const auto results =
+      parallel_.map<sim::TrialResult>(todo.size(), [&](std::size_t k) { return evaluate_.first(*todo[k]); });
   for (const auto& [key, k] : todo_index) cache.emplace(key, results[k]);
+  const int confirmations = confirm(distinct, cache);
   for (Individual& ind : pop) ind.result = cache.at(ind.key);
   simulated = static_cast<int>(todo.size());
+  if (confirmed) *confirmed = confirmations;
   return pop;
+}
+
+int Engine::confirm(const std::vector<std::pair<std::string, const Genome*>>& keys, FitnessCache& cache) {
+  if (!evaluate_.pending || keys.empty()) return 0;
+  // At least one place; 1.0 gives every place whatever the rounding.
+  const std::size_t best = std::clamp<std::size_t>(
+      static_cast<std::size_t>(std::ceil(evaluate_.confirm_top * static_cast<double>(keys.size()) - 1e-9)), 1, keys.size());
+  int confirmations = 0;
+  // Rounds: rank the distinct genomes by their current scores (a pending score is an upper bound: the
+  // confirming trial can only lower it); confirm, in one parallel batch, the pending ones among the best
+  // `best` places; repeat until those places hold confirmed scores only. Nothing below them can rise
+  // above them, so the best `best` genomes and their order are exactly what confirming every genome
+  // would give. The batches depend on the scores only, never on the number of threads.
+  while (true) {
+    std::vector<std::size_t> order(keys.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return better(cache.at(keys[a].first), cache.at(keys[b].first));
+    });
+    std::vector<std::size_t> batch;
+    for (std::size_t place = 0; place < std::min(best, order.size()); ++place)
+      if (evaluate_.pending(cache.at(keys[order[place]].first))) batch.push_back(order[place]);
+    if (batch.empty()) return confirmations;
+    const auto results = parallel_.map<sim::TrialResult>(batch.size(), [&](std::size_t k) {
+      const auto& [key, genome] = keys[batch[k]];
+      return evaluate_.confirm(*genome, cache.at(key));
+    });
+    for (std::size_t k = 0; k < batch.size(); ++k) cache[keys[batch[k]].first] = results[k];
+    confirmations += static_cast<int>(batch.size());
+  }
 }
 
 bool Engine::run(RunState& state, const Observer& observer, const std::function<bool()>& stop_requested) {

@@ -50,13 +50,20 @@ class Engine {
   // stop_requested() is true (returns false; `state` then continues exactly where it stopped).
   bool run(RunState& state, const Observer& observer, const std::function<bool()>& stop_requested);
 
-  // The population with every member's trial: cached ones looked up, the others simulated in parallel
-  // (each distinct genome once) and added to the cache. `simulated` receives how many trials ran.
-  std::vector<Individual> evaluate(const std::vector<Genome>& population, FitnessCache& cache, int& simulated);
+  // The population with every member's score: cached ones looked up, the others simulated in parallel
+  // (each distinct genome once) and added to the cache, then the confirming trials the ranking needs
+  // (Evaluator::confirm_best) run and their results replace the cached first trials. `simulated`
+  // receives how many genomes had their first trial; `confirmed`, if given, how many confirming trials ran.
+  std::vector<Individual> evaluate(const std::vector<Genome>& population, FitnessCache& cache, int& simulated,
+                                   int* confirmed = nullptr);
 
  private:
+  // Runs the confirming trials of evaluate() over the distinct genomes `keys` (first occurrence first).
+  int confirm(const std::vector<std::pair<std::string, const Genome*>>& keys, FitnessCache& cache);
+
   GpParams gp_;
-  ParallelEvaluator parallel_;
+  Evaluator evaluate_;
+  ParallelRunner parallel_;
 };
 
 }  // namespace snakebot::gp

@@ -7,22 +7,18 @@
 
 namespace snakebot::gp {
 
-ParallelEvaluator::ParallelEvaluator(Evaluator evaluate, int threads)
-    : evaluate_(std::move(evaluate)), threads_(threads), arena_(threads) {
-  if (threads < 1) throw std::invalid_argument("ParallelEvaluator: threads must be >= 1");
+ParallelRunner::ParallelRunner(int threads) : threads_(threads), arena_(threads) {
+  if (threads < 1) throw std::invalid_argument("ParallelRunner: threads must be >= 1");
 }
 
-std::vector<sim::TrialResult> ParallelEvaluator::operator()(const std::vector<const Genome*>& genomes) {
-  std::vector<sim::TrialResult> results(genomes.size());
-  // Grain 1: a trial takes ~0.2 s, so scheduling overhead is nothing and fine-grained stealing balances
-  // trials of unequal length.
+void ParallelRunner::for_each(std::size_t count, const std::function<void(std::size_t)>& job) {
+  // Grain 1: a trial takes 0.01-0.3 s, so scheduling overhead is nothing and fine-grained stealing
+  // balances trials of unequal length (early-ended launches, docs/PERFORMANCE.md "Parallel efficiency").
   arena_.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, genomes.size(), 1),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                        for (std::size_t i = r.begin(); i != r.end(); ++i) results[i] = evaluate_(*genomes[i]);
-                      });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i) job(i);
+    });
   });
-  return results;
 }
 
 }  // namespace snakebot::gp

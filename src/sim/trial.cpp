@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <optional>
 
 #include "sim/ode_runtime.h"
 #include "sim/scene.h"
@@ -58,7 +59,7 @@ void add_flag(TrialResult& r, const std::string& flag) {
 
 }  // namespace
 
-TrialResult run_trial(const Config& config, Controller& controller, FrameSink* sink) {
+TrialResult run_trial(const Config& config, Controller& controller, FrameSink* sink, TrialOptions options) {
   TrialResult result;
   std::unique_ptr<Scene> scene;
   try {
@@ -84,21 +85,40 @@ TrialResult run_trial(const Config& config, Controller& controller, FrameSink* s
   if (sink) sink->obstacles(world.obstacles());
   emit_frame(sink, 0, *scene, touched);
 
+  // Launch (docs/MODEL.md "Validity"): no segment supported for longer than max_airborne_s, or the centre
+  // of mass risen above its start by more than max_com_rise.
+  const double max_rise = config.validity.max_com_rise_diameters * diameter;
   double airborne = 0;
+  // The first rule the trial broke decides its flag. The physics cannot go on after a non-finite state or
+  // an explosion; after a launch it can, but the result is decided (fitness 0), so by default the trial
+  // ends there (docs/PERFORMANCE.md "Exact savings"). With options.to_full_length it runs on for the record,
+  // its figures frozen at the launch.
   const char* failure = nullptr;
+  bool broken = false;
+  int steps_run = 0;  // control steps completed before the trial was decided
+  struct Snapshot {
+    Vec3 com;
+    double head_height;
+  };
+  std::optional<Snapshot> at_launch;
+  const auto fail = [&](const char* flag) {
+    if (!failure) failure = flag;
+    broken = true;
+  };
+  const auto done = [&] { return broken || (failure && !options.to_full_length); };
   try {
-    for (int t = 0; t < config.trial.steps && !failure; ++t) {
+    for (int t = 0; t < config.trial.steps && !done(); ++t) {
       // Fig. 2 lines 16-25: the genome gives the desired angles at 20 Hz; beyond the stops they are clamped.
       controller.desired_angles(t, want_h, want_v);
-      for (int j = 0; j < joints && !failure; ++j)
-        if (!std::isfinite(want_h[j]) || !std::isfinite(want_v[j])) failure = "nonfinite";  // never fed to ODE
-      if (failure) break;
+      for (int j = 0; j < joints; ++j)
+        if (!std::isfinite(want_h[j]) || !std::isfinite(want_v[j])) fail("nonfinite");  // never fed to ODE
+      if (broken) break;
       for (int j = 0; j < joints; ++j) {
         want_h[j] = std::clamp(want_h[j], -stop, stop);
         want_v[j] = std::clamp(want_v[j], -stop, stop);
       }
       std::fill(touched.begin(), touched.end(), 0);
-      for (int s = 0; s < substeps && !failure; ++s) {
+      for (int s = 0; s < substeps && !done(); ++s) {
         // The servo (velocity proportional to the angle error, Fig. 2 lines 21-24) runs at the physics
         // rate, as a real servo's inner loop would; its torque is bounded by max_force.
         for (int j = 0; j < joints; ++j) {
@@ -107,35 +127,47 @@ TrialResult run_trial(const Config& config, Controller& controller, FrameSink* s
           body.set_velocity(j, vh, vv);
         }
         world.step(dt);  // Fig. 2 lines 28-32: dSpaceCollide + dWorldStep
-        failure = check_state(body, config.validity.max_segment_speed);
-        if (failure) break;
+        if (const char* flag = check_state(body, config.validity.max_segment_speed)) {
+          fail(flag);
+          break;
+        }
         for (int i = 0; i < body.segments(); ++i) touched[i] |= world.supported(i);
+        if (failure) continue;  // launched, running on for the record: the figures stay frozen
         airborne = world.any_supported() ? 0 : airborne + dt;
         result.max_airborne_s = std::max(result.max_airborne_s, airborne);
         result.max_com_rise = std::max(result.max_com_rise, centre_of_mass(body)[2] - result.com_start[2]);
+        if (options.judge_launch &&
+            (result.max_airborne_s > config.validity.max_airborne_s || result.max_com_rise > max_rise)) {
+          failure = "launch";
+          at_launch = Snapshot{centre_of_mass(body), dBodyGetPosition(body.sphere(body.segments() - 1))[2]};
+        }
       }
-      if (!failure) emit_frame(sink, t + 1, *scene, touched);
+      if (broken) break;
+      if (!failure) ++steps_run;
+      emit_frame(sink, t + 1, *scene, touched);
     }
   } catch (const OdeFailure&) {
-    failure = "nonfinite";
+    fail("nonfinite");
   }
 
   if (failure) {
     add_flag(result, failure);
     result.valid = false;
+  }
+  if (at_launch) {
+    result.com_end = at_launch->com;
+    result.head_height_final = at_launch->head_height;
+  } else if (failure) {
     return result;  // distances of a broken simulation mean nothing: they stay 0
+  } else {
+    result.com_end = centre_of_mass(body);
+    result.head_height_final = dBodyGetPosition(body.sphere(body.segments() - 1))[2];
   }
-  result.com_end = centre_of_mass(body);
-  result.head_height_final = dBodyGetPosition(body.sphere(body.segments() - 1))[2];
-  if (result.max_airborne_s > config.validity.max_airborne_s ||
-      result.max_com_rise > config.validity.max_com_rise_diameters * diameter) {
-    add_flag(result, "launch");
-    result.valid = false;
-  }
-
   const double dx = result.com_end[0] - result.com_start[0], dy = result.com_end[1] - result.com_start[1];
   result.distance = std::hypot(dx, dy);
-  result.velocity = result.distance / (config.trial.steps * config.trial.control_dt());
+  // A launched trial stopped early: its figures cover the control steps it completed (for the record only;
+  // it scores 0).
+  result.velocity = result.distance / (std::max(1, at_launch ? steps_run : config.trial.steps) * config.trial.control_dt());
   result.heading_deg = result.distance > 1e-9 ? std::atan2(std::abs(dx), std::abs(dy)) * 180.0 / std::numbers::pi : 0;
   return result;
 }

@@ -42,8 +42,11 @@ struct TrialResult {
   double distance = 0;      // horizontal (XY) displacement of the centre of mass over the trial
   double velocity = 0;      // distance / trial duration (units/s)
   double heading_deg = 0;   // angle of the displacement to the initial long axis (Y): 90 = sidewinding
+  // false when the trial broke a validity rule (docs/MODEL.md "Validity"); flags names the first rule it
+  // broke: "launch", "nonfinite" or "explosion". A launched trial's figures (distance, heading, ...) cover
+  // the trial up to the launch; a non-finite or exploded one has none (0).
   bool valid = true;
-  std::vector<std::string> flags;  // "launch", "nonfinite", "explosion", ...
+  std::vector<std::string> flags;
   Vec3 com_start{}, com_end{};
   double max_com_rise = 0;         // highest centre-of-mass rise above its start (units)
   double max_airborne_s = 0;       // longest time with no segment touching any support (s)
@@ -54,6 +57,17 @@ struct TrialResult {
   std::map<std::string, double> extra;
 };
 
-TrialResult run_trial(const Config& config, Controller& controller, FrameSink* sink = nullptr);
+struct TrialOptions {
+  // A trial stops at the physics step that decided it invalid (a launch, a non-finite state, an
+  // explosion): its fitness is 0 whatever follows. to_full_length runs a launched trial on to its last
+  // step (the sink sees every frame, for a replay); its result is the same, bit for bit.
+  bool to_full_length = false;
+  // false: the launch rule is not applied (tasks::evaluate judges it on flat ground instead, in the
+  // obstacle worlds; config validity.launch_world).
+  bool judge_launch = true;
+};
+
+TrialResult run_trial(const Config& config, Controller& controller, FrameSink* sink = nullptr,
+                      TrialOptions options = {});
 
 }  // namespace snakebot::sim

@@ -1,6 +1,7 @@
 #include "tasks/evaluate.h"
 
 #include <algorithm>
+#include <functional>
 
 #include "gp/genome_controller.h"
 #include "tasks/task.h"
@@ -26,20 +27,53 @@ class Tee : public sim::FrameSink {
   sim::FrameSink* sink_;
 };
 
-sim::TrialResult run_and_score(const Config& config, sim::Controller& controller, sim::FrameSink* sink) {
+// The worlds whose obstacles can lift the body or let it fall (docs/WORLDS.md).
+bool launch_judged_on_flat(const Config& config) {
+  const std::string& w = config.world.name;
+  return config.validity.launch_world == "flat" && (w == "boxes" || w == "burial" || w == "rugged" || w == "pen");
+}
+
+// Called with the trial's result before anything else runs the controller again.
+using AfterTrial = std::function<void(sim::TrialResult&)>;
+
+// The trial in the config's world, without its score: validity judged as evaluate.h says.
+sim::TrialResult run_judged(const Config& config, sim::Controller& controller, sim::FrameSink* sink,
+                            sim::TrialOptions options, const AfterTrial& after) {
+  const bool on_flat = launch_judged_on_flat(config);
+  options.judge_launch = !on_flat;
+  sim::TrialResult result = sim::run_trial(config, controller, sink, options);
+  if (after) after(result);
+  if (on_flat && result.valid) {
+    Config flat = config;
+    flat.world.name = "flat";
+    const sim::TrialResult judge = sim::run_trial(flat, controller, nullptr, {.to_full_length = options.to_full_length});
+    if (!judge.valid) {
+      result.valid = false;
+      for (const auto& flag : judge.flags) result.flags.push_back("flat:" + flag);
+    }
+  }
+  return result;
+}
+
+sim::TrialResult run_and_score(const Config& config, sim::Controller& controller, sim::FrameSink* sink,
+                               sim::TrialOptions options, const AfterTrial& after = {}) {
   std::unique_ptr<Task> task = make_task(config);
   Tee tee(*task, sink);
-  sim::TrialResult result = sim::run_trial(config, controller, &tee);
+  sim::TrialResult result = run_judged(config, controller, &tee, options, after);
   if (result.valid) task->score(result);
   return result;
 }
 
+bool pending(const Config& config, const sim::TrialResult& first) {
+  return config.fitness.confirm_finer > 0 && first.valid && first.fitness > 0 && !first.extra.contains("fitness_confirm");
+}
+
 // The confirming trial of evaluate.h, for a first result worth confirming.
 sim::TrialResult confirmed(const Config& config, sim::Controller& controller, sim::TrialResult result) {
-  if (config.fitness.confirm_finer == 0 || !result.valid || result.fitness <= 0) return result;
+  if (!pending(config, result)) return result;
   Config finer = config;
   finer.physics.substeps *= config.fitness.confirm_finer;
-  const sim::TrialResult confirm = run_and_score(finer, controller, nullptr);
+  const sim::TrialResult confirm = run_and_score(finer, controller, nullptr, {});
   result.extra["fitness_first"] = result.fitness;
   result.extra["fitness_confirm"] = confirm.fitness;
   if (!confirm.valid) {
@@ -52,17 +86,45 @@ sim::TrialResult confirmed(const Config& config, sim::Controller& controller, si
   return result;
 }
 
-}  // namespace
-
-sim::TrialResult evaluate(const Config& config, sim::Controller& controller, sim::FrameSink* sink) {
-  return confirmed(config, controller, run_and_score(config, controller, sink));
+sim::TrialResult first_genome_trial(const Config& config, gp::GenomeController& controller, sim::FrameSink* sink,
+                                    sim::TrialOptions options) {
+  return run_and_score(config, controller, sink, options,
+                       [&](sim::TrialResult& r) { r.nonfinite_outputs = controller.nonfinite_count(); });
 }
 
-sim::TrialResult evaluate(const Config& config, const gp::Genome& genome, sim::FrameSink* sink) {
+}  // namespace
+
+sim::TrialResult evaluate(const Config& config, sim::Controller& controller, sim::FrameSink* sink,
+                          sim::TrialOptions options) {
+  return confirmed(config, controller, run_and_score(config, controller, sink, options));
+}
+
+sim::TrialResult evaluate(const Config& config, const gp::Genome& genome, sim::FrameSink* sink,
+                          sim::TrialOptions options) {
   gp::GenomeController controller(genome);
-  sim::TrialResult result = run_and_score(config, controller, sink);
-  result.nonfinite_outputs = controller.nonfinite_count();
-  return confirmed(config, controller, std::move(result));
+  sim::TrialResult first = first_genome_trial(config, controller, sink, options);
+  return confirmed(config, controller, std::move(first));
+}
+
+sim::TrialResult first_trial(const Config& config, const gp::Genome& genome, sim::TrialOptions options) {
+  gp::GenomeController controller(genome);
+  return first_genome_trial(config, controller, nullptr, options);
+}
+
+bool confirmation_pending(const Config& config, const sim::TrialResult& first) { return pending(config, first); }
+
+sim::TrialResult confirm(const Config& config, const gp::Genome& genome, const sim::TrialResult& first) {
+  gp::GenomeController controller(genome);
+  return confirmed(config, controller, first);
+}
+
+gp::Evaluator genome_evaluator(const Config& config) {
+  gp::Evaluator e;
+  e.first = [config](const gp::Genome& g) { return first_trial(config, g); };
+  e.pending = [config](const sim::TrialResult& r) { return pending(config, r); };
+  e.confirm = [config](const gp::Genome& g, const sim::TrialResult& first) { return confirm(config, g, first); };
+  e.confirm_top = config.fitness.confirm_top;
+  return e;
 }
 
 }  // namespace snakebot::tasks

@@ -2,6 +2,12 @@
 // The fitness evaluation of seed Fig. 2: run the trial in the config's world with its damage
 // (sim::Scene), score it by the config's task (tasks::make_task, docs/TASKS.md).
 //
+// Launch in obstacle worlds: with validity.launch_world = "flat", a trial in boxes, burial, rugged or pen
+// is run without the launch rule, and the gait is judged by it in a trial of its own on flat ground (same
+// body, damage and physics); a launch there makes the trial invalid with the flag "flat:launch". An
+// obstacle that lifts the body or lets it fall is the world's doing, not the gait's (docs/MODEL.md
+// "Validity").
+//
 // With fitness.confirm_finer = F > 0, a valid trial that scored above 0 is run again with F times the
 // physics sub-steps (the confirming trial) and the result is the first trial's with
 //   fitness = the lower of the two fitnesses; valid = both valid, flags of an invalid confirming trial
@@ -11,6 +17,7 @@
 // give it (docs/TASKS.md "Confirming trial"). The sink sees the first trial only.
 #include "core/config.h"
 #include "gp/genome.h"
+#include "gp/parallel_eval.h"
 #include "sim/controller.h"
 #include "sim/trial.h"
 
@@ -18,8 +25,21 @@ namespace snakebot::tasks {
 
 // Any controller (hand-designed gaits and postures, tests). Its desired angles must depend on (t, j) only:
 // the confirming trial asks it again.
-sim::TrialResult evaluate(const Config& config, sim::Controller& controller, sim::FrameSink* sink = nullptr);
+sim::TrialResult evaluate(const Config& config, sim::Controller& controller, sim::FrameSink* sink = nullptr,
+                          sim::TrialOptions options = {});
 // A genome: its controller, and the count of its non-finite outputs (in the first trial) in the result.
-sim::TrialResult evaluate(const Config& config, const gp::Genome& genome, sim::FrameSink* sink = nullptr);
+sim::TrialResult evaluate(const Config& config, const gp::Genome& genome, sim::FrameSink* sink = nullptr,
+                          sim::TrialOptions options = {});
+
+// The two halves of evaluate(genome), for evolution's lazy confirmation (gp::Evaluator):
+// the first trial, scored;
+sim::TrialResult first_trial(const Config& config, const gp::Genome& genome, sim::TrialOptions options = {});
+// whether `first` still waits for its confirming trial (a valid trial scoring above 0, not yet confirmed);
+bool confirmation_pending(const Config& config, const sim::TrialResult& first);
+// the result of evaluate(genome) given the first trial's result.
+sim::TrialResult confirm(const Config& config, const gp::Genome& genome, const sim::TrialResult& first);
+
+// gp::Engine's scoring of genomes by the config: evaluate(), confirmed down to fitness.confirm_top.
+gp::Evaluator genome_evaluator(const Config& config);
 
 }  // namespace snakebot::tasks
