@@ -10,9 +10,9 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "dist/archipelago_directory.h"
 #include "dist/mpi_collectives.h"
-#include "gp/atomic_file.h"
 #include "gp/checkpoint.h"
 #include "gp/engine.h"
 #include "gp/genome_xml.h"
@@ -274,8 +274,8 @@ void resume_islands(const std::string& path, const IslandRun& run) {
   agree_or_throw(error);
   if (w.rank == 0) {
     // A job killed while replacing a file leaves its temporary behind; the files themselves are complete.
-    gp::remove_stale_temporaries(path);
-    for (int r = 0; r < w.islands; ++r) gp::remove_stale_temporaries(dir->island_dir(r));
+    remove_stale_temporaries(path);
+    for (int r = 0; r < w.islands; ++r) remove_stale_temporaries(dir->island_dir(r));
     if (!run.quiet)
       fmt::print(stderr, "evolve: resuming {} islands in {} at generation {}\n", w.islands, path, state.generation);
   }

@@ -3,12 +3,10 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "core/error.h"
-#include "gp/atomic_file.h"
+#include "core/files.h"
 
 namespace snakebot::dist {
 namespace {
@@ -85,19 +83,17 @@ ArchipelagoDirectory ArchipelagoDirectory::create(const std::string& dir, const 
     fs::create_directories(run.island_dir(r), ec);
     if (ec) throw UserError(fmt::format("{}: cannot create: {}", run.island_dir(r), ec.message()));
   }
-  gp::write_file_atomically(dir + "/config.toml", to_toml(config));
-  gp::write_file_atomically(dir + "/" + kRecord, record_json(record));
+  write_file_atomically(dir + "/config.toml", to_toml(config));
+  write_file_atomically(dir + "/" + kRecord, record_json(record));
   return run;
 }
 
 ArchipelagoDirectory ArchipelagoDirectory::open(const std::string& dir, ArchipelagoRecord& record) {
   const std::string path = dir + "/" + kRecord;
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
+  const std::optional<std::string> text = try_read_file(path);
+  if (!text)
     throw UserError(fmt::format("{}: cannot open: not an island run (evolve --islands --out writes it)", path));
-  std::stringstream text;
-  text << in.rdbuf();
-  record = parse_record(text.str(), path);
+  record = parse_record(*text, path);
   if (record.history.empty())
     throw UserError(fmt::format("{}: no generation finished yet, nothing to resume; start the run again", dir));
   if (record.stopped)
@@ -109,9 +105,9 @@ ArchipelagoDirectory ArchipelagoDirectory::open(const std::string& dir, Archipel
 void ArchipelagoDirectory::record_islands(const ArchipelagoRecord& record, const std::vector<IslandReport>& reports,
                                           const std::vector<std::string>& checkpoints) const {
   for (std::size_t r = 0; r < reports.size(); ++r) {
-    gp::write_file_atomically(island_path(static_cast<int>(r), "history.csv"), reports[r].history_csv);
-    gp::write_file_atomically(island_path(static_cast<int>(r), "best.xml"), reports[r].best_xml);
-    gp::write_file_atomically(checkpoint_path(static_cast<int>(r), record.slot()), checkpoints[r]);
+    write_file_atomically(island_path(static_cast<int>(r), "history.csv"), reports[r].history_csv);
+    write_file_atomically(island_path(static_cast<int>(r), "best.xml"), reports[r].best_xml);
+    write_file_atomically(checkpoint_path(static_cast<int>(r), record.slot()), checkpoints[r]);
   }
 }
 
@@ -119,10 +115,10 @@ void ArchipelagoDirectory::commit(const ArchipelagoRecord& record, const std::ve
   std::size_t best = 0;
   for (std::size_t r = 0; r < reports.size(); ++r)
     if (better_best(reports[r], reports[best])) best = r;
-  gp::write_file_atomically(dir_ + "/history.csv", combined_history_csv(record.history));
-  gp::write_file_atomically(dir_ + "/best.xml", reports[best].best_xml);
-  gp::write_file_atomically(dir_ + "/migration.log", migration_log(record.migrations));
-  gp::write_file_atomically(dir_ + "/" + kRecord, record_json(record));
+  write_file_atomically(dir_ + "/history.csv", combined_history_csv(record.history));
+  write_file_atomically(dir_ + "/best.xml", reports[best].best_xml);
+  write_file_atomically(dir_ + "/migration.log", migration_log(record.migrations));
+  write_file_atomically(dir_ + "/" + kRecord, record_json(record));
 }
 
 }  // namespace snakebot::dist

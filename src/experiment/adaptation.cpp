@@ -9,12 +9,12 @@
 
 #include "core/damage_spec.h"
 #include "core/error.h"
+#include "core/files.h"
 #include "experiment/experiments.h"
 #include "experiment/gait_source.h"
 #include "experiment/parallel_trials.h"
 #include "experiment/runs.h"
 #include "experiment/seed_figures.h"
-#include "gp/atomic_file.h"
 #include "gp/genome_xml.h"
 #include "report/convergence.h"
 #include "tasks/evaluate.h"
@@ -84,7 +84,7 @@ void adaptation_experiment(const ExperimentOptions& o, const Config& config, Sum
     std::vector<std::vector<std::string>> rows;
     for (std::size_t g = 0; g < curve.size(); ++g) rows.push_back({fmt::format("{}", g), fmt::format("{}", curve[g])});
     const std::string path = fmt::format("{}/recovery_k{}.csv", o.out, k);
-    gp::write_file_atomically(path, csv_table({"generation", "best"}, rows));
+    write_file_atomically(path, csv_table({"generation", "best"}, rows));
     curves.push_back(path);
     labels.push_back(fmt::format("{} damaged", k));
     const std::string joints = fmt::format("{}", fmt::join(damaged_joints(damaged.damage.spec, damaged.body.segments - 1), " "));

@@ -5,16 +5,14 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "cli/preset.h"
 #include "core/error.h"
+#include "core/files.h"
 #include "experiment/experiments.h"
 #include "experiment/gait_source.h"
 #include "experiment/summary.h"
-#include "gp/atomic_file.h"
 
 namespace fs = std::filesystem;
 
@@ -71,12 +69,9 @@ void claim_directory(const ExperimentOptions& o, const Config& config) {
   const std::string path = o.out + "/experiment.json";
   std::error_code ec;
   if (fs::exists(path)) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
     nlohmann::ordered_json saved;
     try {
-      saved = nlohmann::ordered_json::parse(text.str());
+      saved = nlohmann::ordered_json::parse(read_file(path));
     } catch (const nlohmann::json::exception&) {
       throw UserError(fmt::format("{}: not JSON; choose another --out", path));
     }
@@ -90,7 +85,7 @@ void claim_directory(const ExperimentOptions& o, const Config& config) {
     throw UserError(fmt::format("--out {}: exists and is not an experiment directory; choose another --out", o.out));
   fs::create_directories(o.out, ec);
   if (ec) throw UserError(fmt::format("--out {}: cannot create: {}", o.out, ec.message()));
-  gp::write_file_atomically(path, settings.dump(2) + "\n");
+  write_file_atomically(path, settings.dump(2) + "\n");
 }
 
 }  // namespace

@@ -5,11 +5,10 @@
 #include <algorithm>
 #include <filesystem>
 #include <numbers>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "experiment/evolve_run.h"
 #include "gp/checkpoint.h"
 #include "gp/genome_controller.h"
@@ -27,10 +26,10 @@ namespace snakebot::experiment {
 namespace {
 
 nlohmann::json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UserError(fmt::format("{}: cannot read", path));
+  const std::optional<std::string> text = try_read_file(path);
+  if (!text) throw UserError(fmt::format("{}: cannot read", path));
   try {
-    return nlohmann::json::parse(in);
+    return nlohmann::json::parse(*text);
   } catch (const nlohmann::json::exception& e) {
     throw UserError(fmt::format("{}: not JSON: {}", path, e.what()));
   }

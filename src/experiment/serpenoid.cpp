@@ -8,11 +8,11 @@
 #include <numeric>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "experiment/experiments.h"
 #include "experiment/parallel_trials.h"
 #include "experiment/runs.h"
 #include "experiment/seed_figures.h"
-#include "gp/atomic_file.h"
 #include "gp/genome_xml.h"
 #include "tasks/evaluate.h"
 
@@ -102,7 +102,7 @@ SerpenoidSearch tune_serpenoid(const Config& config, int levels, int threads, co
                     fmt::format("{}", p.params.omega_t), fmt::format("{}", p.params.omega_s),
                     fmt::format("{}", p.params.phase), fmt::format("{}", p.fitness), fmt::format("{:.2f}", p.heading_deg),
                     p.valid ? "1" : "0", p.fine_step_fitness < 0 ? "" : fmt::format("{}", p.fine_step_fitness)});
-  gp::write_file_atomically(dir + "/grid.csv", csv_table({"amp_h", "amp_v", "omega_t", "omega_s", "phase", "fitness",
+  write_file_atomically(dir + "/grid.csv", csv_table({"amp_h", "amp_v", "omega_t", "omega_s", "phase", "fitness",
                                                           "heading_deg", "valid", "fitness_4x_substeps"},
                                                          rows));
   const SerpenoidPoint& t = search.grid[search.tuned];

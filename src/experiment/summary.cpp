@@ -7,7 +7,7 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "gp/atomic_file.h"
+#include "core/files.h"
 
 namespace snakebot::experiment {
 namespace {
@@ -90,9 +90,9 @@ std::string Summary::figures_csv() const {
 
 void Summary::write(const std::string& dir) const {
   const std::string md = markdown(), csv = figures_csv();  // built (and checked) before anything is written
-  for (const auto& t : tables_) gp::write_file_atomically(dir + "/" + t.name + ".csv", csv_table(t.columns, t.rows));
-  gp::write_file_atomically(dir + "/summary.csv", csv);
-  gp::write_file_atomically(dir + "/summary.md", md);
+  for (const auto& t : tables_) write_file_atomically(dir + "/" + t.name + ".csv", csv_table(t.columns, t.rows));
+  write_file_atomically(dir + "/summary.csv", csv);
+  write_file_atomically(dir + "/summary.md", md);
 }
 
 std::string fixed(double value, int decimals) { return fmt::format("{:.{}f}", value, decimals); }

@@ -3,14 +3,12 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <set>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "core/error.h"
-#include "gp/atomic_file.h"
+#include "core/files.h"
 #include "gp/genome_xml.h"
 #include "sim/trial_json.h"
 
@@ -94,11 +92,9 @@ void write_checkpoint(const std::string& path, const std::string& config_toml, c
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UserError(fmt::format("{}: cannot open: no checkpoint to resume from", path));
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_checkpoint(text.str(), path);
+  const std::optional<std::string> text = try_read_file(path);
+  if (!text) throw UserError(fmt::format("{}: cannot open: no checkpoint to resume from", path));
+  return parse_checkpoint(*text, path);
 }
 
 }  // namespace snakebot::gp

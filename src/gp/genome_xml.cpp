@@ -8,20 +8,17 @@
 #include <libxml/tree.h>
 #include <libxml/xmlerror.h>
 #include <libxml/xmlschemas.h>
-#include <unistd.h>
 
-#include <cerrno>
 #include <charconv>
 #include <climits>
-#include <cmath>
-#include <cstdio>
 #include <cstring>
+#include <cmath>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
-#include <system_error>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "genome_xsd.h"
 
 namespace snakebot::gp {
@@ -31,8 +28,6 @@ namespace {
 const xmlChar* xml(const char* s) { return reinterpret_cast<const xmlChar*>(s); }
 std::string_view name_of(const xmlNode* n) { return reinterpret_cast<const char*>(n->name); }
 long line_of(const xmlNode* n) { return xmlGetLineNo(n); }
-std::string errno_text(int err) { return std::error_code(err, std::generic_category()).message(); }
-
 struct DocDeleter {
   void operator()(xmlDoc* d) const { xmlFreeDoc(d); }
 };
@@ -248,19 +243,7 @@ Genome parse_genome_xml(const std::string& text, const std::string& source_name)
   return g;
 }
 
-Genome read_genome_file(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) throw UserError(fmt::format("{}: cannot open: {}", path, errno_text(errno)));
-  std::string text;
-  char buf[1 << 16];
-  std::size_t got = 0;
-  while ((got = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, got);
-  const bool failed = std::ferror(f) != 0;
-  const int read_errno = errno;  // e.g. EISDIR: fopen succeeds on a directory, fread does not
-  std::fclose(f);
-  if (failed) throw UserError(fmt::format("{}: cannot read: {}", path, errno_text(read_errno)));
-  return parse_genome_xml(text, path);
-}
+Genome read_genome_file(const std::string& path) { return parse_genome_xml(read_file(path), path); }
 
 std::string genome_to_xml(const Genome& genome, const GenomeMeta& meta) {
   for (const Gene g : {Gene::H, Gene::V}) {
@@ -298,21 +281,7 @@ std::string genome_to_xml(const Genome& genome, const GenomeMeta& meta) {
 }
 
 void write_genome_file(const std::string& path, const Genome& genome, const GenomeMeta& meta) {
-  const std::string text = genome_to_xml(genome, meta);
-  const std::string tmp = fmt::format("{}.tmp.{}", path, ::getpid());
-  const auto cannot_write = [&](int err) {
-    std::remove(tmp.c_str());
-    throw UserError(fmt::format("{}: cannot write: {}", path, errno_text(err)));
-  };
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr) cannot_write(errno);
-  if (std::fwrite(text.data(), 1, text.size(), f) != text.size()) {
-    const int err = errno;
-    std::fclose(f);
-    cannot_write(err);
-  }
-  if (std::fclose(f) != 0) cannot_write(errno);  // fclose flushes: a full disk shows up here
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) cannot_write(errno);
+  write_file_atomically(path, genome_to_xml(genome, meta));
 }
 
 }  // namespace snakebot::gp

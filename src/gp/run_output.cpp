@@ -6,7 +6,7 @@
 
 #include "sim/trial_json.h"
 #include "core/error.h"
-#include "gp/atomic_file.h"
+#include "core/files.h"
 #include "gp/checkpoint.h"
 #include "gp/genome_xml.h"
 #include "gp/selection.h"

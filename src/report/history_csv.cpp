@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
+#include <optional>
+#include <sstream>
 
 #include "core/error.h"
+#include "core/files.h"
 
 namespace snakebot::report {
 namespace {
@@ -48,8 +50,9 @@ std::vector<double> History::numbers(const std::string& column) const {
 }
 
 History read_history_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UserError(path + ": cannot read");
+  const std::optional<std::string> text = try_read_file(path);
+  if (!text) throw UserError(path + ": cannot read");
+  std::istringstream in(*text);
   History h{path, {}, {}, {}};
   std::string line;
   int number = 0;

@@ -1,9 +1,9 @@
 #include "report/recording.h"
 
-#include <fstream>
-#include <sstream>
+#include <optional>
 
 #include "core/error.h"
+#include "core/files.h"
 
 namespace snakebot::report {
 namespace {
@@ -126,11 +126,9 @@ Recording recording_from_json(const ordered& j, const std::string& source) {
 std::string recording_text(const Recording& recording) { return to_json(recording).dump() + "\n"; }
 
 Recording read_recording_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UserError(path + ": cannot read the recording");
-  std::stringstream text;
-  text << in.rdbuf();
-  ordered j = ordered::parse(text.str(), nullptr, /*allow_exceptions=*/false);
+  const std::optional<std::string> text = try_read_file(path);
+  if (!text) throw UserError(path + ": cannot read the recording");
+  ordered j = ordered::parse(*text, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) throw UserError(path + ": not valid JSON");
   return recording_from_json(j, path);
 }

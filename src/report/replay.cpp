@@ -1,7 +1,7 @@
 #include "report/replay.h"
 
+#include "core/files.h"
 #include "gp/genome_xml.h"
-#include "report/atomic_output.h"
 #include "report/record.h"
 #include "report/replay_page.h"
 

@@ -11,7 +11,7 @@
 
 namespace snakebot::report {
 
-// Writes the directory atomically (report/atomic_output.h). Throws snakebot::UserError when it cannot.
+// Writes the directory atomically (core/files.h). Throws snakebot::UserError when it cannot.
 void write_replay(const Recording& recording, const std::string& out_dir, const FigureOptions& options = {});
 
 // Reads and records GENOME_PATH under `config`, then write_replay. A bad genome throws snakebot::UserError

@@ -4,12 +4,10 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "core/config.h"
 #include "core/error.h"
-#include "gp/atomic_file.h"
+#include "core/files.h"
 #include "gp/genome_xml.h"
 #include "report/convergence.h"
 #include "report/figures.h"
@@ -24,12 +22,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_svg(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+// Written just before by write_convergence_svg; an empty figure rather than no page if it is gone.
+std::string read_svg(const fs::path& path) { return try_read_file(path.string()).value_or(""); }
 
 std::string figure(const std::string& id, const std::string& svg, const std::string& caption) {
   return fmt::format("<figure id=\"{}\">\n{}<figcaption>{}</figcaption>\n</figure>\n", id, html::inline_svg(svg),
@@ -98,7 +92,7 @@ void write_run_report(const std::string& run_dir) {
              result_table(recording.result) + "<div class=\"figures\">\n" +
                  figure("figure-top_view", top_view_svg(recording), "The best gait from above (seed Fig. 3b/c).") +
                  "</div>\n");
-  gp::write_file_atomically((dir / "report.html").string(), page);
+  write_file_atomically((dir / "report.html").string(), page);
 }
 
 }  // namespace snakebot::report

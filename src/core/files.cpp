@@ -1,18 +1,23 @@
-#include "report/atomic_output.h"
+#include "core/files.h"
 
+#include <fmt/format.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
 
 #include "core/error.h"
 
-namespace snakebot::report {
+namespace snakebot {
 namespace fs = std::filesystem;
 namespace {
 
-std::string temp_name(const fs::path& p) { return p.string() + ".tmp." + std::to_string(::getpid()); }
+std::string errno_text(int err) { return std::error_code(err, std::generic_category()).message(); }
+
+std::string temp_name(const fs::path& p) { return fmt::format("{}.tmp.{}", p.string(), ::getpid()); }
 
 // Writes and closes `path`; false (with errno's reason in `why`) on any failure.
 bool write_whole(const fs::path& path, const std::string& contents, std::string& why) {
@@ -76,6 +81,43 @@ void replace_in_directory(const fs::path& dir, const std::vector<OutputFile>& fi
 
 }  // namespace
 
+std::optional<std::string> try_read_file(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) return std::nullopt;
+  std::string text;
+  char buf[1 << 16];
+  std::size_t got = 0;
+  while ((got = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, got);
+  const bool failed = std::ferror(f) != 0;
+  const int read_errno = errno;  // e.g. EISDIR: fopen succeeds on a directory, fread does not
+  std::fclose(f);
+  if (failed) throw UserError(fmt::format("{}: cannot read: {}", path, errno_text(read_errno)));
+  return text;
+}
+
+std::string read_file(const std::string& path) {
+  std::optional<std::string> text = try_read_file(path);
+  if (!text) throw UserError(fmt::format("{}: cannot open: {}", path, errno_text(errno)));
+  return std::move(*text);
+}
+
+void write_file_atomically(const std::string& path, std::string_view text) {
+  const std::string tmp = temp_name(path);
+  const auto cannot_write = [&](int err) {
+    std::remove(tmp.c_str());
+    fail(path, errno_text(err));
+  };
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (f == nullptr) cannot_write(errno);
+  if (std::fwrite(text.data(), 1, text.size(), f) != text.size()) {
+    const int err = errno;
+    std::fclose(f);
+    cannot_write(err);
+  }
+  if (std::fclose(f) != 0) cannot_write(errno);  // fclose flushes: a full disk shows up here
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) cannot_write(errno);
+}
+
 void write_files_atomically(const std::string& dir, const std::vector<OutputFile>& files) {
   std::error_code ec;
   const fs::file_status status = fs::status(dir, ec);
@@ -84,4 +126,12 @@ void write_files_atomically(const std::string& dir, const std::vector<OutputFile
   replace_in_directory(dir, files);
 }
 
-}  // namespace snakebot::report
+void remove_stale_temporaries(const std::string& dir) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && name.find(".tmp.") != std::string::npos) fs::remove(entry.path(), ec);
+  }
+}
+
+}  // namespace snakebot

@@ -1,0 +1,40 @@
+#pragma once
+// Reading and writing whole files, the one home of both for every layer.
+//
+// Output files are replaced, never rewritten in place: the text goes to PATH.tmp.<pid>, then rename() puts
+// it over PATH. A reader, or a run killed at any instant (SIGKILL included), sees the old file or the new
+// one -- "nothing is left half-written" (README, "Bad input"; docs/GP.md "Run directory").
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace snakebot {
+
+// The whole contents of `path`. Throws snakebot::UserError "PATH: cannot open: <reason>", or "PATH: cannot
+// read: <reason>" (e.g. a directory, which opens but does not read).
+std::string read_file(const std::string& path);
+
+// The same, but nullopt when `path` cannot be opened, for callers that say themselves what a missing file
+// means ("no checkpoint to resume from").
+std::optional<std::string> try_read_file(const std::string& path);
+
+// Throws snakebot::UserError "PATH: cannot write: <reason>" (and removes the temporary file) on failure.
+void write_file_atomically(const std::string& path, std::string_view text);
+
+// A set of output files written so that a failure leaves no half-written output. Everything is computed
+// in memory first; then:
+//   - a directory that does not exist yet is filled as DIR.tmp.PID next to it and renamed into place;
+//   - into an existing directory (re-running into the same --out, or a run directory) each file is
+//     written as NAME.tmp.PID and renamed over NAME, so every file is either old or new, never partial.
+// An existing directory is never removed: --out may point at a directory holding other files.
+using OutputFile = std::pair<std::string, std::string>;  // file name inside the directory, contents
+
+// Throws snakebot::UserError "DIR: cannot write: reason" (also when DIR exists and is not a directory).
+void write_files_atomically(const std::string& dir, const std::vector<OutputFile>& files);
+
+// Removes the PATH.tmp.<pid> files a killed process left in `dir` (not recursive).
+void remove_stale_temporaries(const std::string& dir);
+
+}  // namespace snakebot
