@@ -11,13 +11,13 @@
 
 #include "cli/commands.h"
 #include "cli/config_options.h"
-#include "cli/evolve_progress.h"
-#include "cli/preset.h"
 #include "cli/scenario_options.h"
 #include "cli/stop_signal.h"
 #include "core/error.h"
+#include "core/preset.h"
 #include "experiment/evolve_run.h"
 #include "gp/run_output.h"
+#include "gp/run_progress.h"
 #include "gp/seed_genomes.h"
 #ifdef SNAKEBOT_WITH_MPI
 #include "dist/island_command.h"
@@ -106,7 +106,7 @@ void run_evolve(const EvolveOptions& o) {
     std::fflush(stdout);
     std::exit(kInterruptedStatus);
   }
-  fmt::print("{}\n", summary_line(gp, state, run->dir()));
+  fmt::print("{}\n", gp::summary_line(gp, state, run->dir()));
   if (!o.quiet) fmt::print(stderr, "evolve: report in {}/report.html\n", run->dir());
 }
 

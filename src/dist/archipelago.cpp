@@ -16,6 +16,7 @@
 #include "gp/checkpoint.h"
 #include "gp/engine.h"
 #include "gp/genome_xml.h"
+#include "gp/run_progress.h"
 #include "tasks/evaluate.h"
 
 namespace snakebot::dist {
@@ -121,17 +122,26 @@ std::optional<gp::StopReason> archipelago_stop(const GpParams& gp, const std::ve
   return stop;
 }
 
+// The progress line of one population (gp/run_progress.h), with the island that holds the best, every
+// island's best, and the ranks the trials ran on.
 std::string progress_line(const GpParams& gp, const ArchipelagoRecord& record) {
   const ArchipelagoRow& row = record.history.back();
-  double elapsed = 0;
-  for (const ArchipelagoRow& a : record.history) elapsed += a.seconds;
-  std::string islands;
-  for (double b : row.island_best) islands += fmt::format(" {:.2f}", b);
-  const double rate = row.seconds > 0 ? row.evaluations / row.seconds : 0.0;
-  return fmt::format("gen {:>3}/{}  best {:.2f}{} (island {})  islands{}  trials {} new + {} cached  {:.1f}/s over {} "
-                     "ranks  elapsed {:.1f} s",
-                     row.generation, gp.generations, row.best, row.best_valid ? "" : " (invalid)", row.best_island,
-                     islands, row.evaluations, row.cache_hits, rate, record.islands, elapsed);
+  gp::Progress p;
+  p.generation = row.generation;
+  p.generations = gp.generations;
+  p.best = row.best;
+  p.best_valid = row.best_valid;
+  p.best_where = fmt::format(" (island {})", row.best_island);
+  p.population = "islands";
+  for (double b : row.island_best) p.population += fmt::format(" {:.2f}", b);
+  p.evaluations = row.evaluations;
+  p.cache_hits = row.cache_hits;
+  p.seconds = row.seconds;
+  p.rate_where = fmt::format(" over {} ranks", record.islands);
+  for (const ArchipelagoRow& a : record.history) p.elapsed += a.seconds;
+  p.generations_done = static_cast<int>(record.history.size());
+  p.stopped = record.stopped.has_value();
+  return gp::progress_line(p);
 }
 
 std::string summary_line(const GpParams& gp, const ArchipelagoRecord& record, const std::vector<IslandReport>& reports,

@@ -4,7 +4,7 @@
 
 #include <cstdio>
 
-#include "cli/evolve_progress.h"
+#include "gp/run_progress.h"
 #include "report/run_report.h"
 #include "tasks/evaluate.h"
 
@@ -20,7 +20,7 @@ bool evolve(const gp::RunDirectory& run, gp::RunState& state, const EvolveRunOpt
         state,
         [&](const gp::RunState& s, std::span<const gp::Individual> evaluated) {
           run.record(s, evaluated);
-          if (!options.quiet) fmt::print(stderr, "{}{}\n", options.label, cli::progress_line(config.gp, s));
+          if (!options.quiet) fmt::print(stderr, "{}{}\n", options.label, gp::progress_line(gp::progress_of(config.gp, s)));
         },
         options.stop_requested);
   }

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "cli/preset.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "core/preset.h"
 #include "experiment/experiments.h"
 #include "experiment/gait_source.h"
 #include "experiment/summary.h"
@@ -51,7 +51,7 @@ void check_options(const ExperimentOptions& o) {
 // The experiment's configuration: defaults < its preset (for an evolving one) < --config < --set < flags.
 Config experiment_config(const ExperimentOptions& o) {
   std::vector<std::string> overrides;
-  if (evolving(o.name)) overrides = cli::preset_overrides(o.name);
+  if (evolving(o.name)) overrides = preset_overrides(o.name);
   overrides.insert(overrides.end(), o.overrides.begin(), o.overrides.end());
   return load_config(o.config_files, overrides, o.scenario);
 }

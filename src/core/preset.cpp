@@ -1,4 +1,4 @@
-#include "cli/preset.h"
+#include "core/preset.h"
 
 #include <fmt/format.h>
 
@@ -12,7 +12,7 @@
 #include "preset_sidewinding_toml.h"
 #include "preset_tunnel_toml.h"
 
-namespace snakebot::cli {
+namespace snakebot {
 namespace {
 
 // To add a preset: configs/presets/NAME.toml, an embed_text line in CMakeLists.txt, an entry here.
@@ -52,4 +52,4 @@ std::vector<std::string> preset_overrides(const std::string& name) {
   return overrides;
 }
 
-}  // namespace snakebot::cli
+}  // namespace snakebot
