@@ -20,6 +20,7 @@
 #include "gp/run_progress.h"
 #include "gp/seed_genomes.h"
 #ifdef SNAKEBOT_WITH_MPI
+#include "cli/island_options.h"
 #include "dist/island_command.h"
 #endif
 
@@ -37,7 +38,7 @@ struct EvolveOptions {
   std::string seed_genomes;
   bool quiet = false;
 #ifdef SNAKEBOT_WITH_MPI
-  dist::IslandOptions islands;  // --islands and its settings (docs/CLUSTER.md)
+  IslandOptions islands;  // --islands and its settings (docs/CLUSTER.md)
 #endif
   CLI::App* command = nullptr;
   bool given(const char* option) const { return command->count(option) > 0; }
@@ -74,8 +75,16 @@ void run_evolve(const EvolveOptions& o) {
 #ifdef SNAKEBOT_WITH_MPI
   if (o.islands.enabled) {
     if (!o.resume.empty()) check_resume_options(o);
-    return dist::run_islands_command(o.islands, {o.resume, o.out.empty() ? default_out_dir() : o.out, o.seed_genomes,
-                                                 o.threads, o.quiet, [&o] { return new_run_config(o); }});
+    dist::IslandCommand command;
+    command.settings = o.islands.chosen_settings();
+    command.settings_given = o.islands.settings_given();
+    command.resume = o.resume;
+    command.out = o.out.empty() ? default_out_dir() : o.out;
+    command.seed_genomes = o.seed_genomes;
+    command.threads = o.threads;
+    command.quiet = o.quiet;
+    command.new_config = [&o] { return new_run_config(o); };
+    return dist::run_islands_command(command);
   }
 #endif
   gp::RunState state;

@@ -1,26 +1,19 @@
 #pragma once
-// `snakebot evolve --islands`: the flags of the island model and the entry point cmd_evolve.cpp hands the
-// run to. Built only with MPI (CMakeLists.txt, SNAKEBOT_WITH_MPI).
-#include <CLI/CLI.hpp>
+// `snakebot evolve --islands`: the entry point cmd_evolve.cpp hands the run to (its flags are in
+// cli/island_options.h). Built only with MPI (CMakeLists.txt, SNAKEBOT_WITH_MPI).
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "core/config.h"
 #include "dist/island_settings.h"
 
 namespace snakebot::dist {
 
-struct IslandOptions {
-  bool enabled = false;
-  IslandSettings settings;
-  std::string topology = "ring";
-  CLI::App* command = nullptr;
-
-  void add_to(CLI::App& command);
-};
-
-// What `evolve` knows of the run besides the island flags; `new_config` is called for a new run only.
-struct EvolveRun {
+// What `evolve --islands` was asked for; `new_config` is called for a new run only.
+struct IslandCommand {
+  IslandSettings settings;                  // of a new run; a resumed one keeps those of its archipelago.json
+  std::vector<std::string> settings_given;  // the island setting flags given, refused with --resume
   std::string resume;
   std::string out;
   std::string seed_genomes;
@@ -31,6 +24,6 @@ struct EvolveRun {
 
 // Initializes MPI, runs (or resumes) this rank's island, finalizes MPI. A snakebot::UserError comes out of
 // rank 0 only; the other ranks exit with status 2 after it, so the message is printed once.
-void run_islands_command(const IslandOptions& islands, const EvolveRun& run);
+void run_islands_command(const IslandCommand& command);
 
 }  // namespace snakebot::dist
