@@ -2,7 +2,7 @@
 // The moving genome of the report tests, and its recorded trial.
 #include "core/config.h"
 #include "gp/genome_xml.h"
-#include "report/record.h"
+#include "report/record_trial.h"
 
 namespace snakebot::test {
 

@@ -16,7 +16,7 @@
 #include "core/error.h"
 #include "core/preset.h"
 #include "experiment/evolve_run.h"
-#include "gp/run_output.h"
+#include "gp/run_directory.h"
 #include "gp/run_progress.h"
 #include "gp/seed_genomes.h"
 #ifdef SNAKEBOT_WITH_MPI

@@ -8,7 +8,7 @@
 #include "cli/commands.h"
 #include "cli/config_options.h"
 #include "cli/scenario_options.h"
-#include "report/replay.h"
+#include "report/replay_directory.h"
 
 namespace snakebot::cli {
 namespace {

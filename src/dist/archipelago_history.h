@@ -30,7 +30,7 @@ ArchipelagoRow combine(const std::vector<IslandReport>& reports);
 int generations_without_improvement(const std::vector<ArchipelagoRow>& rows);
 
 std::string combined_history_csv(const std::vector<ArchipelagoRow>& rows);
-// The format of the single-population history.csv, which gp/run_output.cpp keeps private to its file.
+// The format of the single-population history.csv, which gp/run_directory.cpp keeps private to its file.
 std::string island_history_csv(const std::vector<gp::GenerationStats>& history);
 
 nlohmann::ordered_json to_json(const ArchipelagoRow& row);

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "gp/engine.h"
-#include "gp/run_output.h"
+#include "gp/run_directory.h"
 
 namespace snakebot::experiment {
 

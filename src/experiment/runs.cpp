@@ -13,7 +13,7 @@
 #include "gp/checkpoint.h"
 #include "gp/genome_controller.h"
 #include "gp/genome_xml.h"
-#include "gp/run_output.h"
+#include "gp/run_directory.h"
 #include "gp/seed_genomes.h"
 #include "gp/termination.h"
 #include "report/history_csv.h"

@@ -13,8 +13,8 @@
 #include "report/figures.h"
 #include "report/history_csv.h"
 #include "report/html.h"
-#include "report/record.h"
-#include "report/replay.h"
+#include "report/record_trial.h"
+#include "report/replay_directory.h"
 #include "run_page_html.h"
 
 namespace snakebot::report {

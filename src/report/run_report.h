@@ -6,7 +6,7 @@
 namespace snakebot::report {
 
 // Writes, each atomically:
-//   RUN_DIR/replay/          the replay of best.xml under the run's own config.toml (report/replay.h)
+//   RUN_DIR/replay/          the replay of best.xml under the run's own config.toml (report/replay_directory.h)
 //   RUN_DIR/convergence.svg  best fitness per generation (seed Fig. 3a style)
 //   RUN_DIR/report.html      the convergence chart, the last generation, the best gait's numbers and top
 //                            view, and a link to replay/report.html

@@ -1,8 +1,8 @@
-#include "report/replay.h"
+#include "report/replay_directory.h"
 
 #include "core/files.h"
 #include "gp/genome_xml.h"
-#include "report/record.h"
+#include "report/record_trial.h"
 #include "report/replay_page.h"
 
 namespace snakebot::report {

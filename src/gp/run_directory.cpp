@@ -1,4 +1,4 @@
-#include "gp/run_output.h"
+#include "gp/run_directory.h"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,4 @@
-#include "report/record.h"
+#include "report/record_trial.h"
 
 #include "sim/trial_json.h"
 #include "tasks/evaluate.h"
