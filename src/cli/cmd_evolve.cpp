@@ -7,7 +7,6 @@
 #include <cstdlib>
 #include <ctime>
 #include <memory>
-#include <optional>
 
 #include "cli/commands.h"
 #include "cli/config_options.h"
@@ -18,7 +17,6 @@
 #include "experiment/evolve_run.h"
 #include "gp/run_directory.h"
 #include "gp/run_progress.h"
-#include "gp/seed_genomes.h"
 #ifdef SNAKEBOT_WITH_MPI
 #include "cli/island_options.h"
 #include "dist/island_command.h"
@@ -87,36 +85,30 @@ void run_evolve(const EvolveOptions& o) {
     return dist::run_islands_command(command);
   }
 #endif
+  if (!o.resume.empty()) check_resume_options(o);
   gp::RunState state;
-  std::optional<gp::RunDirectory> run;
-  if (!o.resume.empty()) {
-    check_resume_options(o);
-    run = gp::RunDirectory::resume(o.resume, state);
-  } else {
-    const Config config = new_run_config(o);
-    std::vector<gp::Genome> seeds;
-    if (!o.seed_genomes.empty()) seeds = gp::load_seed_genomes(o.seed_genomes, config.gp);
-    run = gp::RunDirectory::create(o.out.empty() ? default_out_dir() : o.out, config);
-    state = gp::new_run(config.gp, std::move(seeds));
-  }
-  const Config& config = run->config();
+  const gp::RunDirectory run =
+      o.resume.empty()
+          ? gp::RunDirectory::start(o.out.empty() ? default_out_dir() : o.out, new_run_config(o), o.seed_genomes, state)
+          : gp::RunDirectory::resume(o.resume, state);
+  const Config& config = run.config();
   const GpParams& gp = config.gp;
   if (!o.quiet)
     fmt::print(stderr, "evolve: {} {} at generation {}: population {}, generations up to {}, seed {}, {} threads\n",
-               o.resume.empty() ? "starting" : "resuming", run->dir(), state.generation, gp.population,
+               o.resume.empty() ? "starting" : "resuming", run.dir(), state.generation, gp.population,
                gp.generations, gp.seed, o.threads);
 
   const StopSignal stop;
   const bool finished =
-      experiment::evolve(*run, state, {o.threads, o.quiet, "", [&stop] { return stop.requested(); }});
+      experiment::evolve(run, state, {o.threads, o.quiet, "", [&stop] { return stop.requested(); }});
   if (!finished) {
     fmt::print(stderr, "evolve: stopped after generation {}; continue with: snakebot evolve --resume {}\n",
-               state.generation - 1, run->dir());
+               state.generation - 1, run.dir());
     std::fflush(stdout);
     std::exit(kInterruptedStatus);
   }
-  fmt::print("{}\n", gp::summary_line(gp, state, run->dir()));
-  if (!o.quiet) fmt::print(stderr, "evolve: report in {}/report.html\n", run->dir());
+  fmt::print("{}\n", gp::summary_line(gp, state, run.dir()));
+  if (!o.quiet) fmt::print(stderr, "evolve: report in {}/report.html\n", run.dir());
 }
 
 }  // namespace

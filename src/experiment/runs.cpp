@@ -14,7 +14,6 @@
 #include "gp/genome_controller.h"
 #include "gp/genome_xml.h"
 #include "gp/run_directory.h"
-#include "gp/seed_genomes.h"
 #include "gp/termination.h"
 #include "report/history_csv.h"
 #include "report/run_report.h"
@@ -120,19 +119,13 @@ std::vector<RunRecord> run_series(const std::string& base, int count, const Conf
     const std::string run_label = fmt::format("{}run {}/{} ", label, i + 1, count);
     if (!finished(dir)) {
       gp::RunState state;
-      std::optional<gp::RunDirectory> run;
-      if (fs::exists(dir + "/checkpoint.json")) {
-        run = gp::RunDirectory::resume(dir, state);
-        if (to_toml(run->config()) != to_toml(run_config))
-          throw UserError(fmt::format("{}: holds a run of another configuration; choose another --out", dir));
-      } else {
-        std::vector<gp::Genome> seeds;
-        if (!seed_genomes.empty()) seeds = gp::load_seed_genomes(seed_genomes, run_config.gp);
-        run = gp::RunDirectory::create(dir, run_config);
-        state = gp::new_run(run_config.gp, std::move(seeds));
-      }
+      const gp::RunDirectory run = fs::exists(dir + "/checkpoint.json")
+                                       ? gp::RunDirectory::resume(dir, state)
+                                       : gp::RunDirectory::start(dir, run_config, seed_genomes, state);
+      if (to_toml(run.config()) != to_toml(run_config))
+        throw UserError(fmt::format("{}: holds a run of another configuration; choose another --out", dir));
       if (!options.quiet) fmt::print(stderr, "experiment: {}in {}\n", run_label, dir);
-      if (!evolve(*run, state, {options.threads, options.quiet, run_label, options.stop_requested}))
+      if (!evolve(run, state, {options.threads, options.quiet, run_label, options.stop_requested}))
         throw Interrupted{};
     }
     records.push_back(read_and_recheck_run(dir));

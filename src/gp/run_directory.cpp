@@ -9,6 +9,7 @@
 #include "core/files.h"
 #include "gp/checkpoint.h"
 #include "gp/genome_xml.h"
+#include "gp/seed_genomes.h"
 #include "gp/selection.h"
 
 namespace snakebot::gp {
@@ -54,6 +55,15 @@ RunDirectory RunDirectory::create(const std::string& dir, const Config& config) 
   fs::create_directories(run.path(kGenerations), ec);
   if (ec) throw UserError(fmt::format("{}: cannot create: {}", run.path(kGenerations), ec.message()));
   write_file_atomically(run.path(kConfig), to_toml(config));
+  return run;
+}
+
+RunDirectory RunDirectory::start(const std::string& dir, const Config& config, const std::string& seed_genomes,
+                                 RunState& state) {
+  std::vector<Genome> seeds;
+  if (!seed_genomes.empty()) seeds = load_seed_genomes(seed_genomes, config.gp);
+  RunDirectory run = create(dir, config);
+  state = new_run(config.gp, std::move(seeds));
   return run;
 }
 

@@ -21,6 +21,11 @@ class RunDirectory {
   // `dir` already holds a checkpoint (that run is continued with --resume) or cannot be created.
   static RunDirectory create(const std::string& dir, const Config& config);
 
+  // A new run: `state` at generation 0, its first slots the *.xml genomes of directory `seed_genomes` (none
+  // when empty; read first, so that a bad one leaves nothing behind), in a directory made by create().
+  static RunDirectory start(const std::string& dir, const Config& config, const std::string& seed_genomes,
+                            RunState& state);
+
   // The run in `dir`, to resume: its configuration from config.toml, which must equal the checkpoint's,
   // and its state from checkpoint.json. Throws snakebot::UserError when there is no usable checkpoint, the
   // two configurations differ, or the run has already finished.
