@@ -43,8 +43,10 @@ std::string describe(const toml::node& n) {
   return os.str();
 }
 
-template <class Section>
-Field int_field(std::string path, Section Config::*section, int Section::*m, long long lo, long long hi) {
+// An integer key stored as int or long long; the range is checked on the 64-bit value TOML reads, so an
+// int field never wraps.
+template <class Section, class Int>
+Field int_field(std::string path, Section Config::*section, Int Section::*m, long long lo, long long hi) {
   Field f;
   f.path = path;
   f.set = [=](Config& c, const toml::node& n, const std::string& where) {
@@ -52,22 +54,7 @@ Field int_field(std::string path, Section Config::*section, int Section::*m, lon
     if (!v) throw UserError(fmt::format("{}: {}: expected an integer, got {}", where, path, describe(n)));
     if (*v < lo || *v > hi)
       throw UserError(fmt::format("{}: {}: {} is out of range [{}, {}]", where, path, *v, lo, hi));
-    member(c, section, m) = static_cast<int>(*v);
-  };
-  f.get = [=](const Config& c) { return fmt::format("{}", c.*section.*m); };
-  return f;
-}
-
-template <class Section>
-Field i64_field(std::string path, Section Config::*section, long long Section::*m, long long lo, long long hi) {
-  Field f;
-  f.path = path;
-  f.set = [=](Config& c, const toml::node& n, const std::string& where) {
-    auto v = n.value_exact<int64_t>();
-    if (!v) throw UserError(fmt::format("{}: {}: expected an integer, got {}", where, path, describe(n)));
-    if (*v < lo || *v > hi)
-      throw UserError(fmt::format("{}: {}: {} is out of range [{}, {}]", where, path, *v, lo, hi));
-    member(c, section, m) = *v;
+    member(c, section, m) = static_cast<Int>(*v);
   };
   f.get = [=](const Config& c) { return fmt::format("{}", c.*section.*m); };
   return f;
@@ -154,7 +141,7 @@ const std::vector<Field>& fields() {
       real_field("validity.max_com_rise_diameters", &C::validity, &ValidityParams::max_com_rise_diameters, 0, 1e6),
       real_field("validity.max_segment_speed", &C::validity, &ValidityParams::max_segment_speed, 0, 1e6),
       choice_field("world.name", &C::world, &WorldParams::name, {"flat", "boxes", "burial", "rugged", "pen", "tunnel"}),
-      i64_field("world.seed", &C::world, &WorldParams::seed, 0, std::numeric_limits<int64_t>::max()),
+      int_field("world.seed", &C::world, &WorldParams::seed, 0, std::numeric_limits<int64_t>::max()),
       int_field("world.box_count", &C::world, &WorldParams::box_count, 0, 10000),
       real_field("world.box_size_diameters", &C::world, &WorldParams::box_size_diameters, 0.05, 20),
       real_field("world.box_mass", &C::world, &WorldParams::box_mass, 1e-3, 1e3),
@@ -191,7 +178,7 @@ const std::vector<Field>& fields() {
       int_field("gp.init_max_depth", &C::gp, &GpParams::init_max_depth, 1, 30),
       int_field("gp.max_depth", &C::gp, &GpParams::max_depth, 1, 60),
       int_field("gp.max_nodes", &C::gp, &GpParams::max_nodes, 1, 100000),
-      i64_field("gp.seed", &C::gp, &GpParams::seed, 0, std::numeric_limits<int64_t>::max()),
+      int_field("gp.seed", &C::gp, &GpParams::seed, 0, std::numeric_limits<int64_t>::max()),
   };
   return all;
 }
