@@ -106,7 +106,7 @@ IslandReport report(const Config& config, int rank, const gp::RunState& state,
   r.best_xml = gp::genome_to_xml(state.best->genome, best_meta(config, rank, state));
   r.stopped = state.stopped;
   r.arrivals = std::move(arrivals);
-  r.history_csv = island_history_csv(state.history);
+  r.history_csv = gp::history_csv(state.history);
   return r;
 }
 

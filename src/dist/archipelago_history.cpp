@@ -3,16 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <limits>
 
+#include "core/json_row.h"
 #include "gp/selection.h"
 
 namespace snakebot::dist {
 namespace {
-
-double number(const nlohmann::ordered_json& j) {
-  return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
-}
 
 sim::TrialResult as_result(bool valid, double fitness) {
   sim::TrialResult r;
@@ -83,17 +79,6 @@ std::string combined_history_csv(const std::vector<ArchipelagoRow>& rows) {
   return out;
 }
 
-std::string island_history_csv(const std::vector<gp::GenerationStats>& history) {
-  std::string out =
-      "generation,best,mean,median,worst,best_size,mean_size,evaluations,cache_hits,best_valid,best_heading_deg,"
-      "seconds\n";
-  for (const gp::GenerationStats& s : history)
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{:.3f}\n", s.generation, s.best, s.mean, s.median, s.worst,
-                       s.best_size, s.mean_size, s.evaluations, s.cache_hits, s.best_valid ? 1 : 0,
-                       s.best_heading_deg, s.seconds);
-  return out;
-}
-
 nlohmann::ordered_json to_json(const ArchipelagoRow& a) {
   return {{"generation", a.generation}, {"best", a.best}, {"mean", a.mean}, {"median", a.median},
           {"worst", a.worst}, {"best_island", a.best_island}, {"best_valid", a.best_valid},
@@ -102,19 +87,20 @@ nlohmann::ordered_json to_json(const ArchipelagoRow& a) {
 }
 
 ArchipelagoRow archipelago_row_from_json(const nlohmann::ordered_json& j) {
+  const JsonRow row(j);
   ArchipelagoRow a;
-  a.generation = j.at("generation").get<int>();
-  a.best = number(j.at("best"));
-  a.mean = number(j.at("mean"));
-  a.median = number(j.at("median"));
-  a.worst = number(j.at("worst"));
-  a.best_island = j.at("best_island").get<int>();
-  a.best_valid = j.at("best_valid").get<bool>();
-  a.best_heading_deg = number(j.at("best_heading_deg"));
-  a.evaluations = j.at("evaluations").get<int>();
-  a.cache_hits = j.at("cache_hits").get<int>();
-  for (const auto& b : j.at("island_best")) a.island_best.push_back(number(b));
-  a.seconds = number(j.at("seconds"));
+  row.read("generation", a.generation);
+  row.read("best", a.best);
+  row.read("mean", a.mean);
+  row.read("median", a.median);
+  row.read("worst", a.worst);
+  row.read("best_island", a.best_island);
+  row.read("best_valid", a.best_valid);
+  row.read("best_heading_deg", a.best_heading_deg);
+  row.read("evaluations", a.evaluations);
+  row.read("cache_hits", a.cache_hits);
+  row.read("island_best", a.island_best);
+  row.read("seconds", a.seconds);
   return a;
 }
 

@@ -29,9 +29,8 @@ ArchipelagoRow combine(const std::vector<IslandReport>& reports);
 // to the global best): 0 when the last row set a new best. Rows compare like gp::better.
 int generations_without_improvement(const std::vector<ArchipelagoRow>& rows);
 
+// history.csv of the archipelago; each island's is gp::history_csv.
 std::string combined_history_csv(const std::vector<ArchipelagoRow>& rows);
-// The format of the single-population history.csv, which gp/run_directory.cpp keeps private to its file.
-std::string island_history_csv(const std::vector<gp::GenerationStats>& history);
 
 nlohmann::ordered_json to_json(const ArchipelagoRow& row);
 ArchipelagoRow archipelago_row_from_json(const nlohmann::ordered_json& j);

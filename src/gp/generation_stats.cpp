@@ -1,9 +1,11 @@
 #include "gp/generation_stats.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
-#include <limits>
 #include <stdexcept>
-#include <vector>
+
+#include "core/json_row.h"
 
 namespace snakebot::gp {
 
@@ -42,24 +44,34 @@ nlohmann::ordered_json to_json(const GenerationStats& s) {
 }
 
 GenerationStats generation_stats_from_json(const nlohmann::ordered_json& j) {
-  // JSON has no NaN: nlohmann writes it as null (e.g. the heading of a snake that did not move).
-  auto number = [](const nlohmann::ordered_json& x) {
-    return x.is_null() ? std::numeric_limits<double>::quiet_NaN() : x.get<double>();
-  };
+  const JsonRow row(j);
   GenerationStats s;
-  s.generation = j.at("generation").get<int>();
-  s.best = number(j.at("best"));
-  s.mean = number(j.at("mean"));
-  s.median = number(j.at("median"));
-  s.worst = number(j.at("worst"));
-  s.best_size = j.at("best_size").get<int>();
-  s.mean_size = number(j.at("mean_size"));
-  s.evaluations = j.at("evaluations").get<int>();
-  s.cache_hits = j.at("cache_hits").get<int>();
-  s.best_valid = j.at("best_valid").get<bool>();
-  s.best_heading_deg = number(j.at("best_heading_deg"));
-  s.seconds = number(j.at("seconds"));
+  row.read("generation", s.generation);
+  row.read("best", s.best);
+  row.read("mean", s.mean);
+  row.read("median", s.median);
+  row.read("worst", s.worst);
+  row.read("best_size", s.best_size);
+  row.read("mean_size", s.mean_size);
+  row.read("evaluations", s.evaluations);
+  row.read("cache_hits", s.cache_hits);
+  row.read("best_valid", s.best_valid);
+  row.read("best_heading_deg", s.best_heading_deg);
+  row.read("seconds", s.seconds);
   return s;
+}
+
+// Doubles as fmt "{}" (the shortest text that reads back exactly), so equal runs give equal files; seconds
+// stay last, the one column that differs between equal runs.
+std::string history_csv(const std::vector<GenerationStats>& history) {
+  std::string out =
+      "generation,best,mean,median,worst,best_size,mean_size,evaluations,cache_hits,best_valid,best_heading_deg,"
+      "seconds\n";
+  for (const GenerationStats& s : history)
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{:.3f}\n", s.generation, s.best, s.mean, s.median, s.worst,
+                       s.best_size, s.mean_size, s.evaluations, s.cache_hits, s.best_valid ? 1 : 0,
+                       s.best_heading_deg, s.seconds);
+  return out;
 }
 
 }  // namespace snakebot::gp

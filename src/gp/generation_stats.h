@@ -2,6 +2,8 @@
 // One row of history.csv: what a generation achieved and what it cost.
 #include <nlohmann/json.hpp>
 #include <span>
+#include <string>
+#include <vector>
 
 #include "gp/individual.h"
 
@@ -26,5 +28,8 @@ GenerationStats summarize(int generation, std::span<const Individual> pop, std::
 // The JSON form of a row, as checkpoints and island reports store it; NaN (written as null) reads back as NaN.
 nlohmann::ordered_json to_json(const GenerationStats& s);
 GenerationStats generation_stats_from_json(const nlohmann::ordered_json& j);
+
+// history.csv of a run (docs/GP.md "Run directory"), one row per generation; also each island's.
+std::string history_csv(const std::vector<GenerationStats>& history);
 
 }  // namespace snakebot::gp

@@ -21,18 +21,6 @@ constexpr const char* kCheckpoint = "checkpoint.json";
 constexpr const char* kConfig = "config.toml";
 constexpr const char* kGenerations = "generations";
 
-// Doubles as fmt "{}" (the shortest text that reads back exactly), so equal runs give equal files.
-std::string history_csv(const std::vector<GenerationStats>& history) {
-  std::string out =
-      "generation,best,mean,median,worst,best_size,mean_size,evaluations,cache_hits,best_valid,best_heading_deg,"
-      "seconds\n";
-  for (const GenerationStats& s : history)
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{:.3f}\n", s.generation, s.best, s.mean, s.median, s.worst,
-                       s.best_size, s.mean_size, s.evaluations, s.cache_hits, s.best_valid ? 1 : 0,
-                       s.best_heading_deg, s.seconds);
-  return out;
-}
-
 GenomeMeta meta(const Config& config, int generation, const sim::TrialResult& r) {
   return {{"seed", fmt::format("{}", config.gp.seed)},
           {"generation", fmt::format("{}", generation)},
