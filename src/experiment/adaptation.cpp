@@ -12,9 +12,9 @@
 #include "core/files.h"
 #include "experiment/experiments.h"
 #include "experiment/gait_source.h"
+#include "experiment/paper_figures.h"
 #include "experiment/parallel_trials.h"
 #include "experiment/runs.h"
-#include "experiment/seed_figures.h"
 #include "gp/genome_xml.h"
 #include "report/convergence.h"
 #include "tasks/evaluate.h"
@@ -70,8 +70,8 @@ void adaptation_experiment(const ExperimentOptions& o, const Config& config, Sum
            "seed"},
           {}};
   std::vector<std::string> curves, labels;
-  for (std::size_t level = 0; level < std::size(seed::kDamageLevels); ++level) {
-    const int k = seed::kDamageLevels[level];
+  for (std::size_t level = 0; level < std::size(paper::kDamageLevels); ++level) {
+    const int k = paper::kDamageLevels[level];
     std::vector<std::string> overrides = o.overrides;
     overrides.push_back(fmt::format("damage.spec=k:{}", k));
     const Config damaged = load_config(o.config_files, overrides, o.scenario);
@@ -91,9 +91,9 @@ void adaptation_experiment(const ExperimentOptions& o, const Config& config, Sum
     const std::string reached_text =
         reached == curve.end() ? "not reached" : fmt::format("{}", reached - curve.begin());
     t.rows.push_back({fmt::format("{}", k), joints, fixed(curve.front(), 1), fixed(final_stats.mean, 1),
-                      fixed(final_stats.sd, 1), reached_text, seed::kRecovery[level]});
+                      fixed(final_stats.sd, 1), reached_text, paper::kRecovery[level]});
     s.figure({fmt::format("recovery with {} damaged joint{} (%)", k, k > 1 ? "s" : ""), mean_sd_range(final_stats, 1),
-              seed::kRecovery[level],
+              paper::kRecovery[level],
               fmt::format("generation 0: {:.1f} %; mean reaches 100 %: {}", curve.front(), reached_text)});
   }
   report::write_convergence_svg(curves, o.out + "/recovery.svg",

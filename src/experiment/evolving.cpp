@@ -8,8 +8,8 @@
 
 #include "experiment/experiments.h"
 #include "experiment/gait_source.h"
+#include "experiment/paper_figures.h"
 #include "experiment/runs.h"
-#include "experiment/seed_figures.h"
 #include "experiment/serpenoid.h"
 #include "report/convergence.h"
 
@@ -71,14 +71,14 @@ std::optional<Stats> sidewinding_baseline(const ExperimentOptions& o) {
   return stats_of(best);
 }
 
-void compare_with_sidewinding(const ExperimentOptions& o, const Stats& ours, const char* seed_words, Summary& s) {
+void compare_with_sidewinding(const ExperimentOptions& o, const Stats& ours, const char* paper_words, Summary& s) {
   const auto baseline = sidewinding_baseline(o);
   if (!baseline) {
-    s.figure({"mean best / sidewinding mean best", "n/a", seed_words, "give --from DIR of a sidewinding experiment"});
+    s.figure({"mean best / sidewinding mean best", "n/a", paper_words, "give --from DIR of a sidewinding experiment"});
     return;
   }
-  s.figure({"sidewinding mean best fitness (--from)", mean_sd_range(*baseline), seed::kSidewindingFitness, o.from});
-  s.figure({"mean best / sidewinding mean best", fixed(ours.mean / baseline->mean, 3), seed_words, ""});
+  s.figure({"sidewinding mean best fitness (--from)", mean_sd_range(*baseline), paper::kSidewindingFitness, o.from});
+  s.figure({"mean best / sidewinding mean best", fixed(ours.mean / baseline->mean, 3), paper_words, ""});
 }
 
 }  // namespace
@@ -112,11 +112,11 @@ void evolving_experiment(const ExperimentOptions& o, const Config& config, Summa
                           "runs/run_NN/report.html.",
                           count, o.seed, o.seed + count - 1, config.fitness.task, config.world.name,
                           config.gp.population, config.gp.generations));
-  // Where the seed shows the convergence of this experiment's runs.
-  const std::string seed_figure = o.name == "sidewinding" ? "Fig. 3a" : o.name == "forward" ? "Fig. 5" :
+  // Where the paper shows the convergence of this experiment's runs.
+  const std::string paper_figure = o.name == "sidewinding" ? "Fig. 3a" : o.name == "forward" ? "Fig. 5" :
                                   o.name == "tunnel"      ? "Fig. 6a" : "Fig. 7";
   s.figure({"runs", fmt::format("{}", count), o.name == "head" ? "not stated" : "10", ""});
-  s.figure({"best fitness per run", mean_sd_range(best), "not given as a number (" + seed_figure + ")",
+  s.figure({"best fitness per run", mean_sd_range(best), "not given as a number (" + paper_figure + ")",
             "mean +- sd (min .. max); 100 = two body lengths per trial"});
   s.figure({"best fitness at 4x physics sub-steps", mean_sd_range(fine), "not in the seed",
             "the same gaits re-evaluated; a large drop means an integrator artefact"});
@@ -127,7 +127,7 @@ void evolving_experiment(const ExperimentOptions& o, const Config& config, Summa
 
   if (o.name == "sidewinding") {
     s.figure({"runs whose best sidewinds (heading_deg >= 60)", fmt::format("{}/{}", sidewinders, count),
-              seed::kSidewindingRuns, "heading: angle of the displacement to the initial long axis"});
+              paper::kSidewindingRuns, "heading: angle of the displacement to the initial long axis"});
     s.figure({"heading_deg of the best gaits", mean_sd_range(heading, 1), "~90 (sidewinding)", ""});
     int rolling = 0;
     for (const auto& r : runs)
@@ -137,32 +137,32 @@ void evolving_experiment(const ExperimentOptions& o, const Config& config, Summa
               fmt::format("joint_spread_rad < {} (runs.csv; docs/EXPERIMENTS.md)", kUnisonSpread)});
     const SerpenoidSearch serpenoid = tune_serpenoid(config, o.grid_levels, o.threads, o.out + "/serpenoid");
     const double tuned = serpenoid.tuned_score();
-    s.figure({"tuned serpenoid fitness (best human design)", fixed(tuned), seed::kSerpenoid,
+    s.figure({"tuned serpenoid fitness (best human design)", fixed(tuned), paper::kSerpenoid,
               fmt::format("grid of {} points, serpenoid/best.xml", serpenoid.grid.size())});
-    s.figure({"evolved mean best / tuned serpenoid", tuned > 0 ? fixed(best.mean / tuned, 3) : "n/a", seed::kSerpenoid, ""});
-    s.figure({"evolved max best / tuned serpenoid", tuned > 0 ? fixed(best.max / tuned, 3) : "n/a", seed::kSerpenoid, ""});
+    s.figure({"evolved mean best / tuned serpenoid", tuned > 0 ? fixed(best.mean / tuned, 3) : "n/a", paper::kSerpenoid, ""});
+    s.figure({"evolved max best / tuned serpenoid", tuned > 0 ? fixed(best.max / tuned, 3) : "n/a", paper::kSerpenoid, ""});
   } else if (o.name == "forward") {
     s.figure({"heading_deg of the best gaits", mean_sd_range(heading, 1), "forward (~0)", "0 = along the long axis"});
-    compare_with_sidewinding(o, best, seed::kForward, s);
+    compare_with_sidewinding(o, best, paper::kForward, s);
   } else if (o.name == "tunnel") {
     const Stats inside = stats_of(extra_column(runs, "tunnel_inside_velocity"));
     const Stats after = stats_of(extra_column(runs, "tunnel_after_velocity"));
     int over = 0;
     for (double v : extra_column(runs, "tunnel_over_wall")) over += v > 0;
     s.figure({"velocity inside the tunnel (units/s)", mean_sd_range(inside, 3), "fast (Fig. 6b)", "tunnel_inside_velocity"});
-    s.figure({"velocity after clearing it (units/s)", mean_sd_range(after, 3), seed::kTunnelAfter,
+    s.figure({"velocity after clearing it (units/s)", mean_sd_range(after, 3), paper::kTunnelAfter,
               fmt::format("tunnel_after_velocity, {} of {} runs left the tunnel", after.n, count)});
     s.figure({"after / inside", after.n > 0 && inside.mean > 0 ? fixed(after.mean / inside.mean, 3) : "n/a",
-              seed::kTunnelAfter, "mean over mean"});
+              paper::kTunnelAfter, "mean over mean"});
     s.figure({"best gaits that climbed over a wall", fmt::format("{}/{}", over, count), "not in the seed", ""});
-    compare_with_sidewinding(o, best, seed::kTunnelVsSidewinding, s);
+    compare_with_sidewinding(o, best, paper::kTunnelVsSidewinding, s);
   } else if (o.name == "head") {
     const Stats diam = stats_of(extra_column(runs, "head_elevation_diameters"));
     const Stats pct = stats_of(extra_column(runs, "head_elevation_pct_length"));
     const Stats drift = stats_of(extra_column(runs, "head_drift"));
-    s.figure({"head elevation, best run (diameters)", fixed(diam.max), seed::kHeadDiameters, "mean over the final 20 %"});
-    s.figure({"head elevation per run (diameters)", mean_sd_range(diam), seed::kHeadDiameters, ""});
-    s.figure({"head elevation, best run (% of length)", fixed(pct.max, 1), seed::kHeadPercent, ""});
+    s.figure({"head elevation, best run (diameters)", fixed(diam.max), paper::kHeadDiameters, "mean over the final 20 %"});
+    s.figure({"head elevation per run (diameters)", mean_sd_range(diam), paper::kHeadDiameters, ""});
+    s.figure({"head elevation, best run (% of length)", fixed(pct.max, 1), paper::kHeadPercent, ""});
     s.figure({"centre-of-mass drift (units)", mean_sd_range(drift, 3), "\"standstill\"", "head_drift"});
   }
   s.table(runs_table(runs, o.out));

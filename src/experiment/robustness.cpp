@@ -6,8 +6,8 @@
 #include "core/error.h"
 #include "experiment/experiments.h"
 #include "experiment/gait_source.h"
+#include "experiment/paper_figures.h"
 #include "experiment/parallel_trials.h"
-#include "experiment/seed_figures.h"
 #include "gp/genome_xml.h"
 #include "tasks/evaluate.h"
 
@@ -93,8 +93,8 @@ void robustness_experiment(const ExperimentOptions& o, const Config&, Summary& s
   s.figure({"gaits (moving on flat ground)", fmt::format("{} ({})", gaits.size(), moving), "10", ""});
   for (std::size_t w = 0; w < kWorlds.size(); ++w)
     s.figure({fmt::format("velocity kept in {} (%)", kWorlds[w]), mean_sd_range(stats_of(per_world[w]), 1),
-              seed::kRobustness, "mean +- sd (min .. max) over the gaits"});
-  s.figure({"velocity kept, mean of the four worlds (%)", mean_sd_range(stats_of(per_gait), 1), seed::kRobustness, ""});
+              paper::kRobustness, "mean +- sd (min .. max) over the gaits"});
+  s.figure({"velocity kept, mean of the four worlds (%)", mean_sd_range(stats_of(per_gait), 1), paper::kRobustness, ""});
   s.table(t);
 }
 

@@ -10,9 +10,9 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "experiment/experiments.h"
+#include "experiment/paper_figures.h"
 #include "experiment/parallel_trials.h"
 #include "experiment/runs.h"
-#include "experiment/seed_figures.h"
 #include "gp/genome_xml.h"
 #include "tasks/evaluate.h"
 
@@ -118,13 +118,13 @@ void add_serpenoid_figures(const SerpenoidSearch& search, Summary& summary) {
   const SerpenoidPoint& t = search.grid[search.tuned];
   int valid = 0;
   for (const auto& p : search.grid) valid += p.valid;
-  summary.figure({"grid points (valid)", fmt::format("{} ({})", search.grid.size(), valid), seed::kSerpenoid,
+  summary.figure({"grid points (valid)", fmt::format("{} ({})", search.grid.size(), valid), paper::kSerpenoid,
                   "grid.csv"});
-  summary.figure({"tuned serpenoid fitness", fixed(t.fitness), seed::kSerpenoid,
+  summary.figure({"tuned serpenoid fitness", fixed(t.fitness), paper::kSerpenoid,
                   "best of the 10 fittest by min(fitness, fitness at 4x sub-steps); best.xml"});
-  summary.figure({"tuned serpenoid fitness at 4x sub-steps", fixed(t.fine_step_fitness), seed::kSerpenoid, ""});
-  summary.figure({"tuned serpenoid heading_deg", fixed(t.heading_deg, 1), seed::kSerpenoid, "90 = sidewinding"});
-  summary.figure({"tuned serpenoid parameters", params_text(t.params), seed::kSerpenoid, ""});
+  summary.figure({"tuned serpenoid fitness at 4x sub-steps", fixed(t.fine_step_fitness), paper::kSerpenoid, ""});
+  summary.figure({"tuned serpenoid heading_deg", fixed(t.heading_deg, 1), paper::kSerpenoid, "90 = sidewinding"});
+  summary.figure({"tuned serpenoid parameters", params_text(t.params), paper::kSerpenoid, ""});
 }
 
 void serpenoid_experiment(const ExperimentOptions& o, const Config& config, Summary& s) {

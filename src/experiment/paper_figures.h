@@ -1,7 +1,8 @@
 #pragma once
-// The seed paper's figures for each experiment, as the seed states them (Tanev, Ray, Buller, Section 3),
-// printed beside ours in every summary. Where the seed gives no number, its words.
-namespace snakebot::experiment::seed {
+// The paper's figures for each experiment, as it states them (Tanev, Ray & Buller, Section 3; the "seed
+// paper" of README), printed beside ours in every summary. Where the paper gives no number, its words.
+// "seed" elsewhere in the code means an RNG seed or a seed genome (gp/seed_genomes.h), never the paper.
+namespace snakebot::experiment::paper {
 
 inline constexpr const char* kSidewindingRuns = "10/10 (Sec. 3.1)";
 inline constexpr const char* kSidewindingFitness = "not given as a number (Fig. 3a)";
@@ -16,4 +17,4 @@ inline constexpr const char* kSerpenoid = "no human design in the seed";
 inline constexpr int kDamageLevels[] = {1, 2, 4, 8};
 inline constexpr const char* kRecovery[] = {"100 % (by generation 25)", "94 %", "77 %", "64 %"};
 
-}  // namespace snakebot::experiment::seed
+}  // namespace snakebot::experiment::paper
