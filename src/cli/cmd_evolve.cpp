@@ -100,7 +100,9 @@ void run_evolve(const EvolveOptions& o) {
 
   const StopSignal stop;
   const bool finished =
-      experiment::evolve(run, state, {o.threads, o.quiet, "", [&stop] { return stop.requested(); }});
+      experiment::evolve(run, state,
+                         {.threads = o.threads, .quiet = o.quiet, .label = "",
+                          .stop_requested = [&stop] { return stop.requested(); }});
   if (!finished) {
     fmt::print(stderr, "evolve: stopped after generation {}; continue with: snakebot evolve --resume {}\n",
                state.generation - 1, run.dir());

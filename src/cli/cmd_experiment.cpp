@@ -38,14 +38,14 @@ std::string shell_word(const std::string& w) {
 // The command that reproduces this experiment, with every option that shapes it spelled out.
 std::string command_line(const Options& o) {
   const auto& e = o.experiment;
+  const experiment::Experiment& kind = experiment::experiment_named(e.name);
   std::vector<std::string> words = {"snakebot", "experiment", e.name};
   if (e.runs) words.insert(words.end(), {"--runs", fmt::format("{}", *e.runs)});
-  if (e.name != "robustness" && e.name != "serpenoid") words.insert(words.end(), {"--seed", fmt::format("{}", e.seed)});
+  if (kind.takes_runs) words.insert(words.end(), {"--seed", fmt::format("{}", e.seed)});
   words.insert(words.end(), {"--out", e.out});
   if (!e.from.empty()) words.insert(words.end(), {"--from", e.from});
-  if (e.name == "robustness") words.insert(words.end(), {"--world-seeds", fmt::format("{}", e.world_seeds)});
-  if (e.name == "serpenoid" || e.name == "sidewinding")
-    words.insert(words.end(), {"--grid-levels", fmt::format("{}", e.grid_levels)});
+  if (kind.takes_world_seeds) words.insert(words.end(), {"--world-seeds", fmt::format("{}", e.world_seeds)});
+  if (kind.takes_grid_levels) words.insert(words.end(), {"--grid-levels", fmt::format("{}", e.grid_levels)});
   for (const auto& f : o.config.files) words.insert(words.end(), {"--config", f});
   for (const auto& s : o.config.overrides) words.insert(words.end(), {"--set", s});
   for (const auto& f : o.scenario.values()) words.insert(words.end(), {f.flag, f.value});

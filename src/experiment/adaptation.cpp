@@ -75,7 +75,12 @@ void adaptation_experiment(const ExperimentOptions& o, const Config& config, Sum
     std::vector<std::string> overrides = o.overrides;
     overrides.push_back(fmt::format("damage.spec=k:{}", k));
     const Config damaged = load_config(o.config_files, overrides, o.scenario);
-    const auto runs = run_series(fmt::format("{}/k{}", o.out, k), count, damaged, seeds_dir, o, fmt::format("k={} ", k));
+    const auto runs = run_series({.base = fmt::format("{}/k{}", o.out, k),
+                                  .count = count,
+                                  .config = damaged,
+                                  .seed_genomes = seeds_dir,
+                                  .label = fmt::format("k={} ", k)},
+                                 o);
     const std::vector<double> curve = mean_recovery(runs, healthy);
     std::vector<double> finals;
     for (const auto& r : runs) finals.push_back(100.0 * r.best / healthy);

@@ -81,11 +81,24 @@ void compare_with_sidewinding(const ExperimentOptions& o, const Stats& ours, con
   s.figure({"mean best / sidewinding mean best", fixed(ours.mean / baseline->mean, 3), paper_words, ""});
 }
 
-}  // namespace
+// What every evolving experiment shows: its runs, their convergence and the figures common to the four.
+struct Series {
+  std::vector<RunRecord> runs;
+  int count = 0;
+  Stats best, heading;
+  int sidewinders = 0;  // runs whose best has heading_deg >= kSidewindingHeading
+};
 
-void evolving_experiment(const ExperimentOptions& o, const Config& config, Summary& s) {
-  const int count = o.runs.value_or(10);
-  const std::vector<RunRecord> runs = run_series(o.out + "/runs", count, config, "", o, "");
+// `paper_convergence`: where the paper shows the convergence of this experiment's runs; `paper_runs`: how
+// many runs it made.
+Series evolve_series(const ExperimentOptions& o, const Config& config, Summary& s, const char* paper_convergence,
+                     const char* paper_runs) {
+  Series series;
+  series.count = o.runs.value_or(10);
+  const int count = series.count;
+  series.runs =
+      run_series({.base = o.out + "/runs", .count = count, .config = config, .seed_genomes = "", .label = ""}, o);
+  const std::vector<RunRecord>& runs = series.runs;
 
   std::vector<std::string> histories, labels;
   for (const auto& r : runs) {
@@ -95,15 +108,15 @@ void evolving_experiment(const ExperimentOptions& o, const Config& config, Summa
   report::write_convergence_svg(histories, o.out + "/convergence.svg",
                                 {fmt::format("Fitness convergence, {} runs of {}", count, o.name), labels});
 
-  const Stats best = stats_of(column(runs, &RunRecord::best));
+  series.best = stats_of(column(runs, &RunRecord::best));
   const Stats fine = stats_of(column(runs, &RunRecord::fine_step_fitness));
-  const Stats heading = stats_of(column(runs, &RunRecord::heading_deg));
+  series.heading = stats_of(column(runs, &RunRecord::heading_deg));
   std::vector<double> generations;
-  int sidewinders = 0, valid = 0;
+  int valid = 0;
   double seconds = 0;
   for (const auto& r : runs) {
     generations.push_back(r.generations);
-    sidewinders += r.heading_deg >= kSidewindingHeading;
+    series.sidewinders += r.heading_deg >= kSidewindingHeading;
     valid += r.valid;
     seconds += r.seconds;
   }
@@ -112,11 +125,9 @@ void evolving_experiment(const ExperimentOptions& o, const Config& config, Summa
                           "runs/run_NN/report.html.",
                           count, o.seed, o.seed + count - 1, config.fitness.task, config.world.name,
                           config.gp.population, config.gp.generations));
-  // Where the paper shows the convergence of this experiment's runs.
-  const std::string paper_figure = o.name == "sidewinding" ? "Fig. 3a" : o.name == "forward" ? "Fig. 5" :
-                                  o.name == "tunnel"      ? "Fig. 6a" : "Fig. 7";
-  s.figure({"runs", fmt::format("{}", count), o.name == "head" ? "not stated" : "10", ""});
-  s.figure({"best fitness per run", mean_sd_range(best), "not given as a number (" + paper_figure + ")",
+  s.figure({"runs", fmt::format("{}", count), paper_runs, ""});
+  s.figure({"best fitness per run", mean_sd_range(series.best),
+            fmt::format("not given as a number ({})", paper_convergence),
             "mean +- sd (min .. max); 100 = two body lengths per trial"});
   s.figure({"best fitness at 4x physics sub-steps", mean_sd_range(fine), "not in the seed",
             "the same gaits re-evaluated; a large drop means an integrator artefact"});
@@ -124,47 +135,67 @@ void evolving_experiment(const ExperimentOptions& o, const Config& config, Summa
   s.figure({"generations used", mean_sd_range(stats_of(generations), 1), "up to 31 (Table 1)", "incl. generation 0"});
   s.figure({"wall time of the runs", fmt::format("{:.0f} s", seconds), "not in the seed",
             fmt::format("threads: {}", o.threads)});
+  return series;
+}
 
-  if (o.name == "sidewinding") {
-    s.figure({"runs whose best sidewinds (heading_deg >= 60)", fmt::format("{}/{}", sidewinders, count),
-              paper::kSidewindingRuns, "heading: angle of the displacement to the initial long axis"});
-    s.figure({"heading_deg of the best gaits", mean_sd_range(heading, 1), "~90 (sidewinding)", ""});
-    int rolling = 0;
-    for (const auto& r : runs)
-      rolling += r.heading_deg >= kSidewindingHeading && r.joint_spread_rad < kUnisonSpread;
-    s.figure({"...of which every joint moves in unison (a rolling arc, no wave along the body)",
-              fmt::format("{}/{}", rolling, sidewinders), "not in the seed (Fig. 4: \"a rolling helix\")",
-              fmt::format("joint_spread_rad < {} (runs.csv; docs/EXPERIMENTS.md)", kUnisonSpread)});
-    const SerpenoidSearch serpenoid = tune_serpenoid(config, o.grid_levels, o.threads, o.out + "/serpenoid");
-    const double tuned = serpenoid.tuned_score();
-    s.figure({"tuned serpenoid fitness (best human design)", fixed(tuned), paper::kSerpenoid,
-              fmt::format("grid of {} points, serpenoid/best.xml", serpenoid.grid.size())});
-    s.figure({"evolved mean best / tuned serpenoid", tuned > 0 ? fixed(best.mean / tuned, 3) : "n/a", paper::kSerpenoid, ""});
-    s.figure({"evolved max best / tuned serpenoid", tuned > 0 ? fixed(best.max / tuned, 3) : "n/a", paper::kSerpenoid, ""});
-  } else if (o.name == "forward") {
-    s.figure({"heading_deg of the best gaits", mean_sd_range(heading, 1), "forward (~0)", "0 = along the long axis"});
-    compare_with_sidewinding(o, best, paper::kForward, s);
-  } else if (o.name == "tunnel") {
-    const Stats inside = stats_of(extra_column(runs, "tunnel_inside_velocity"));
-    const Stats after = stats_of(extra_column(runs, "tunnel_after_velocity"));
-    int over = 0;
-    for (double v : extra_column(runs, "tunnel_over_wall")) over += v > 0;
-    s.figure({"velocity inside the tunnel (units/s)", mean_sd_range(inside, 3), "fast (Fig. 6b)", "tunnel_inside_velocity"});
-    s.figure({"velocity after clearing it (units/s)", mean_sd_range(after, 3), paper::kTunnelAfter,
-              fmt::format("tunnel_after_velocity, {} of {} runs left the tunnel", after.n, count)});
-    s.figure({"after / inside", after.n > 0 && inside.mean > 0 ? fixed(after.mean / inside.mean, 3) : "n/a",
-              paper::kTunnelAfter, "mean over mean"});
-    s.figure({"best gaits that climbed over a wall", fmt::format("{}/{}", over, count), "not in the seed", ""});
-    compare_with_sidewinding(o, best, paper::kTunnelVsSidewinding, s);
-  } else if (o.name == "head") {
-    const Stats diam = stats_of(extra_column(runs, "head_elevation_diameters"));
-    const Stats pct = stats_of(extra_column(runs, "head_elevation_pct_length"));
-    const Stats drift = stats_of(extra_column(runs, "head_drift"));
-    s.figure({"head elevation, best run (diameters)", fixed(diam.max), paper::kHeadDiameters, "mean over the final 20 %"});
-    s.figure({"head elevation per run (diameters)", mean_sd_range(diam), paper::kHeadDiameters, ""});
-    s.figure({"head elevation, best run (% of length)", fixed(pct.max, 1), paper::kHeadPercent, ""});
-    s.figure({"centre-of-mass drift (units)", mean_sd_range(drift, 3), "\"standstill\"", "head_drift"});
-  }
+}  // namespace
+
+void sidewinding_experiment(const ExperimentOptions& o, const Config& config, Summary& s) {
+  const Series series = evolve_series(o, config, s, "Fig. 3a", "10");
+  const std::vector<RunRecord>& runs = series.runs;
+  const int count = series.count, sidewinders = series.sidewinders;
+  s.figure({"runs whose best sidewinds (heading_deg >= 60)", fmt::format("{}/{}", sidewinders, count),
+            paper::kSidewindingRuns, "heading: angle of the displacement to the initial long axis"});
+  s.figure({"heading_deg of the best gaits", mean_sd_range(series.heading, 1), "~90 (sidewinding)", ""});
+  int rolling = 0;
+  for (const auto& r : runs) rolling += r.heading_deg >= kSidewindingHeading && r.joint_spread_rad < kUnisonSpread;
+  s.figure({"...of which every joint moves in unison (a rolling arc, no wave along the body)",
+            fmt::format("{}/{}", rolling, sidewinders), "not in the seed (Fig. 4: \"a rolling helix\")",
+            fmt::format("joint_spread_rad < {} (runs.csv; docs/EXPERIMENTS.md)", kUnisonSpread)});
+  const SerpenoidSearch serpenoid = tune_serpenoid(config, o.grid_levels, o.threads, o.out + "/serpenoid");
+  const double tuned = serpenoid.tuned_score();
+  const Stats& best = series.best;
+  s.figure({"tuned serpenoid fitness (best human design)", fixed(tuned), paper::kSerpenoid,
+            fmt::format("grid of {} points, serpenoid/best.xml", serpenoid.grid.size())});
+  s.figure({"evolved mean best / tuned serpenoid", tuned > 0 ? fixed(best.mean / tuned, 3) : "n/a", paper::kSerpenoid, ""});
+  s.figure({"evolved max best / tuned serpenoid", tuned > 0 ? fixed(best.max / tuned, 3) : "n/a", paper::kSerpenoid, ""});
+  s.table(runs_table(runs, o.out));
+}
+
+void forward_experiment(const ExperimentOptions& o, const Config& config, Summary& s) {
+  const Series series = evolve_series(o, config, s, "Fig. 5", "10");
+  s.figure({"heading_deg of the best gaits", mean_sd_range(series.heading, 1), "forward (~0)", "0 = along the long axis"});
+  compare_with_sidewinding(o, series.best, paper::kForward, s);
+  s.table(runs_table(series.runs, o.out));
+}
+
+void tunnel_experiment(const ExperimentOptions& o, const Config& config, Summary& s) {
+  const Series series = evolve_series(o, config, s, "Fig. 6a", "10");
+  const std::vector<RunRecord>& runs = series.runs;
+  const Stats inside = stats_of(extra_column(runs, "tunnel_inside_velocity"));
+  const Stats after = stats_of(extra_column(runs, "tunnel_after_velocity"));
+  int over = 0;
+  for (double v : extra_column(runs, "tunnel_over_wall")) over += v > 0;
+  s.figure({"velocity inside the tunnel (units/s)", mean_sd_range(inside, 3), "fast (Fig. 6b)", "tunnel_inside_velocity"});
+  s.figure({"velocity after clearing it (units/s)", mean_sd_range(after, 3), paper::kTunnelAfter,
+            fmt::format("tunnel_after_velocity, {} of {} runs left the tunnel", after.n, series.count)});
+  s.figure({"after / inside", after.n > 0 && inside.mean > 0 ? fixed(after.mean / inside.mean, 3) : "n/a",
+            paper::kTunnelAfter, "mean over mean"});
+  s.figure({"best gaits that climbed over a wall", fmt::format("{}/{}", over, series.count), "not in the seed", ""});
+  compare_with_sidewinding(o, series.best, paper::kTunnelVsSidewinding, s);
+  s.table(runs_table(runs, o.out));
+}
+
+void head_experiment(const ExperimentOptions& o, const Config& config, Summary& s) {
+  const Series series = evolve_series(o, config, s, "Fig. 7", "not stated");
+  const std::vector<RunRecord>& runs = series.runs;
+  const Stats diam = stats_of(extra_column(runs, "head_elevation_diameters"));
+  const Stats pct = stats_of(extra_column(runs, "head_elevation_pct_length"));
+  const Stats drift = stats_of(extra_column(runs, "head_drift"));
+  s.figure({"head elevation, best run (diameters)", fixed(diam.max), paper::kHeadDiameters, "mean over the final 20 %"});
+  s.figure({"head elevation per run (diameters)", mean_sd_range(diam), paper::kHeadDiameters, ""});
+  s.figure({"head elevation, best run (% of length)", fixed(pct.max, 1), paper::kHeadPercent, ""});
+  s.figure({"centre-of-mass drift (units)", mean_sd_range(drift, 3), "\"standstill\"", "head_drift"});
   s.table(runs_table(runs, o.out));
 }
 

@@ -19,39 +19,28 @@ namespace fs = std::filesystem;
 namespace snakebot::experiment {
 namespace {
 
-bool evolving(const std::string& name) {
-  return name == "sidewinding" || name == "forward" || name == "tunnel" || name == "head";
-}
-
-void check_options(const ExperimentOptions& o) {
-  const auto& names = experiment_names();
-  if (std::find(names.begin(), names.end(), o.name) == names.end())
-    throw UserError(fmt::format("experiment {}: unknown experiment (known: {})", o.name, fmt::join(names, ", ")));
-  if (o.runs && (o.name == "robustness" || o.name == "serpenoid"))
+void check_options(const Experiment& e, const ExperimentOptions& o) {
+  if (o.runs && !e.takes_runs)
     throw UserError(fmt::format("experiment {}: --runs does not apply (it runs no evolution)", o.name));
   if (o.runs && *o.runs < 1) throw UserError(fmt::format("--runs {}: must be at least 1", *o.runs));
-  if ((o.name == "robustness" || o.name == "adaptation") && o.from.empty())
+  if (e.from == FromDir::Required && o.from.empty())
     throw UserError(fmt::format("experiment {}: needs --from DIR, the directory of a sidewinding experiment "
                                 "(or of genomes)",
                                 o.name));
-  if (!o.from.empty() && (o.name == "sidewinding" || o.name == "head" || o.name == "serpenoid"))
+  if (!o.from.empty() && e.from == FromDir::Refused)
     throw UserError(fmt::format("experiment {}: --from does not apply", o.name));
   if (!o.from.empty()) gaits_from(o.from);  // a bad --from is refused before anything is written
   for (const auto& flag : o.scenario) {
-    const bool owned = (o.name == "adaptation" && flag.path == "damage.spec") ||
-                       (o.name == "robustness" && flag.path == "world.name") ||
-                       (o.name != "sidewinding" && o.name != "serpenoid" && flag.path == "fitness.task") ||
-                       (o.name == "tunnel" && flag.path == "world.name");
-    if (owned)
+    if (std::find(e.owned_keys.begin(), e.owned_keys.end(), flag.path) != e.owned_keys.end())
       throw UserError(fmt::format("experiment {}: {} cannot be given, the experiment sets {} itself", o.name,
                                   flag.flag, flag.path));
   }
 }
 
 // The experiment's configuration: defaults < its preset (for an evolving one) < --config < --set < flags.
-Config experiment_config(const ExperimentOptions& o) {
+Config experiment_config(const Experiment& e, const ExperimentOptions& o) {
   std::vector<std::string> overrides;
-  if (evolving(o.name)) overrides = preset_overrides(o.name);
+  if (e.evolves) overrides = preset_overrides(o.name);
   overrides.insert(overrides.end(), o.overrides.begin(), o.overrides.end());
   return load_config(o.config_files, overrides, o.scenario);
 }
@@ -90,26 +79,50 @@ void claim_directory(const ExperimentOptions& o, const Config& config) {
 
 }  // namespace
 
+const std::vector<Experiment>& experiments() {
+  // The task, world and damage an experiment is about are its own (tunnel's world is its preset's).
+  using enum FromDir;
+  static const std::vector<Experiment> all = {
+      // name          evolves takes_runs from      owned_keys                       world_seeds grid_levels
+      {"sidewinding",  true,   true,      Refused,  {},                              false,      true,  sidewinding_experiment},
+      {"forward",      true,   true,      Optional, {"fitness.task"},                false,      false, forward_experiment},
+      {"tunnel",       true,   true,      Optional, {"fitness.task", "world.name"},  false,      false, tunnel_experiment},
+      {"head",         true,   true,      Refused,  {"fitness.task"},                false,      false, head_experiment},
+      {"robustness",   false,  false,     Required, {"fitness.task", "world.name"},  true,       false, robustness_experiment},
+      {"adaptation",   false,  true,      Required, {"fitness.task", "damage.spec"}, false,      false, adaptation_experiment},
+      {"serpenoid",    false,  false,     Refused,  {},                              false,      true,  serpenoid_experiment},
+  };
+  return all;
+}
+
 const std::vector<std::string>& experiment_names() {
-  static const std::vector<std::string> names = {"sidewinding", "forward",    "tunnel",   "head",
-                                                 "robustness",  "adaptation", "serpenoid"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const Experiment& e : experiments()) n.push_back(e.name);
+    return n;
+  }();
   return names;
 }
 
+const Experiment& experiment_named(const std::string& name) {
+  for (const Experiment& e : experiments())
+    if (e.name == name) return e;
+  throw UserError(fmt::format("experiment {}: unknown experiment (known: {})", name,
+                              fmt::join(experiment_names(), ", ")));
+}
+
 void run_experiment(const ExperimentOptions& o) {
-  check_options(o);
-  const Config config = experiment_config(o);
+  const Experiment& e = experiment_named(o.name);
+  check_options(e, o);
+  const Config config = experiment_config(e, o);
   claim_directory(o, config);
   if (!o.quiet) fmt::print(stderr, "experiment {}: in {}\n", o.name, o.out);
 
   Summary summary(fmt::format("Experiment `{}`", o.name));
-  if (evolving(o.name)) evolving_experiment(o, config, summary);
-  else if (o.name == "robustness") robustness_experiment(o, config, summary);
-  else if (o.name == "adaptation") adaptation_experiment(o, config, summary);
-  else serpenoid_experiment(o, config, summary);
+  e.run(o, config, summary);
 
   summary.command(o.command_line);
-  if (evolving(o.name)) summary.command(fmt::format("snakebot report {}/runs/run_01   # one run's report again", o.out));
+  if (e.evolves) summary.command(fmt::format("snakebot report {}/runs/run_01   # one run's report again", o.out));
   summary.paragraph("Everything here is computed from the files of this directory by the command under "
                     "\"Reproduce\"; the same command on a finished directory rewrites this summary, and on an "
                     "interrupted one continues the runs. docs/EXPERIMENTS.md says what each figure means.");

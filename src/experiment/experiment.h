@@ -1,14 +1,36 @@
 #pragma once
-// `snakebot experiment NAME` (docs/EXPERIMENTS.md): one of the seed's experiments, run into its directory,
-// summarised in DIR/summary.md and DIR/summary.csv beside the seed's figures.
+// `snakebot experiment NAME` (docs/EXPERIMENTS.md): one of the paper's experiments, run into its directory,
+// summarised in DIR/summary.md and DIR/summary.csv beside the paper's figures.
 #include <string>
 #include <vector>
 
+#include "core/config.h"
 #include "experiment/options.h"
 
 namespace snakebot::experiment {
 
+class Summary;
+
+// What --from means to an experiment.
+enum class FromDir { Refused, Optional, Required };
+
+// One experiment: adding one is an entry in experiments() (experiment.cpp) and its function.
+struct Experiment {
+  std::string name;
+  bool evolves = false;                 // its GP runs are configured by configs/presets/NAME.toml
+  bool takes_runs = false;              // --runs and --seed (it runs GP)
+  FromDir from = FromDir::Refused;      // --from: a sidewinding experiment's directory (or genomes)
+  std::vector<std::string> owned_keys;  // config keys it sets itself: the flags that set them are refused
+  bool takes_world_seeds = false;       // --world-seeds
+  bool takes_grid_levels = false;       // --grid-levels
+  // Runs what it needs into options.out and fills the summary (experiments.h).
+  void (*run)(const ExperimentOptions& options, const Config& config, Summary& summary) = nullptr;
+};
+
+const std::vector<Experiment>& experiments();
 const std::vector<std::string>& experiment_names();
+// Throws snakebot::UserError naming the known experiments for an unknown name.
+const Experiment& experiment_named(const std::string& name);
 
 // Throws snakebot::UserError for a bad name, options the experiment does not take, or a directory that
 // holds another experiment; Interrupted when a stop was requested (the same command continues).

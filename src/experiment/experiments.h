@@ -1,6 +1,6 @@
 #pragma once
-// The seed's experiments (Section 3; docs/EXPERIMENTS.md), one function each, called by run_experiment.
-// Each runs what it needs into options.out and fills the summary.
+// The paper's experiments (Section 3; docs/EXPERIMENTS.md), one function each, listed in experiments()
+// (experiment.cpp). Each runs what it needs into options.out and fills the summary.
 #include "core/config.h"
 #include "experiment/options.h"
 #include "experiment/summary.h"
@@ -8,7 +8,10 @@
 namespace snakebot::experiment {
 
 // sidewinding, forward, tunnel, head: options.runs (default 10) GP runs of `config` (its preset applied).
-void evolving_experiment(const ExperimentOptions& options, const Config& config, Summary& summary);
+void sidewinding_experiment(const ExperimentOptions& options, const Config& config, Summary& summary);
+void forward_experiment(const ExperimentOptions& options, const Config& config, Summary& summary);
+void tunnel_experiment(const ExperimentOptions& options, const Config& config, Summary& summary);
+void head_experiment(const ExperimentOptions& options, const Config& config, Summary& summary);
 // robustness: the gaits of --from in boxes, burial, rugged and pen, against flat ground.
 void robustness_experiment(const ExperimentOptions& options, const Config& config, Summary& summary);
 // adaptation: for 1, 2, 4 and 8 damaged joints, options.runs (default 4) runs seeded with the gaits of --from.

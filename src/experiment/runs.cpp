@@ -108,24 +108,24 @@ RunRecord read_and_recheck_run(const std::string& dir) {
   return r;
 }
 
-std::vector<RunRecord> run_series(const std::string& base, int count, const Config& config,
-                                  const std::string& seed_genomes, const ExperimentOptions& options,
-                                  const std::string& label) {
+std::vector<RunRecord> run_series(const RunSeries& series, const ExperimentOptions& options) {
   std::vector<RunRecord> records;
-  for (int i = 0; i < count; ++i) {
-    const std::string dir = run_dir(base, i);
-    Config run_config = config;
+  for (int i = 0; i < series.count; ++i) {
+    const std::string dir = run_dir(series.base, i);
+    Config run_config = series.config;
     run_config.gp.seed = options.seed + i;
-    const std::string run_label = fmt::format("{}run {}/{} ", label, i + 1, count);
+    const std::string run_label = fmt::format("{}run {}/{} ", series.label, i + 1, series.count);
     if (!finished(dir)) {
       gp::RunState state;
       const gp::RunDirectory run = fs::exists(dir + "/checkpoint.json")
                                        ? gp::RunDirectory::resume(dir, state)
-                                       : gp::RunDirectory::start(dir, run_config, seed_genomes, state);
+                                       : gp::RunDirectory::start(dir, run_config, series.seed_genomes, state);
       if (to_toml(run.config()) != to_toml(run_config))
         throw UserError(fmt::format("{}: holds a run of another configuration; choose another --out", dir));
       if (!options.quiet) fmt::print(stderr, "experiment: {}in {}\n", run_label, dir);
-      if (!evolve(run, state, {options.threads, options.quiet, run_label, options.stop_requested}))
+      if (!evolve(run, state,
+                  {.threads = options.threads, .quiet = options.quiet, .label = run_label,
+                   .stop_requested = options.stop_requested}))
         throw Interrupted{};
     }
     records.push_back(read_and_recheck_run(dir));

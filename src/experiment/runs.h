@@ -31,13 +31,19 @@ struct RunRecord {
 // The run directories of a series: BASE/run_01 .. run_NN.
 std::string run_dir(const std::string& base, int index);
 
-// Runs `count` GP runs of `config` with gp.seed = options.seed + i into BASE/run_NN, seeding each with
-// `seed_genomes` (may be empty). A run that already finished in its directory is kept as it is, one that
+// What a series runs.
+struct RunSeries {
+  std::string base;          // its runs go to BASE/run_01 .. run_NN
+  int count = 0;             // NN
+  Config config;             // of every run, but gp.seed = options.seed + i for run i
+  std::string seed_genomes;  // directory whose genomes fill the first slots of each generation 0; empty: none
+  std::string label;         // put before each run's "run i/NN" in the progress lines, e.g. "k=2 "
+};
+
+// Runs the GP runs of `series`. A run that already finished in its directory is kept as it is, one that
 // was interrupted is resumed from its checkpoint, so the same command continues an interrupted
 // experiment. Throws Interrupted when options.stop_requested() fires.
-std::vector<RunRecord> run_series(const std::string& base, int count, const Config& config,
-                                  const std::string& seed_genomes, const ExperimentOptions& options,
-                                  const std::string& label);
+std::vector<RunRecord> run_series(const RunSeries& series, const ExperimentOptions& options);
 
 // A finished run's record from its directory (best.json, history.csv, checkpoint.json, config.toml), without
 // the figures that need its best gait evaluated. Throws snakebot::UserError for missing or unreadable files.
