@@ -1,4 +1,5 @@
-// `snakebot eval`: the JSON contract of DESIGN.md, and one stderr line + exit status 2 for bad input.
+// `snakebot eval`: the JSON of README's "Using it" (the object of best.json and recording.json), and one
+// stderr line + exit status 2 for bad input.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>

@@ -1,4 +1,5 @@
-// snakebot eval GENOME.xml: one trial of seed Fig. 2, printed as a line or as JSON (DESIGN.md contract).
+// snakebot eval GENOME.xml: one trial of seed Fig. 2, printed as a line or as JSON (the fields of README's
+// "Using it"; the same object as best.json, docs/GP.md, and a recording's result, docs/RECORDING.md).
 #include <fmt/format.h>
 
 #include <memory>
