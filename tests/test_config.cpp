@@ -7,14 +7,17 @@
 
 #include "core/config.h"
 #include "core/error.h"
+#include "support/scratch_dir.h"
 
 namespace snakebot {
 namespace {
 
 namespace fs = std::filesystem;
 
+// `name` in this test binary's scratch directory.
 fs::path write_temp(const std::string& name, const std::string& text) {
-  fs::path p = fs::temp_directory_path() / name;
+  static const test::ScratchDir scratch("config");
+  fs::path p = scratch.path() / name;
   std::ofstream(p) << text;
   return p;
 }

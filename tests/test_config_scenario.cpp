@@ -6,6 +6,7 @@
 
 #include "core/config.h"
 #include "core/error.h"
+#include "support/scratch_dir.h"
 
 namespace snakebot {
 namespace {
@@ -65,7 +66,8 @@ TEST(ConfigScenario, RuggedSizesMustBeARange) {
 TEST(ConfigScenario, StringsReadBackFromTheDump) {
   Config c = load_config({}, {"damage.spec=\"3,7\"", "world.name=burial", "world.seed=9"});
   const std::string text = to_toml(c);
-  auto f = std::filesystem::temp_directory_path() / "snakebot_scenario_dump.toml";
+  const test::ScratchDir scratch("scenario_dump");
+  const auto f = scratch.path() / "dump.toml";
   std::ofstream(f) << text;
   const Config d = load_config({f.string()});
   EXPECT_EQ(d.damage.spec, "3,7");

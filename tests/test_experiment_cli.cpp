@@ -8,13 +8,14 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <string>
 #include <vector>
 
 #include "support/run_cli.h"
-#include "test_report_support.h"
+#include "support/scratch_dir.h"
 
 namespace snakebot {
 namespace {
@@ -66,14 +67,14 @@ class ExperimentCli : public ::testing::Test {
  protected:
   // One tiny sidewinding experiment for the whole suite: the others start from it.
   static void SetUpTestSuite() {
-    base_ = fs::temp_directory_path() / ("snakebot_experiment_" + std::to_string(::getpid()));
-    fs::remove_all(base_);
-    sidewinding_ = base_ / "sidewinding";
+    scratch_ = std::make_unique<test::ScratchDir>("experiment");
+    sidewinding_ = scratch_->path() / "sidewinding";
     command_ = "experiment sidewinding --runs 2 --seed 3 --grid-levels 1 --out '" + sidewinding_.string() + "' " + kTiny;
     first_ = run_snakebot(command_);
   }
-  static void TearDownTestSuite() { fs::remove_all(base_); }
-  static inline fs::path base_, sidewinding_;
+  static void TearDownTestSuite() { scratch_.reset(); }
+  static inline std::unique_ptr<test::ScratchDir> scratch_;
+  static inline fs::path sidewinding_;
   static inline std::string command_;
   static inline test::CliRun first_;
 };
@@ -132,7 +133,7 @@ TEST_F(ExperimentCli, TheSameCommandKeepsFinishedRunsAndAnotherIsRefused) {
 
 TEST_F(ExperimentCli, RobustnessKeepsTheFlatFitnessOfEachRunAndAveragesTheWorlds) {
   ASSERT_EQ(first_.status, 0) << first_.err;
-  const fs::path out = base_ / "robustness";
+  const fs::path out = scratch_->path() / "robustness";
   const auto r = run_snakebot("experiment robustness --world-seeds 1 --from '" + sidewinding_.string() + "' --out '" +
                               out.string() + "' --threads 2 --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -154,7 +155,7 @@ TEST_F(ExperimentCli, RobustnessKeepsTheFlatFitnessOfEachRunAndAveragesTheWorlds
 
 TEST_F(ExperimentCli, AdaptationRecoveryIsTheDamagedBestOverTheHealthyBest) {
   ASSERT_EQ(first_.status, 0) << first_.err;
-  const fs::path out = base_ / "adaptation";
+  const fs::path out = scratch_->path() / "adaptation";
   const auto r = run_snakebot("experiment adaptation --runs 1 --from '" + sidewinding_.string() + "' --out '" +
                               out.string() + "' " + kTiny);
   ASSERT_EQ(r.status, 0) << r.err;
@@ -175,9 +176,9 @@ TEST_F(ExperimentCli, AdaptationRecoveryIsTheDamagedBestOverTheHealthyBest) {
 }
 
 TEST(ExperimentCliInput, BadInputIsOneLineAndStatusTwo) {
-  const fs::path missing = fs::temp_directory_path() / "snakebot_no_such_dir";
   const std::string genomes = std::string(SNAKEBOT_SOURCE_DIR) + "/genomes";
   const test::ScratchDir scratch("bad_experiment");
+  const fs::path missing = scratch.path() / "no_such_dir";
   const fs::path out = scratch.path() / "out";
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"experiment nonsense", "unknown experiment"},

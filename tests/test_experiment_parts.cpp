@@ -16,7 +16,7 @@
 #include "gp/genome_controller.h"
 #include "gp/genome_xml.h"
 #include "sim/reference_gaits.h"
-#include "test_report_support.h"
+#include "support/scratch_dir.h"
 
 namespace snakebot::experiment {
 namespace {

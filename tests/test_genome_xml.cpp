@@ -6,6 +6,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <random>
 #include <regex>
 #include <string>
@@ -15,6 +16,7 @@
 #include "core/error.h"
 #include "gp/genome.h"
 #include "gp/genome_xml.h"
+#include "support/scratch_dir.h"
 
 namespace snakebot::gp {
 namespace {
@@ -27,12 +29,10 @@ const std::string kFixtures = std::string(SNAKEBOT_SOURCE_DIR) + "/tests/data/ge
 class GenomeXml : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / fmt_dir(info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    scratch_ = std::make_unique<test::ScratchDir>("genome_xml");
+    dir_ = scratch_->path();
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override { scratch_.reset(); }
 
   std::string file(const std::string& name, const std::string& content) const {
     const std::string path = (dir_ / name).string();
@@ -40,12 +40,8 @@ class GenomeXml : public ::testing::Test {
     return path;
   }
 
+  std::unique_ptr<test::ScratchDir> scratch_;
   fs::path dir_;
-
- private:
-  static std::string fmt_dir(const std::string& test) {
-    return "snakebot_genome_xml_" + std::to_string(::getpid()) + "_" + test;
-  }
 };
 
 // The message of the UserError that reading `path` throws ("" if it does not throw).

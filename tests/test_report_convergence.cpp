@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "report/convergence.h"
 #include "report/history_csv.h"
+#include "support/history_fixture.h"
 #include "support/run_cli.h"
 #include "test_report_support.h"
 
@@ -14,15 +15,8 @@ namespace snakebot::report {
 namespace {
 
 namespace fs = std::filesystem;
+using test::kHistory;
 using test::ScratchDir;
-
-// The columns `evolve` writes (and one the report does not know), three generations.
-const char* const kHistory =
-    "generation,best,mean,median,worst,evaluations,seconds,best_canonical\n"
-    "0,12.5,3.1,2.0,0,200,1.5,(H 0) (V 0)\n"
-    "1,20.25,6.0,4.0,0,200,3.0,(H 1) (V 0)\n"
-    "\n"
-    "2,31,9.5,7.0,0,200,4.5,(H 2) (V 0)\n";
 
 int count(const std::string& text, const std::string& needle) {
   int n = 0;

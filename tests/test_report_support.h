@@ -1,34 +1,15 @@
 #pragma once
-// Shared by the report tests: scratch directories, and counting SVG elements by class with libxml2 (the
-// SVGs must parse as XML for that to work at all).
+// Shared by the report tests: scratch directories (support/scratch_dir.h), and counting SVG elements by
+// class with libxml2 (the SVGs must parse as XML for that to work at all).
 #include <libxml/parser.h>
 #include <libxml/xpath.h>
-#include <unistd.h>
 
-#include <atomic>
-#include <filesystem>
 #include <cstdlib>
 #include <string>
 
+#include "support/scratch_dir.h"
+
 namespace snakebot::test {
-
-// A directory for one test, empty at the start and removed at the end.
-class ScratchDir {
- public:
-  explicit ScratchDir(const std::string& name) {
-    static std::atomic<int> counter{0};
-    path_ = std::filesystem::temp_directory_path() /
-            ("snakebot_" + name + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~ScratchDir() { std::filesystem::remove_all(path_); }
-  const std::filesystem::path& path() const { return path_; }
-  std::string operator/(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
 
 // The number an XPath count(...) expression gives on `svg`; -1 when the text is not well-formed XML.
 inline int count_xpath(const std::string& svg, const std::string& expr) {
