@@ -1,6 +1,7 @@
-// `snakebot evolve` as a user runs it: the run directory's files, a run killed with SIGKILL or stopped
-// with SIGINT and then resumed ends exactly like an uninterrupted one, and bad input is one stderr line
-// with exit status 2. Small budget: population 16, generations 0..3, 60-step trials.
+// `snakebot evolve` as a user runs it: the run directory's files, a run killed with SIGKILL (mid-generation,
+// or between a generation's outputs and its checkpoint) or stopped with SIGINT or SIGTERM and then resumed
+// ends exactly like an uninterrupted one, and bad input is one stderr line with exit status 2. Small
+// budget: population 16, generations 0..3, 60-step trials.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -16,7 +17,9 @@
 #include <vector>
 
 #include "core/config.h"
+#include "gp/checkpoint.h"
 #include "gp/genome_xml.h"
+#include "support/scratch_dir.h"
 
 namespace {
 
@@ -44,17 +47,14 @@ struct Finished {
 
 class GpEvolveCli : public ::testing::Test {
  protected:
-  fs::path base = fs::temp_directory_path() / ("snakebot_evolve_cli_" + std::to_string(::getpid()));
+  const snakebot::test::ScratchDir scratch{"evolve_cli"};
+  const fs::path& base = scratch.path();
   int launches = 0;
 
-  void SetUp() override {
-    fs::remove_all(base);
-    fs::create_directories(base);
-  }
-  void TearDown() override { fs::remove_all(base); }
-
-  // Starts `snakebot evolve ARGS...` with stdout and stderr in files.
-  Child start(const std::vector<std::string>& args) {
+  // Starts `snakebot evolve ARGS...` with stdout and stderr in files, and `env` (NAME, value) added to its
+  // environment.
+  Child start(const std::vector<std::string>& args,
+              const std::vector<std::pair<std::string, std::string>>& env = {}) {
     Child c;
     c.out = base / fmt_name("out");
     c.err = base / fmt_name("err");
@@ -63,6 +63,7 @@ class GpEvolveCli : public ::testing::Test {
     argv_s.insert(argv_s.end(), args.begin(), args.end());
     c.pid = ::fork();
     if (c.pid == 0) {
+      for (const auto& [name, value] : env) ::setenv(name.c_str(), value.c_str(), 1);
       std::freopen(c.out.c_str(), "w", stdout);
       std::freopen(c.err.c_str(), "w", stderr);
       std::vector<char*> argv;
@@ -173,6 +174,40 @@ TEST_F(GpEvolveCli, KilledOrInterruptedRunsResumeToTheUninterruptedResult) {
   EXPECT_NE(reuse.err.find("--resume"), std::string::npos) << reuse.err;
 }
 
+TEST_F(GpEvolveCli, SigtermStopsAfterTheGenerationAndTheRunResumesToTheUninterruptedResult) {
+  const fs::path whole = base / "whole", stopped = base / "stopped";
+  ASSERT_EQ(run(small_run(whole)).status, 0);
+
+  // SIGTERM (what a batch system or `kill` sends) is Ctrl-C's clean stop: exit 130 with the checkpoint of
+  // the last finished generation.
+  const Child s = start(small_run(stopped));
+  wait_for(stopped / "checkpoint.json");
+  ::kill(s.pid, SIGTERM);
+  const Finished sf = wait(s);
+  EXPECT_EQ(sf.status, 130) << sf.err;
+  EXPECT_NE(sf.err.find("snakebot evolve --resume " + stopped.string()), std::string::npos) << sf.err;
+  const Finished sr = run({"--resume", stopped.string(), "--quiet"});
+  ASSERT_EQ(sr.status, 0) << sr.err;
+  expect_same_run(whole, stopped);
+}
+
+TEST_F(GpEvolveCli, AKillBetweenAGenerationsOutputsAndItsCheckpointResumesToTheUninterruptedResult) {
+  const fs::path whole = base / "whole", killed = base / "killed";
+  ASSERT_EQ(run(small_run(whole)).status, 0);
+
+  // Killed with generation 1's outputs written and its checkpoint not: the run directory is one
+  // generation ahead of its checkpoint, and the resume redoes generation 1 over those outputs.
+  const Child k = start(small_run(killed), {{"SNAKEBOT_TEST_KILL_BEFORE_CHECKPOINT", "1"}});
+  EXPECT_EQ(wait(k).status, -SIGKILL);
+  EXPECT_TRUE(fs::exists(killed / "generations/gen_001_best.xml"));
+  const std::string history = slurp(killed / "history.csv");
+  EXPECT_EQ(std::count(history.begin(), history.end(), '\n'), 3);  // header + generations 0 and 1
+  EXPECT_EQ(snakebot::gp::read_checkpoint((killed / "checkpoint.json").string()).state.history.size(), 1u);
+  const Finished kr = run({"--resume", killed.string(), "--quiet"});
+  ASSERT_EQ(kr.status, 0) << kr.err;
+  expect_same_run(whole, killed);
+}
+
 TEST_F(GpEvolveCli, ProgressLinesAndPreset) {
   const fs::path dir = base / "progress";
   const Finished f = run({"--preset", "sidewinding", "--set", "gp.population=6", "--set", "gp.generations=1",
@@ -194,9 +229,9 @@ TEST_F(GpEvolveCli, BadInputIsOneLineAndStatusTwo) {
       {{"--seed-genomes", (base / "missing").string(), "--out", (base / "x").string()}, "not a directory"},
       {{"--seed-genomes", empty.string(), "--out", (base / "x").string()}, "no *.xml"},
       {{"--preset", "nonsense", "--out", (base / "x").string()}, "unknown preset"},
-      {{"--preset", "sidewinding", "--config", "f.toml"}, "excludes"},
+      {{"--preset", "sidewinding", "--config", "f.toml", "--out", (base / "x").string()}, "excludes"},
       {{"--set", "gp.population=oops", "--out", (base / "x").string()}, "gp.population"},
-      {{"--threads", "0"}, "--threads"},
+      {{"--threads", "0", "--out", (base / "x").string()}, "--threads"},
   };
   for (const auto& [args, expected] : cases) {
     const Finished f = run(args);

@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <csignal>
+#include <cstdlib>
 #include <filesystem>
+#include <string>
 
 #include "sim/trial_json.h"
 #include "core/error.h"
@@ -27,6 +30,14 @@ GenomeMeta meta(const Config& config, int generation, const sim::TrialResult& r)
           {"fitness", fmt::format("{}", r.fitness)},
           {"valid", r.valid ? "true" : "false"},
           {"heading_deg", fmt::format("{}", r.heading_deg)}};
+}
+
+// SNAKEBOT_TEST_KILL_BEFORE_CHECKPOINT=G ends the process (SIGKILL) at the worst moment for a resume:
+// generation G's outputs written, its checkpoint not yet (tests/test_gp_evolve_cli.cpp). The island run
+// has the same hook before its commit (dist/archipelago.cpp).
+void kill_before_checkpoint_if_requested(int generation) {
+  const char* v = std::getenv("SNAKEBOT_TEST_KILL_BEFORE_CHECKPOINT");
+  if (v != nullptr && std::to_string(generation) == v) std::raise(SIGKILL);
 }
 
 }  // namespace
@@ -88,6 +99,7 @@ void RunDirectory::record(const RunState& state, std::span<const Individual> eva
   best["genome"] = "best.xml";
   best["generation"] = state.best_generation;
   write_file_atomically(path("best.json"), best.dump(2) + "\n");
+  kill_before_checkpoint_if_requested(row.generation);
   write_checkpoint(path(kCheckpoint), to_toml(config_), state);
 }
 
