@@ -7,19 +7,18 @@
 #include <cstdlib>
 #include <ctime>
 #include <memory>
-#include <optional>
 
 #include "cli/commands.h"
 #include "cli/config_options.h"
-#include "cli/evolve_progress.h"
-#include "cli/preset.h"
 #include "cli/scenario_options.h"
 #include "cli/stop_signal.h"
 #include "core/error.h"
+#include "core/preset.h"
 #include "experiment/evolve_run.h"
-#include "gp/run_output.h"
-#include "gp/seed_genomes.h"
+#include "gp/run_directory.h"
+#include "gp/run_progress.h"
 #ifdef SNAKEBOT_WITH_MPI
+#include "cli/island_options.h"
 #include "dist/island_command.h"
 #endif
 
@@ -37,7 +36,7 @@ struct EvolveOptions {
   std::string seed_genomes;
   bool quiet = false;
 #ifdef SNAKEBOT_WITH_MPI
-  dist::IslandOptions islands;  // --islands and its settings (docs/CLUSTER.md)
+  IslandOptions islands;  // --islands and its settings (docs/CLUSTER.md)
 #endif
   CLI::App* command = nullptr;
   bool given(const char* option) const { return command->count(option) > 0; }
@@ -74,40 +73,44 @@ void run_evolve(const EvolveOptions& o) {
 #ifdef SNAKEBOT_WITH_MPI
   if (o.islands.enabled) {
     if (!o.resume.empty()) check_resume_options(o);
-    return dist::run_islands_command(o.islands, {o.resume, o.out.empty() ? default_out_dir() : o.out, o.seed_genomes,
-                                                 o.threads, o.quiet, [&o] { return new_run_config(o); }});
+    dist::IslandCommand command;
+    command.settings = o.islands.chosen_settings();
+    command.settings_given = o.islands.settings_given();
+    command.resume = o.resume;
+    command.out = o.out.empty() ? default_out_dir() : o.out;
+    command.seed_genomes = o.seed_genomes;
+    command.threads = o.threads;
+    command.quiet = o.quiet;
+    command.new_config = [&o] { return new_run_config(o); };
+    return dist::run_islands_command(command);
   }
 #endif
+  if (!o.resume.empty()) check_resume_options(o);
   gp::RunState state;
-  std::optional<gp::RunDirectory> run;
-  if (!o.resume.empty()) {
-    check_resume_options(o);
-    run = gp::RunDirectory::resume(o.resume, state);
-  } else {
-    const Config config = new_run_config(o);
-    std::vector<gp::Genome> seeds;
-    if (!o.seed_genomes.empty()) seeds = gp::load_seed_genomes(o.seed_genomes, config.gp);
-    run = gp::RunDirectory::create(o.out.empty() ? default_out_dir() : o.out, config);
-    state = gp::new_run(config.gp, std::move(seeds));
-  }
-  const Config& config = run->config();
+  const gp::RunDirectory run =
+      o.resume.empty()
+          ? gp::RunDirectory::start(o.out.empty() ? default_out_dir() : o.out, new_run_config(o), o.seed_genomes, state)
+          : gp::RunDirectory::resume(o.resume, state);
+  const Config& config = run.config();
   const GpParams& gp = config.gp;
   if (!o.quiet)
     fmt::print(stderr, "evolve: {} {} at generation {}: population {}, generations up to {}, seed {}, {} threads\n",
-               o.resume.empty() ? "starting" : "resuming", run->dir(), state.generation, gp.population,
+               o.resume.empty() ? "starting" : "resuming", run.dir(), state.generation, gp.population,
                gp.generations, gp.seed, o.threads);
 
   const StopSignal stop;
   const bool finished =
-      experiment::evolve(*run, state, {o.threads, o.quiet, "", [&stop] { return stop.requested(); }});
+      experiment::evolve(run, state,
+                         {.threads = o.threads, .quiet = o.quiet, .label = "",
+                          .stop_requested = [&stop] { return stop.requested(); }});
   if (!finished) {
     fmt::print(stderr, "evolve: stopped after generation {}; continue with: snakebot evolve --resume {}\n",
-               state.generation - 1, run->dir());
+               state.generation - 1, run.dir());
     std::fflush(stdout);
     std::exit(kInterruptedStatus);
   }
-  fmt::print("{}\n", summary_line(gp, state, run->dir()));
-  if (!o.quiet) fmt::print(stderr, "evolve: report in {}/report.html\n", run->dir());
+  fmt::print("{}\n", gp::summary_line(gp, state, run.dir()));
+  if (!o.quiet) fmt::print(stderr, "evolve: report in {}/report.html\n", run.dir());
 }
 
 }  // namespace

@@ -10,12 +10,13 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "dist/archipelago_directory.h"
 #include "dist/mpi_collectives.h"
-#include "gp/atomic_file.h"
 #include "gp/checkpoint.h"
 #include "gp/engine.h"
 #include "gp/genome_xml.h"
+#include "gp/run_progress.h"
 #include "tasks/evaluate.h"
 
 namespace snakebot::dist {
@@ -105,7 +106,7 @@ IslandReport report(const Config& config, int rank, const gp::RunState& state,
   r.best_xml = gp::genome_to_xml(state.best->genome, best_meta(config, rank, state));
   r.stopped = state.stopped;
   r.arrivals = std::move(arrivals);
-  r.history_csv = island_history_csv(state.history);
+  r.history_csv = gp::history_csv(state.history);
   return r;
 }
 
@@ -121,17 +122,26 @@ std::optional<gp::StopReason> archipelago_stop(const GpParams& gp, const std::ve
   return stop;
 }
 
+// The progress line of one population (gp/run_progress.h), with the island that holds the best, every
+// island's best, and the ranks the trials ran on.
 std::string progress_line(const GpParams& gp, const ArchipelagoRecord& record) {
   const ArchipelagoRow& row = record.history.back();
-  double elapsed = 0;
-  for (const ArchipelagoRow& a : record.history) elapsed += a.seconds;
-  std::string islands;
-  for (double b : row.island_best) islands += fmt::format(" {:.2f}", b);
-  const double rate = row.seconds > 0 ? row.evaluations / row.seconds : 0.0;
-  return fmt::format("gen {:>3}/{}  best {:.2f}{} (island {})  islands{}  trials {} new + {} cached  {:.1f}/s over {} "
-                     "ranks  elapsed {:.1f} s",
-                     row.generation, gp.generations, row.best, row.best_valid ? "" : " (invalid)", row.best_island,
-                     islands, row.evaluations, row.cache_hits, rate, record.islands, elapsed);
+  gp::Progress p;
+  p.generation = row.generation;
+  p.generations = gp.generations;
+  p.best = row.best;
+  p.best_valid = row.best_valid;
+  p.best_where = fmt::format(" (island {})", row.best_island);
+  p.population = "islands";
+  for (double b : row.island_best) p.population += fmt::format(" {:.2f}", b);
+  p.evaluations = row.evaluations;
+  p.cache_hits = row.cache_hits;
+  p.seconds = row.seconds;
+  p.rate_where = fmt::format(" over {} ranks", record.islands);
+  for (const ArchipelagoRow& a : record.history) p.elapsed += a.seconds;
+  p.generations_done = static_cast<int>(record.history.size());
+  p.stopped = record.stopped.has_value();
+  return gp::progress_line(p);
 }
 
 std::string summary_line(const GpParams& gp, const ArchipelagoRecord& record, const std::vector<IslandReport>& reports,
@@ -274,8 +284,8 @@ void resume_islands(const std::string& path, const IslandRun& run) {
   agree_or_throw(error);
   if (w.rank == 0) {
     // A job killed while replacing a file leaves its temporary behind; the files themselves are complete.
-    gp::remove_stale_temporaries(path);
-    for (int r = 0; r < w.islands; ++r) gp::remove_stale_temporaries(dir->island_dir(r));
+    remove_stale_temporaries(path);
+    for (int r = 0; r < w.islands; ++r) remove_stale_temporaries(dir->island_dir(r));
     if (!run.quiet)
       fmt::print(stderr, "evolve: resuming {} islands in {} at generation {}\n", w.islands, path, state.generation);
   }

@@ -9,12 +9,12 @@
 
 #include "core/damage_spec.h"
 #include "core/error.h"
+#include "core/files.h"
 #include "experiment/experiments.h"
 #include "experiment/gait_source.h"
+#include "experiment/paper_figures.h"
 #include "experiment/parallel_trials.h"
 #include "experiment/runs.h"
-#include "experiment/seed_figures.h"
-#include "gp/atomic_file.h"
 #include "gp/genome_xml.h"
 #include "report/convergence.h"
 #include "tasks/evaluate.h"
@@ -70,12 +70,17 @@ void adaptation_experiment(const ExperimentOptions& o, const Config& config, Sum
            "seed"},
           {}};
   std::vector<std::string> curves, labels;
-  for (std::size_t level = 0; level < std::size(seed::kDamageLevels); ++level) {
-    const int k = seed::kDamageLevels[level];
+  for (std::size_t level = 0; level < std::size(paper::kDamageLevels); ++level) {
+    const int k = paper::kDamageLevels[level];
     std::vector<std::string> overrides = o.overrides;
     overrides.push_back(fmt::format("damage.spec=k:{}", k));
     const Config damaged = load_config(o.config_files, overrides, o.scenario);
-    const auto runs = run_series(fmt::format("{}/k{}", o.out, k), count, damaged, seeds_dir, o, fmt::format("k={} ", k));
+    const auto runs = run_series({.base = fmt::format("{}/k{}", o.out, k),
+                                  .count = count,
+                                  .config = damaged,
+                                  .seed_genomes = seeds_dir,
+                                  .label = fmt::format("k={} ", k)},
+                                 o);
     const std::vector<double> curve = mean_recovery(runs, healthy);
     std::vector<double> finals;
     for (const auto& r : runs) finals.push_back(100.0 * r.best / healthy);
@@ -84,16 +89,16 @@ void adaptation_experiment(const ExperimentOptions& o, const Config& config, Sum
     std::vector<std::vector<std::string>> rows;
     for (std::size_t g = 0; g < curve.size(); ++g) rows.push_back({fmt::format("{}", g), fmt::format("{}", curve[g])});
     const std::string path = fmt::format("{}/recovery_k{}.csv", o.out, k);
-    gp::write_file_atomically(path, csv_table({"generation", "best"}, rows));
+    write_file_atomically(path, csv_table({"generation", "best"}, rows));
     curves.push_back(path);
     labels.push_back(fmt::format("{} damaged", k));
     const std::string joints = fmt::format("{}", fmt::join(damaged_joints(damaged.damage.spec, damaged.body.segments - 1), " "));
     const std::string reached_text =
         reached == curve.end() ? "not reached" : fmt::format("{}", reached - curve.begin());
     t.rows.push_back({fmt::format("{}", k), joints, fixed(curve.front(), 1), fixed(final_stats.mean, 1),
-                      fixed(final_stats.sd, 1), reached_text, seed::kRecovery[level]});
+                      fixed(final_stats.sd, 1), reached_text, paper::kRecovery[level]});
     s.figure({fmt::format("recovery with {} damaged joint{} (%)", k, k > 1 ? "s" : ""), mean_sd_range(final_stats, 1),
-              seed::kRecovery[level],
+              paper::kRecovery[level],
               fmt::format("generation 0: {:.1f} %; mean reaches 100 %: {}", curve.front(), reached_text)});
   }
   report::write_convergence_svg(curves, o.out + "/recovery.svg",

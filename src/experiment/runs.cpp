@@ -5,17 +5,15 @@
 #include <algorithm>
 #include <filesystem>
 #include <numbers>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "experiment/evolve_run.h"
 #include "gp/checkpoint.h"
 #include "gp/genome_controller.h"
 #include "gp/genome_xml.h"
-#include "gp/run_output.h"
-#include "gp/seed_genomes.h"
+#include "gp/run_directory.h"
 #include "gp/termination.h"
 #include "report/history_csv.h"
 #include "report/run_report.h"
@@ -27,10 +25,10 @@ namespace snakebot::experiment {
 namespace {
 
 nlohmann::json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UserError(fmt::format("{}: cannot read", path));
+  const std::optional<std::string> text = try_read_file(path);
+  if (!text) throw UserError(fmt::format("{}: cannot read", path));
   try {
-    return nlohmann::json::parse(in);
+    return nlohmann::json::parse(*text);
   } catch (const nlohmann::json::exception& e) {
     throw UserError(fmt::format("{}: not JSON: {}", path, e.what()));
   }
@@ -110,30 +108,24 @@ RunRecord read_and_recheck_run(const std::string& dir) {
   return r;
 }
 
-std::vector<RunRecord> run_series(const std::string& base, int count, const Config& config,
-                                  const std::string& seed_genomes, const ExperimentOptions& options,
-                                  const std::string& label) {
+std::vector<RunRecord> run_series(const RunSeries& series, const ExperimentOptions& options) {
   std::vector<RunRecord> records;
-  for (int i = 0; i < count; ++i) {
-    const std::string dir = run_dir(base, i);
-    Config run_config = config;
+  for (int i = 0; i < series.count; ++i) {
+    const std::string dir = run_dir(series.base, i);
+    Config run_config = series.config;
     run_config.gp.seed = options.seed + i;
-    const std::string run_label = fmt::format("{}run {}/{} ", label, i + 1, count);
+    const std::string run_label = fmt::format("{}run {}/{} ", series.label, i + 1, series.count);
     if (!finished(dir)) {
       gp::RunState state;
-      std::optional<gp::RunDirectory> run;
-      if (fs::exists(dir + "/checkpoint.json")) {
-        run = gp::RunDirectory::resume(dir, state);
-        if (to_toml(run->config()) != to_toml(run_config))
-          throw UserError(fmt::format("{}: holds a run of another configuration; choose another --out", dir));
-      } else {
-        std::vector<gp::Genome> seeds;
-        if (!seed_genomes.empty()) seeds = gp::load_seed_genomes(seed_genomes, run_config.gp);
-        run = gp::RunDirectory::create(dir, run_config);
-        state = gp::new_run(run_config.gp, std::move(seeds));
-      }
+      const gp::RunDirectory run = fs::exists(dir + "/checkpoint.json")
+                                       ? gp::RunDirectory::resume(dir, state)
+                                       : gp::RunDirectory::start(dir, run_config, series.seed_genomes, state);
+      if (to_toml(run.config()) != to_toml(run_config))
+        throw UserError(fmt::format("{}: holds a run of another configuration; choose another --out", dir));
       if (!options.quiet) fmt::print(stderr, "experiment: {}in {}\n", run_label, dir);
-      if (!evolve(*run, state, {options.threads, options.quiet, run_label, options.stop_requested}))
+      if (!evolve(run, state,
+                  {.threads = options.threads, .quiet = options.quiet, .label = run_label,
+                   .stop_requested = options.stop_requested}))
         throw Interrupted{};
     }
     records.push_back(read_and_recheck_run(dir));

@@ -1,14 +1,18 @@
-#include "gp/run_output.h"
+#include "gp/run_directory.h"
 
 #include <fmt/format.h>
 
+#include <csignal>
+#include <cstdlib>
 #include <filesystem>
+#include <string>
 
 #include "sim/trial_json.h"
 #include "core/error.h"
-#include "gp/atomic_file.h"
+#include "core/files.h"
 #include "gp/checkpoint.h"
 #include "gp/genome_xml.h"
+#include "gp/seed_genomes.h"
 #include "gp/selection.h"
 
 namespace snakebot::gp {
@@ -20,24 +24,20 @@ constexpr const char* kCheckpoint = "checkpoint.json";
 constexpr const char* kConfig = "config.toml";
 constexpr const char* kGenerations = "generations";
 
-// Doubles as fmt "{}" (the shortest text that reads back exactly), so equal runs give equal files.
-std::string history_csv(const std::vector<GenerationStats>& history) {
-  std::string out =
-      "generation,best,mean,median,worst,best_size,mean_size,evaluations,cache_hits,best_valid,best_heading_deg,"
-      "seconds\n";
-  for (const GenerationStats& s : history)
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{:.3f}\n", s.generation, s.best, s.mean, s.median, s.worst,
-                       s.best_size, s.mean_size, s.evaluations, s.cache_hits, s.best_valid ? 1 : 0,
-                       s.best_heading_deg, s.seconds);
-  return out;
-}
-
 GenomeMeta meta(const Config& config, int generation, const sim::TrialResult& r) {
   return {{"seed", fmt::format("{}", config.gp.seed)},
           {"generation", fmt::format("{}", generation)},
           {"fitness", fmt::format("{}", r.fitness)},
           {"valid", r.valid ? "true" : "false"},
           {"heading_deg", fmt::format("{}", r.heading_deg)}};
+}
+
+// SNAKEBOT_TEST_KILL_BEFORE_CHECKPOINT=G ends the process (SIGKILL) at the worst moment for a resume:
+// generation G's outputs written, its checkpoint not yet (tests/test_gp_evolve_cli.cpp). The island run
+// has the same hook before its commit (dist/archipelago.cpp).
+void kill_before_checkpoint_if_requested(int generation) {
+  const char* v = std::getenv("SNAKEBOT_TEST_KILL_BEFORE_CHECKPOINT");
+  if (v != nullptr && std::to_string(generation) == v) std::raise(SIGKILL);
 }
 
 }  // namespace
@@ -54,6 +54,15 @@ RunDirectory RunDirectory::create(const std::string& dir, const Config& config) 
   fs::create_directories(run.path(kGenerations), ec);
   if (ec) throw UserError(fmt::format("{}: cannot create: {}", run.path(kGenerations), ec.message()));
   write_file_atomically(run.path(kConfig), to_toml(config));
+  return run;
+}
+
+RunDirectory RunDirectory::start(const std::string& dir, const Config& config, const std::string& seed_genomes,
+                                 RunState& state) {
+  std::vector<Genome> seeds;
+  if (!seed_genomes.empty()) seeds = load_seed_genomes(seed_genomes, config.gp);
+  RunDirectory run = create(dir, config);
+  state = new_run(config.gp, std::move(seeds));
   return run;
 }
 
@@ -90,6 +99,7 @@ void RunDirectory::record(const RunState& state, std::span<const Individual> eva
   best["genome"] = "best.xml";
   best["generation"] = state.best_generation;
   write_file_atomically(path("best.json"), best.dump(2) + "\n");
+  kill_before_checkpoint_if_requested(row.generation);
   write_checkpoint(path(kCheckpoint), to_toml(config_), state);
 }
 
