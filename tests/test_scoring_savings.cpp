@@ -46,9 +46,9 @@ std::vector<gp::Individual> score(const gp::Evaluator& e, const Config& config, 
 }
 
 TEST(ScoringSavings, RandomGenomesScoreTheSameWithAndWithoutThem) {
-  // 240 genomes of a random generation 0 on trials shortened to 2 s (the savings concern how a trial
-  // ends, not how long it is): a fifth of them are invalid, most of those launches.
-  const Config config = load_config({}, {"trial.steps=40", "gp.population=240"});
+  // 300 genomes of a random generation 0 on trials shortened to 0.8 s (the savings concern how a trial
+  // ends, not how long it is): a good part of them are invalid, most of those launches.
+  const Config config = load_config({}, {"trial.steps=16", "gp.population=300"});
   gp::Rng rng(17);
   const std::vector<gp::Genome> genomes = gp::initial_population(rng, config.gp);
   int invalid = 0;
@@ -63,7 +63,10 @@ TEST(ScoringSavings, ShippedGenomesScoreTheSameInEveryWorld) {
     if (entry.path().extension() == ".xml") genomes.push_back(gp::read_genome_file(entry.path().string()));
   ASSERT_GE(genomes.size(), 5u);
   for (const char* world : {"flat", "boxes", "burial", "rugged", "pen", "tunnel"}) {
-    const Config config = load_config({}, {std::string("world.name=") + world, "trial.steps=60"});
+    // Smaller worlds than the defaults (settling 80 boxes alone costs seconds of exact-solver time): what
+    // is compared is how trials end, the same in any world.
+    const Config config = load_config({}, {std::string("world.name=") + world, "trial.steps=40", "world.box_count=24",
+                                           "world.settle_s=0.5", "world.rugged_count=60"});
     int invalid = 0;
     expect_same(score(tasks::genome_evaluator(config), config, genomes), score(without_savings(config), config, genomes),
                 world, invalid);

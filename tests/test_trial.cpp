@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 #include <thread>
+#include <tuple>
 
 #include "core/config.h"
 #include "gp/genome_xml.h"
@@ -103,21 +104,26 @@ gp::Genome whip(double c, double time_scale, bool vertical) {
   return vertical ? gp::Genome{zero, e} : gp::Genome{e, zero};
 }
 
-TEST(Trial, WhippingControllersCannotFly) {
-  Config config = load_config();
-  int trials = 0;
-  for (bool vertical : {false, true})
-    for (double scale : {1.0, 0.2, 0.05})
-      for (double c = 0.0; c <= 2.0; c += 0.25) {
-        auto r = tasks::evaluate(config, whip(c, scale, vertical));
-        ++trials;
-        EXPECT_FALSE(r.valid && r.fitness > 10.0) << "c=" << c << " scale=" << scale << " fitness " << r.fitness;
-        EXPECT_LT(r.max_com_rise, 0.6) << "c=" << c << " scale=" << scale;
-      }
-  EXPECT_EQ(trials, 54);
+// docs/MODEL.md "Segment mass": with mass 1 no whip leaves the ground or crawls fast. One case per whip
+// family (axis x time scale), each over 9 values of c; the single first trial (no confirming trial: it
+// can only lower the fitness, so without it the bound is stricter).
+class WhippingControllers : public ::testing::TestWithParam<std::tuple<bool, double>> {};
+
+TEST_P(WhippingControllers, CannotFly) {
+  const auto [vertical, scale] = GetParam();
+  const Config config = load_config({}, {"fitness.confirm_finer=0"});
+  for (double c = 0.0; c <= 2.0; c += 0.25) {
+    auto r = tasks::evaluate(config, whip(c, scale, vertical));
+    EXPECT_FALSE(r.valid && r.fitness > 10.0) << "c=" << c << " fitness " << r.fitness;
+    EXPECT_LT(r.max_com_rise, 0.6) << "c=" << c;
+  }
 }
 
-// The detector itself: with the light segments of PHYSICS-NOTES the same whips do fly, and are flagged.
+INSTANTIATE_TEST_SUITE_P(Trial, WhippingControllers,
+                         ::testing::Combine(::testing::Bool(), ::testing::Values(1.0, 0.2, 0.05)));
+
+// The detector itself: with the light segments of PHYSICS-NOTES the same whips do fly, and are flagged
+// as launches.
 TEST(Trial, LaunchesOfLightBodiesAreFlaggedAndScoreZero) {
   Config light = load_config({}, {"body.segment_mass=0.034"});
   int launches = 0;
@@ -126,7 +132,7 @@ TEST(Trial, LaunchesOfLightBodiesAreFlaggedAndScoreZero) {
     if (!r.valid) {
       ++launches;
       EXPECT_EQ(r.fitness, 0.0);
-      EXPECT_FALSE(r.flags.empty());
+      EXPECT_EQ(r.flags, std::vector<std::string>{"launch"}) << "c=" << c;
     }
   }
   EXPECT_GT(launches, 0);
