@@ -32,12 +32,13 @@ std::vector<gp::Genome> random_genomes(int count) {
 // A generation's scoring as gp::Engine does it (first trials in parallel, then the confirming trials the
 // ranking needs), of kBatch random genomes with an empty cache. Arg 0: threads; arg 1: fitness.confirm_top
 // in percent (100 = every genome confirmed); arg 2: 1 = without the exact savings (every trial run to its
-// full length), for comparison.
+// full length), for comparison; arg 3: physics.substeps (0 = the default).
 void BM_ScoreGeneration(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   Config config = load_config();
   config.fitness.confirm_top = static_cast<double>(state.range(1)) / 100.0;
   const bool full_length = state.range(2) != 0;
+  if (state.range(3) > 0) config.physics.substeps = static_cast<int>(state.range(3));
   const std::vector<gp::Genome> genomes = random_genomes(kBatch);
   gp::Evaluator scoring = tasks::genome_evaluator(config);
   if (full_length)
@@ -61,10 +62,13 @@ void BM_ScoreGeneration(benchmark::State& state) {
   state.counters["ode_share"] = ode_ns * 1e-9 / (wall * threads);
 }
 BENCHMARK(BM_ScoreGeneration)
-    ->Args({1, 100, 0})
-    ->Args({2, 100, 0})
-    ->Args({2, 100, 1})
-    ->Args({2, 25, 0})
+    ->Args({1, 100, 0, 0})
+    ->Args({2, 100, 0, 0})
+    ->Args({2, 100, 1, 0})
+    ->Args({2, 25, 0, 0})
+    ->Args({1, 100, 0, 5})
+    ->Args({2, 100, 0, 5})
+    ->Args({2, 25, 0, 5})
     ->Iterations(2)
     ->UseRealTime()
     ->Unit(benchmark::kSecond);

@@ -162,7 +162,8 @@ sim::TrialResult eval_file(const std::string& genome, const std::vector<std::str
 
 TEST(Tasks, TheConfirmingTrialKeepsTheLowerFitnessAndBothFigures) {
   const auto single = eval_file("sidewinding.xml", {"fitness.confirm_finer=0"});
-  const auto finer = eval_file("sidewinding.xml", {"fitness.confirm_finer=0", "physics.substeps=20"});
+  const std::string twice = "physics.substeps=" + std::to_string(2 * load_config().physics.substeps);
+  const auto finer = eval_file("sidewinding.xml", {"fitness.confirm_finer=0", twice});
   const auto confirmed = eval_file("sidewinding.xml", {});  // default: confirm_finer = 2
   EXPECT_EQ(confirmed.extra.at("fitness_first"), single.fitness);
   EXPECT_EQ(confirmed.extra.at("fitness_confirm"), finer.fitness);
@@ -173,7 +174,8 @@ TEST(Tasks, TheConfirmingTrialKeepsTheLowerFitnessAndBothFigures) {
 
 TEST(Tasks, TheCoilThatWonUnderTheWholeTrialMeasureIsWorthLittleUnderTheDefaults) {
   const auto coil = gp::read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/tests/data/coil_posture.xml");
-  const auto seed_measure = evaluate(load_config({}, {kWholeTrial, "fitness.confirm_finer=0"}), coil);
+  // The physics of that run: 10 sub-steps, the default then.
+  const auto seed_measure = evaluate(load_config({}, {kWholeTrial, "fitness.confirm_finer=0", "physics.substeps=10"}), coil);
   const auto defaults = evaluate(load_config(), coil);
   const auto sidewinder = eval_file("sidewinding.xml", {});
   EXPECT_GT(seed_measure.fitness, 20.0);  // what the first full run's best scored: 26.1

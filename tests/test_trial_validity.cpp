@@ -76,13 +76,13 @@ TEST(TrialValidity, ALaunchedTrialEndsWhereItWasDecidedWithItsFullLengthResult) 
 }
 
 // The evolved sidewinder (valid on flat ground) falls off the piles of boxes world 1 and hops off the
-// wall of pen world 1 (docs/WORLDS.md): with the launch rule judged in the trial it is flagged, judged on
-// flat ground it is not, and it keeps its velocity in both readings.
+// wall of pen world 1 (docs/WORLDS.md), at the 10 sub-steps it was evolved and found flagged at: with the
+// launch rule judged in the trial it is flagged, judged on flat ground it is not.
 TEST(TrialValidity, InObstacleWorldsTheLaunchRuleIsJudgedOnFlatGround) {
   const gp::Genome g = gp::read_genome_file(kGenomes + "evolved_sidewinding.xml");
   for (const char* world : {"world.name=boxes", "world.name=pen"}) {
-    const auto flat = tasks::evaluate(load_config({}, {world}), g);
-    const auto in_trial = tasks::evaluate(load_config({}, {world, "validity.launch_world=trial"}), g);
+    const auto flat = tasks::evaluate(load_config({}, {world, "physics.substeps=10"}), g);
+    const auto in_trial = tasks::evaluate(load_config({}, {world, "physics.substeps=10", "validity.launch_world=trial"}), g);
     EXPECT_TRUE(flat.valid) << world;
     EXPECT_GT(flat.fitness, 0.0) << world;
     EXPECT_FALSE(in_trial.valid) << world;
@@ -101,9 +101,10 @@ TEST(TrialValidity, AGaitThatLaunchesOnFlatGroundIsInvalidInEveryObstacleWorld) 
 }
 
 TEST(TrialValidity, AnInvalidConfirmingTrialIsFlaggedConfirmFlag) {
-  // Rugged world 2 with the launch rule in the trial: the evolved sidewinder's first trial is valid, its
-  // confirming trial at 2x sub-steps launches.
-  const auto r = tasks::evaluate(load_config({}, {"world.name=rugged", "world.seed=2", "validity.launch_world=trial"}),
+  // Rugged world 2 with the launch rule in the trial, at 10 sub-steps: the evolved sidewinder's first
+  // trial is valid, its confirming trial at 2x sub-steps launches.
+  const auto r = tasks::evaluate(load_config({}, {"world.name=rugged", "world.seed=2", "physics.substeps=10",
+                                                  "validity.launch_world=trial"}),
                                  gp::read_genome_file(kGenomes + "evolved_sidewinding.xml"));
   EXPECT_FALSE(r.valid);
   EXPECT_EQ(r.fitness, 0.0);
