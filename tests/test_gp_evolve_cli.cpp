@@ -45,6 +45,8 @@ struct Finished {
   std::string out, err;
 };
 
+void expect_same_run(const fs::path& a, const fs::path& b);
+
 class GpEvolveCli : public ::testing::Test {
  protected:
   const snakebot::test::ScratchDir scratch{"evolve_cli"};
@@ -91,6 +93,20 @@ class GpEvolveCli : public ::testing::Test {
     std::vector<std::string> args = kSmallRun;
     args.insert(args.end(), {"--out", out.string(), "--threads", "2", "--quiet"});
     return args;
+  }
+
+  // Ctrl-C (SIGINT) and SIGTERM stop cleanly: the current generation is finished and checkpointed, exit
+  // 130 with the resume command; resuming reaches the result of the uninterrupted run in `whole`.
+  void stop_cleanly_and_resume(int signal, const fs::path& whole, const fs::path& stopped) {
+    const Child s = start(small_run(stopped));
+    wait_for(stopped / "checkpoint.json");
+    ::kill(s.pid, signal);
+    const Finished sf = wait(s);
+    EXPECT_EQ(sf.status, 130) << sf.err;
+    EXPECT_NE(sf.err.find("snakebot evolve --resume " + stopped.string()), std::string::npos) << sf.err;
+    const Finished sr = run({"--resume", stopped.string(), "--quiet"});
+    ASSERT_EQ(sr.status, 0) << sr.err;
+    expect_same_run(whole, stopped);
   }
 
   // Waits until `file` exists (the first checkpoint) and returns at once, mid-generation 1.
@@ -155,15 +171,7 @@ TEST_F(GpEvolveCli, KilledOrInterruptedRunsResumeToTheUninterruptedResult) {
   expect_same_run(whole, killed);
 
   // Ctrl-C: the current generation is finished and checkpointed, exit 130, then resume.
-  const Child s = start(small_run(stopped));
-  wait_for(stopped / "checkpoint.json");
-  ::kill(s.pid, SIGINT);
-  const Finished sf = wait(s);
-  EXPECT_EQ(sf.status, 130) << sf.err;
-  EXPECT_NE(sf.err.find("snakebot evolve --resume " + stopped.string()), std::string::npos) << sf.err;
-  const Finished sr = run({"--resume", stopped.string(), "--quiet"});
-  ASSERT_EQ(sr.status, 0) << sr.err;
-  expect_same_run(whole, stopped);
+  stop_cleanly_and_resume(SIGINT, whole, stopped);
 
   // A finished run cannot be resumed, and its directory is not reused for a new run.
   const Finished again = run({"--resume", whole.string()});
@@ -180,15 +188,7 @@ TEST_F(GpEvolveCli, SigtermStopsAfterTheGenerationAndTheRunResumesToTheUninterru
 
   // SIGTERM (what a batch system or `kill` sends) is Ctrl-C's clean stop: exit 130 with the checkpoint of
   // the last finished generation.
-  const Child s = start(small_run(stopped));
-  wait_for(stopped / "checkpoint.json");
-  ::kill(s.pid, SIGTERM);
-  const Finished sf = wait(s);
-  EXPECT_EQ(sf.status, 130) << sf.err;
-  EXPECT_NE(sf.err.find("snakebot evolve --resume " + stopped.string()), std::string::npos) << sf.err;
-  const Finished sr = run({"--resume", stopped.string(), "--quiet"});
-  ASSERT_EQ(sr.status, 0) << sr.err;
-  expect_same_run(whole, stopped);
+  stop_cleanly_and_resume(SIGTERM, whole, stopped);
 }
 
 TEST_F(GpEvolveCli, AKillBetweenAGenerationsOutputsAndItsCheckpointResumesToTheUninterruptedResult) {

@@ -36,10 +36,22 @@ std::vector<Individual> Engine::evaluate(const std::vector<Genome>& population, 
     if (!cache.contains(pop[i].key) && todo_index.emplace(pop[i].key, todo.size()).second)
       todo.push_back(&population[i]);
   }
-  const auto results =
-      parallel_.map<sim::TrialResult>(todo.size(), [&](std::size_t k) { return evaluate_.first(*todo[k]); });
+  // Confirming every genome (confirm_top = 1): each genome's confirming trial follows its first in the same
+  // job, so the two threads share one batch with one tail instead of two (docs/PERFORMANCE.md "Parallel
+  // efficiency"); the results are the same as confirming in rounds.
+  const bool confirm_all = evaluate_.pending && evaluate_.confirm_top >= 1.0;
+  std::vector<char> confirmed_now(todo.size(), 0);
+  const auto results = parallel_.map<sim::TrialResult>(todo.size(), [&](std::size_t k) {
+    sim::TrialResult r = evaluate_.first(*todo[k]);
+    if (confirm_all && evaluate_.pending(r)) {
+      r = evaluate_.confirm(*todo[k], r);
+      confirmed_now[k] = 1;
+    }
+    return r;
+  });
+  int confirmations = static_cast<int>(std::count(confirmed_now.begin(), confirmed_now.end(), 1));
   for (const auto& [key, k] : todo_index) cache.emplace(key, results[k]);
-  const int confirmations = confirm(distinct, cache);
+  confirmations += confirm(distinct, cache);
   for (Individual& ind : pop) ind.result = cache.at(ind.key);
   simulated = static_cast<int>(todo.size());
   if (confirmed) *confirmed = confirmations;
