@@ -139,18 +139,27 @@ TEST_F(ExperimentCli, RobustnessKeepsTheFlatFitnessOfEachRunAndAveragesTheWorlds
   ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = read_csv(out / "robustness.csv");
   ASSERT_EQ(rows.size(), 3u);
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"gait", "flat_fitness", "boxes_pct", "burial_pct", "rugged_pct",
-                                                "pen_pct", "mean_pct"}));
-  // Each gait is re-evaluated on flat ground under its own run's configuration: its evolved fitness.
-  EXPECT_EQ(rows[1][1], fmt::format("{:.3f}", best_json(sidewinding_ / "runs/run_01").at("fitness").get<double>()));
-  double sum = 0;
-  for (int w = 2; w <= 5; ++w) sum += std::stod(rows[1][w]);
-  EXPECT_NEAR(std::stod(rows[1][6]), sum / 4, 0.06);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"gait", "flat_velocity", "flat_fitness", "boxes_pct", "burial_pct",
+                                                "rugged_pct", "pen_pct", "mean_pct", "boxes_fitness_pct",
+                                                "burial_fitness_pct", "rugged_fitness_pct", "pen_fitness_pct",
+                                                "mean_fitness_pct"}));
+  // Each gait is re-evaluated on flat ground under its own run's configuration: its evolved fitness and
+  // velocity.
+  const auto best = best_json(sidewinding_ / "runs/run_01");
+  EXPECT_EQ(rows[1][2], fmt::format("{:.3f}", best.at("fitness").get<double>()));
+  EXPECT_EQ(rows[1][1], fmt::format("{:.4f}", best.at("velocity").get<double>()));
+  double sum = 0, fitness_sum = 0;
+  for (int w = 3; w <= 6; ++w) sum += std::stod(rows[1][w]);
+  for (int w = 8; w <= 11; ++w) fitness_sum += std::stod(rows[1][w]);
+  EXPECT_NEAR(std::stod(rows[1][7]), sum / 4, 0.06);
+  EXPECT_NEAR(std::stod(rows[1][12]), fitness_sum / 4, 0.06);
   const auto fig = figures(out);
   EXPECT_EQ(fig.at("velocity kept, mean of the four worlds (%)").second,
             "60-80 % of the flat-ground velocity, on average (Sec. 3.2)");
   EXPECT_NEAR(std::stod(fig.at("velocity kept, mean of the four worlds (%)").first),
-              (std::stod(rows[1][6]) + std::stod(rows[2][6])) / 2, 0.1);
+              (std::stod(rows[1][7]) + std::stod(rows[2][7])) / 2, 0.1);
+  EXPECT_NEAR(std::stod(fig.at("fitness kept, mean of the four worlds (%)").first),
+              (std::stod(rows[1][12]) + std::stod(rows[2][12])) / 2, 0.1);
 }
 
 TEST_F(ExperimentCli, AdaptationRecoveryIsTheDamagedBestOverTheHealthyBest) {

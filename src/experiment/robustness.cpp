@@ -1,6 +1,6 @@
 // robustness (seed Section 3.2): the healthy best-of-run gaits, evolved on flat ground, each evaluated in
 // the four obstacle worlds (options.world_seeds worlds of each, world.seed 1..N); the share of its
-// flat-ground fitness (velocity) it keeps.
+// flat-ground velocity (the seed's measure) and guarded fitness (ours) it keeps.
 #include <fmt/format.h>
 
 #include "core/error.h"
@@ -51,50 +51,78 @@ void robustness_experiment(const ExperimentOptions& o, const Config&, Summary& s
   for (const auto& j : jobs) trials.push_back([&j, &genomes] { return tasks::evaluate(j.config, genomes[j.gait]); });
   const auto results = run_trials(trials, o.threads);
 
-  // kept[gait][world]: mean over the world seeds of fitness in the world / fitness on flat ground, in %.
-  std::vector<double> flat(gaits.size(), 0);
-  std::vector<std::vector<double>> sum(gaits.size(), std::vector<double>(kWorlds.size(), 0));
+  // The seed's measure (Sections 3.2-3.3): the velocity of the centre of mass over the whole trial in the
+  // world / the same gait's on flat ground. Ours beside it: the guarded fitness (second half, confirming
+  // trial) in the world / on flat ground. Both in %, each the mean over the world seeds.
+  std::vector<double> flat_velocity(gaits.size(), 0), flat_fitness(gaits.size(), 0);
+  std::vector<std::vector<double>> velocity(gaits.size(), std::vector<double>(kWorlds.size(), 0));
+  std::vector<std::vector<double>> fitness = velocity;
   for (std::size_t n = 0; n < jobs.size(); ++n) {
-    if (jobs[n].world < 0) flat[jobs[n].gait] = results[n].fitness;
-    else sum[jobs[n].gait][jobs[n].world] += results[n].fitness;
+    const sim::TrialResult& r = results[n];
+    const double v = r.valid ? r.velocity : 0;  // an invalid trial (broken physics, a launch on flat) moves nowhere
+    if (jobs[n].world < 0) {
+      flat_velocity[jobs[n].gait] = v;
+      flat_fitness[jobs[n].gait] = r.fitness;
+    } else {
+      velocity[jobs[n].gait][jobs[n].world] += v;
+      fitness[jobs[n].gait][jobs[n].world] += r.fitness;
+    }
   }
-  Table t{"robustness", "Velocity kept per gait (% of its flat-ground fitness, mean over the world seeds)",
-          {"gait", "flat_fitness"}, {}};
+  Table t{"robustness",
+          "Kept per gait: velocity (the seed's measure, whole trial) and fitness (ours, guarded), % of flat "
+          "ground, mean over the world seeds",
+          {"gait", "flat_velocity", "flat_fitness"}, {}};
   for (const auto& w : kWorlds) t.columns.push_back(w + "_pct");
   t.columns.push_back("mean_pct");
-  std::vector<std::vector<double>> per_world(kWorlds.size());
-  std::vector<double> per_gait;
+  for (const auto& w : kWorlds) t.columns.push_back(w + "_fitness_pct");
+  t.columns.push_back("mean_fitness_pct");
+  std::vector<std::vector<double>> per_world(kWorlds.size()), per_world_fitness(kWorlds.size());
+  std::vector<double> per_gait, per_gait_fitness;
   int moving = 0;
   for (std::size_t i = 0; i < gaits.size(); ++i) {
-    std::vector<std::string> row = {gaits[i].name, fixed(flat[i], 3)};
-    if (flat[i] <= 0) {  // a gait that does not move on flat ground keeps no share of anything
-      for (std::size_t w = 0; w <= kWorlds.size(); ++w) row.push_back("n/a");
+    std::vector<std::string> row = {gaits[i].name, fixed(flat_velocity[i], 4), fixed(flat_fitness[i], 3)};
+    if (flat_fitness[i] <= 0 || flat_velocity[i] <= 0) {  // a gait that does not move on flat ground keeps nothing
+      for (std::size_t w = 0; w < 2 * (kWorlds.size() + 1); ++w) row.push_back("n/a");
       t.rows.push_back(row);
       continue;
     }
     ++moving;
-    double gait_sum = 0;
-    for (std::size_t w = 0; w < kWorlds.size(); ++w) {
-      const double pct = 100.0 * sum[i][w] / o.world_seeds / flat[i];
-      per_world[w].push_back(pct);
-      gait_sum += pct;
-      row.push_back(fixed(pct, 1));
-    }
-    per_gait.push_back(gait_sum / kWorlds.size());
-    row.push_back(fixed(per_gait.back(), 1));
+    const auto kept = [&](const std::vector<double>& in_world, double on_flat, std::vector<std::vector<double>>& by_world,
+                          std::vector<double>& by_gait) {
+      double gait_sum = 0;
+      for (std::size_t w = 0; w < kWorlds.size(); ++w) {
+        const double pct = 100.0 * in_world[w] / o.world_seeds / on_flat;
+        by_world[w].push_back(pct);
+        gait_sum += pct;
+        row.push_back(fixed(pct, 1));
+      }
+      by_gait.push_back(gait_sum / kWorlds.size());
+      row.push_back(fixed(by_gait.back(), 1));
+    };
+    kept(velocity[i], flat_velocity[i], per_world, per_gait);
+    kept(fitness[i], flat_fitness[i], per_world_fitness, per_gait_fitness);
     t.rows.push_back(row);
   }
   if (moving == 0) throw UserError(fmt::format("--from {}: none of its gaits moves on flat ground", o.from));
 
   s.paragraph(fmt::format("{} gaits from {}, each evaluated on flat ground and in {} worlds of each obstacle kind "
-                          "(world.seed 1 .. {}), under its own run's configuration; any-direction fitness. A "
-                          "gait's share = its mean fitness in the world / its flat-ground fitness.",
+                          "(world.seed 1 .. {}), under its own run's configuration. Velocity kept (the seed's "
+                          "measure) = the centre of mass's velocity over the whole trial in the world / on flat "
+                          "ground; fitness kept (ours) = the guarded any-direction fitness (second half of the "
+                          "trial, confirming trial) in the world / on flat ground. In these worlds the launch "
+                          "rule is judged on flat ground (docs/MODEL.md \"Validity\").",
                           gaits.size(), o.from, o.world_seeds, o.world_seeds));
   s.figure({"gaits (moving on flat ground)", fmt::format("{} ({})", gaits.size(), moving), "10", ""});
   for (std::size_t w = 0; w < kWorlds.size(); ++w)
     s.figure({fmt::format("velocity kept in {} (%)", kWorlds[w]), mean_sd_range(stats_of(per_world[w]), 1),
               paper::kRobustness, "mean +- sd (min .. max) over the gaits"});
-  s.figure({"velocity kept, mean of the four worlds (%)", mean_sd_range(stats_of(per_gait), 1), paper::kRobustness, ""});
+  s.figure({"velocity kept, mean of the four worlds (%)", mean_sd_range(stats_of(per_gait), 1), paper::kRobustness,
+            "whole-trial velocity of the centre of mass, as the seed"});
+  for (std::size_t w = 0; w < kWorlds.size(); ++w)
+    s.figure({fmt::format("fitness kept in {} (%)", kWorlds[w]), mean_sd_range(stats_of(per_world_fitness[w]), 1),
+              "not in the seed", "ours: the guarded fitness (second half, confirming trial)"});
+  s.figure({"fitness kept, mean of the four worlds (%)", mean_sd_range(stats_of(per_gait_fitness), 1), "not in the seed",
+            "ours: the guarded fitness (second half, confirming trial)"});
   s.table(t);
 }
 
