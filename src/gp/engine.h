@@ -52,7 +52,7 @@ class Engine {
 
   // The population with every member's score: cached ones looked up, the others simulated in parallel
   // (each distinct genome once) and added to the cache, then the confirming trials the ranking needs
-  // (Evaluator::confirm_best) run and their results replace the cached first trials. `simulated`
+  // (Evaluator::confirm_top) run and their results replace the cached first trials. `simulated`
   // receives how many genomes had their first trial; `confirmed`, if given, how many confirming trials ran.
   std::vector<Individual> evaluate(const std::vector<Genome>& population, FitnessCache& cache, int& simulated,
                                    int* confirmed = nullptr);

@@ -64,13 +64,17 @@ sim::TrialResult run_and_score(const Config& config, sim::Controller& controller
   return result;
 }
 
-bool pending(const Config& config, const sim::TrialResult& first) {
+}  // namespace
+
+bool confirmation_pending(const Config& config, const sim::TrialResult& first) {
   return config.fitness.confirm_finer > 0 && first.valid && first.fitness > 0 && !first.extra.contains("fitness_confirm");
 }
 
+namespace {
+
 // The confirming trial of evaluate.h, for a first result worth confirming.
 sim::TrialResult confirmed(const Config& config, sim::Controller& controller, sim::TrialResult result) {
-  if (!pending(config, result)) return result;
+  if (!confirmation_pending(config, result)) return result;
   Config finer = config;
   finer.physics.substeps *= config.fitness.confirm_finer;
   const sim::TrialResult confirm = run_and_score(finer, controller, nullptr, {});
@@ -111,8 +115,6 @@ sim::TrialResult first_trial(const Config& config, const gp::Genome& genome, sim
   return first_genome_trial(config, controller, nullptr, options);
 }
 
-bool confirmation_pending(const Config& config, const sim::TrialResult& first) { return pending(config, first); }
-
 sim::TrialResult confirm(const Config& config, const gp::Genome& genome, const sim::TrialResult& first) {
   gp::GenomeController controller(genome);
   return confirmed(config, controller, first);
@@ -121,7 +123,7 @@ sim::TrialResult confirm(const Config& config, const gp::Genome& genome, const s
 gp::Evaluator genome_evaluator(const Config& config) {
   gp::Evaluator e;
   e.first = [config](const gp::Genome& g) { return first_trial(config, g); };
-  e.pending = [config](const sim::TrialResult& r) { return pending(config, r); };
+  e.pending = [config](const sim::TrialResult& r) { return confirmation_pending(config, r); };
   e.confirm = [config](const gp::Genome& g, const sim::TrialResult& first) { return confirm(config, g, first); };
   e.confirm_top = config.fitness.confirm_top;
   return e;
