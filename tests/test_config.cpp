@@ -96,6 +96,23 @@ TEST(Config, DumpReadsBackToTheSameConfig) {
   EXPECT_DOUBLE_EQ(d.physics.cfm, 1e-7);
 }
 
+// A run directory written before a key existed still reads as the same configuration: the missing key
+// takes its default (this is what lets a campaign continue across versions that only add options).
+TEST(Config, TextWithoutANewerKeyReadsThatKeysDefault) {
+  const Config c = load_config({}, {"gp.seed=5"});
+  std::string text = to_toml(c);
+  const std::string line = "confirm_top = 1.0\n";
+  ASSERT_NE(text.find(line), std::string::npos) << text;
+  text.erase(text.find(line), line.size());
+  EXPECT_EQ(to_toml(config_from_toml(text, "saved.toml")), to_toml(c));
+  try {
+    config_from_toml("[gp]\npopulation = -3\n", "saved.toml");
+    FAIL() << "a bad value is refused";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("saved.toml"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace snakebot
 

@@ -131,6 +131,26 @@ TEST_F(ExperimentCli, TheSameCommandKeepsFinishedRunsAndAnotherIsRefused) {
   EXPECT_EQ(std::count(other.err.begin(), other.err.end(), '\n'), 1) << other.err;
 }
 
+// A directory made by a version without some config key (its experiment.json lacks the line) is continued
+// by the same command, not refused: the key reads its default.
+TEST_F(ExperimentCli, ADirectoryFromBeforeANewKeyIsContinued) {
+  ASSERT_EQ(first_.status, 0) << first_.err;
+  const fs::path copy = scratch_->path() / "older";
+  fs::copy(sidewinding_, copy, fs::copy_options::recursive);
+  const fs::path settings = copy / "experiment.json";
+  nlohmann::ordered_json saved = nlohmann::ordered_json::parse(slurp(settings));
+  std::string config = saved.at("config").get<std::string>();
+  const std::string line = "confirm_top = 1.0\n";
+  ASSERT_NE(config.find(line), std::string::npos);
+  saved["config"] = config.erase(config.find(line), line.size());
+  std::ofstream(settings) << saved.dump(2) << "\n";
+  std::string command = command_;
+  command.replace(command.find(sidewinding_.string()), sidewinding_.string().size(), copy.string());
+  const auto again = run_snakebot(command);
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(slurp(copy / "summary.csv"), slurp(sidewinding_ / "summary.csv"));
+}
+
 TEST_F(ExperimentCli, RobustnessKeepsTheFlatFitnessOfEachRunAndAveragesTheWorlds) {
   ASSERT_EQ(first_.status, 0) << first_.err;
   const fs::path out = scratch_->path() / "robustness";

@@ -292,6 +292,15 @@ Config load_config(const std::vector<std::string>& files, const std::vector<std:
   return config;
 }
 
+Config config_from_toml(const std::string& text, const std::string& where) {
+  Config config;
+  Sources sources;
+  apply_table(config, parse_toml(embedded::default_config_toml, "default.toml"), "default.toml", sources);
+  apply_table(config, parse_toml(text, where), where, sources);
+  check_consistency(config, where, sources);
+  return config;
+}
+
 std::string to_toml(const Config& config) {
   std::string out = "# Every configuration value this run used (snakebot " "0.1.0).\n";
   std::string section;

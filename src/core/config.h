@@ -134,6 +134,10 @@ struct FlagValue {
 Config load_config(const std::vector<std::string>& files = {}, const std::vector<std::string>& overrides = {},
                    const std::vector<FlagValue>& flags = {});
 
+// The defaults overlaid with one TOML text (e.g. a run's saved config.toml), named `where` in errors. A text
+// written before a key existed reads that key's default, so older runs still compare equal to new ones.
+Config config_from_toml(const std::string& text, const std::string& where);
+
 // Every value of `config` as TOML, for DIR/config.toml; load_config({that file}) gives `config` back.
 std::string to_toml(const Config& config);
 

@@ -37,7 +37,7 @@ Table runs_table(const std::vector<RunRecord>& runs, const std::string& experime
   for (const auto& r : runs)
     for (const auto& [k, v] : r.extra) extras.insert(k);
   Table t{"runs", "Runs", {"run", "seed", "best_fitness", "best_generation", "generations", "stop", "heading_deg",
-                           "sidewinding", "joint_spread_rad", "valid", "fitness_4x_substeps", "seconds"}, {}};
+                           "sidewinding", "joint_spread_rad", "valid", "fitness_fine_step", "seconds"}, {}};
   t.columns.insert(t.columns.end(), extras.begin(), extras.end());
   for (const auto& r : runs) {
     std::vector<std::string> row = {std::filesystem::relative(r.dir, experiment_dir).string(),
@@ -129,7 +129,8 @@ Series evolve_series(const ExperimentOptions& o, const Config& config, Summary& 
   s.figure({"best fitness per run", mean_sd_range(series.best),
             fmt::format("not given as a number ({})", paper_convergence),
             "mean +- sd (min .. max); 100 = two body lengths per trial"});
-  s.figure({"best fitness at 4x physics sub-steps", mean_sd_range(fine), "not in the seed",
+  s.figure({fmt::format("best fitness at {} physics sub-steps", fine_step_config(config).physics.substeps),
+            mean_sd_range(fine), "not in the seed",
             "the same gaits re-evaluated; a large drop means an integrator artefact"});
   s.figure({"valid best gaits", fmt::format("{}/{}", valid, count), "not in the seed", ""});
   s.figure({"generations used", mean_sd_range(stats_of(generations), 1), "up to 31 (Table 1)", "incl. generation 0"});

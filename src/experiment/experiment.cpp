@@ -64,7 +64,14 @@ void claim_directory(const ExperimentOptions& o, const Config& config) {
     } catch (const nlohmann::json::exception&) {
       throw UserError(fmt::format("{}: not JSON; choose another --out", path));
     }
-    if (saved != settings)
+    // The configuration is compared as values, not as text: keys added since the directory was made read
+    // their defaults, so a campaign continues across versions that only add options.
+    bool same_config = false;
+    if (saved.contains("config") && saved["config"].is_string()) {
+      same_config = to_toml(config_from_toml(saved["config"].get<std::string>(), path)) == to_toml(config);
+      saved["config"] = settings["config"];
+    }
+    if (!same_config || saved != settings)
       throw UserError(fmt::format("{}: holds {} experiment with other settings; the same command continues it, "
                                   "anything else needs another --out",
                                   o.out, saved.value("experiment", std::string("an"))));

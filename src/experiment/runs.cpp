@@ -49,7 +49,7 @@ std::string run_dir(const std::string& base, int index) { return fmt::format("{}
 
 Config fine_step_config(const Config& config) {
   Config fine = config;
-  fine.physics.substeps *= 4;
+  fine.physics.substeps = std::max(kFineSubsteps, 4 * config.physics.substeps);
   fine.fitness.confirm_finer = 0;  // this trial alone
   return fine;
 }

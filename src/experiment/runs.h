@@ -22,7 +22,7 @@ struct RunRecord {
   bool valid = false;
   double distance = 0;
   std::map<std::string, double> extra;  // the task's figures of the best
-  double fine_step_fitness = 0;    // the best re-evaluated at 4x the physics sub-steps
+  double fine_step_fitness = 0;    // the best re-evaluated at fine_step_config's sub-steps
   double joint_spread_rad = 0;     // how differently the best commands its joints (joint_spread)
   std::vector<double> best_per_generation;
   double seconds = 0;              // wall time of its generations (history.csv)
@@ -49,7 +49,7 @@ std::vector<RunRecord> run_series(const RunSeries& series, const ExperimentOptio
 // the figures that need its best gait evaluated. Throws snakebot::UserError for missing or unreadable files.
 RunRecord read_run(const std::string& dir);
 
-// read_run, plus the best re-evaluated at 4x finer physics and its joint spread.
+// read_run, plus the best re-evaluated at the fine step (fine_step_config) and its joint spread.
 RunRecord read_and_recheck_run(const std::string& dir);
 
 // The mean over the trial's control steps of the spread (max - min over the joints) of the desired
@@ -58,9 +58,11 @@ RunRecord read_and_recheck_run(const std::string& dir);
 // sideways, which heading_deg alone cannot tell from sidewinding's travelling wave.
 double joint_spread(const Config& config, const std::string& genome_path);
 
-// `config` with 4x its physics sub-steps and a single trial per evaluation (no confirming trial): the re-check
-// of a best gait; one whose fitness changes much exploits the integrator, not the physics (docs/MODEL.md
-// "Step size").
+// `config` with kFineSubsteps physics sub-steps (or 4x its own, if that is finer) and a single trial per
+// evaluation (no confirming trial): the re-check of a best gait; one whose fitness changes much exploits the
+// integrator, not the physics (docs/MODEL.md "Step size"). A fixed absolute step, not a multiple of the
+// default, so that re-checks made at different defaults compare (40 = 4x the old default of 10, 1.25 ms).
+inline constexpr int kFineSubsteps = 40;
 Config fine_step_config(const Config& config);
 double fine_step_fitness(const Config& config, const std::string& genome_path);
 

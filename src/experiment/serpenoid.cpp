@@ -78,7 +78,7 @@ SerpenoidSearch tune_serpenoid(const Config& config, int levels, int threads, co
     search.grid[i].heading_deg = results[i].heading_deg;
     search.grid[i].valid = results[i].valid;
   }
-  // The fittest points (ties: grid order), re-evaluated at 4x the sub-steps.
+  // The fittest points (ties: grid order), re-evaluated at the fine step (fine_step_config).
   std::vector<std::size_t> order(search.grid.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
@@ -103,7 +103,7 @@ SerpenoidSearch tune_serpenoid(const Config& config, int levels, int threads, co
                     fmt::format("{}", p.params.phase), fmt::format("{}", p.fitness), fmt::format("{:.2f}", p.heading_deg),
                     p.valid ? "1" : "0", p.fine_step_fitness < 0 ? "" : fmt::format("{}", p.fine_step_fitness)});
   write_file_atomically(dir + "/grid.csv", csv_table({"amp_h", "amp_v", "omega_t", "omega_s", "phase", "fitness",
-                                                          "heading_deg", "valid", "fitness_4x_substeps"},
+                                                          "heading_deg", "valid", "fitness_fine_step"},
                                                          rows));
   const SerpenoidPoint& t = search.grid[search.tuned];
   gp::write_genome_file(dir + "/best.xml", genomes[search.tuned],
@@ -121,8 +121,9 @@ void add_serpenoid_figures(const SerpenoidSearch& search, Summary& summary) {
   summary.figure({"grid points (valid)", fmt::format("{} ({})", search.grid.size(), valid), paper::kSerpenoid,
                   "grid.csv"});
   summary.figure({"tuned serpenoid fitness", fixed(t.fitness), paper::kSerpenoid,
-                  "best of the 10 fittest by min(fitness, fitness at 4x sub-steps); best.xml"});
-  summary.figure({"tuned serpenoid fitness at 4x sub-steps", fixed(t.fine_step_fitness), paper::kSerpenoid, ""});
+                  "best of the 10 fittest by min(fitness, fitness at the fine step); best.xml"});
+  summary.figure({"tuned serpenoid fitness at the fine step", fixed(t.fine_step_fitness), paper::kSerpenoid,
+                  "40 physics sub-steps (or 4x the run's, if finer)"});
   summary.figure({"tuned serpenoid heading_deg", fixed(t.heading_deg, 1), paper::kSerpenoid, "90 = sidewinding"});
   summary.figure({"tuned serpenoid parameters", params_text(t.params), paper::kSerpenoid, ""});
 }

@@ -3,7 +3,7 @@
 // compound-serpenoid sidewinding gait (sim/reference_gaits.h)
 //   GenH = amp_h sin(omega_t time + omega_s segment_ID),  GenV = amp_v sin(omega_t time + omega_s segment_ID + phase)
 // each grid point written as a genome and evaluated like any evolved one. The tuned gait is the best of
-// the ten fittest points by the lower of its fitness and its fitness at 4x finer physics, so that a
+// the ten fittest points by the lower of its fitness and its fitness at the fine step (fine_step_config), so that a
 // step-size artefact cannot win.
 #include <string>
 #include <vector>
