@@ -41,11 +41,13 @@ file(GLOB WEB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/web/src/*.html ${CMA
      ${CMAKE_SOURCE_DIR}/web/src/replay/*.js)
 add_custom_command(
   OUTPUT ${CMAKE_BINARY_DIR}/web/replay_page.html ${CMAKE_BINARY_DIR}/web/run_page.html
+         ${CMAKE_BINARY_DIR}/web/paper_page.html
   COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/web/build.mjs ${CMAKE_BINARY_DIR}/web
   DEPENDS ${WEB_SOURCES} ${CMAKE_SOURCE_DIR}/web/build.mjs ${CMAKE_SOURCE_DIR}/web/package-lock.json
   COMMENT "Building the report pages (three.js bundled by esbuild)")
 embed_text(${CMAKE_BINARY_DIR}/web/replay_page.html replay_page_html)
 embed_text(${CMAKE_BINARY_DIR}/web/run_page.html run_page_html)
+embed_text(${CMAKE_BINARY_DIR}/web/paper_page.html paper_page_html)
 
 # One library holds everything but main(); the CLI, the tests and the benchmarks link it.
 file(GLOB_RECURSE SNAKEBOT_SOURCES CONFIGURE_DEPENDS
@@ -87,6 +89,10 @@ if(SNAKEBOT_TESTS)
   add_test(NAME browser_report COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/browser/report_page.test.mjs
            $<TARGET_FILE:snakebot> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/browser_report)
   set_tests_properties(browser_report PROPERTIES TIMEOUT 600)
+  # The paper page of a tiny `experiment paper` in the same browser.
+  add_test(NAME browser_paper COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/browser/paper_page.test.mjs
+           $<TARGET_FILE:snakebot> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/browser_paper)
+  set_tests_properties(browser_paper PROPERTIES TIMEOUT 600)
   if(MPI_CXX_FOUND)
     # Unit tests of the island model (one process), then real `mpirun -np 2` runs checked by a script.
     file(GLOB DIST_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/dist/*.cpp)

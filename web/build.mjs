@@ -3,6 +3,7 @@
 //                             and OrbitControls by esbuild into one classic script (an IIFE), so the page
 //                             needs no module loading and works from file:// with no network;
 //   OUT_DIR/run_page.html     src/run_page.html + page.css.
+//   OUT_DIR/paper_page.html   src/paper_page.html + page.css.
 // Usage: node web/build.mjs OUT_DIR   (run by CMake; the packages come from `npm ci --prefix web`).
 import { build } from 'esbuild';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -46,6 +47,9 @@ mkdirSync(outDir, { recursive: true });
 writeFileSync(join(outDir, 'replay_page.html'),
               page('replay_page.html', { '/*@PAGE_CSS@*/': css, '/*@REPLAY_JS@*/': script },
                    ['<!--@SNAKEBOT_FIGURES@-->', '<!--@SNAKEBOT_RECORDING@-->']));
+writeFileSync(join(outDir, 'paper_page.html'),
+              page('paper_page.html', { '/*@PAGE_CSS@*/': css },
+                   ['<!--@SNAKEBOT_SUBTITLE@-->', '<!--@SNAKEBOT_SECTIONS@-->']));
 writeFileSync(join(outDir, 'run_page.html'),
               page('run_page.html', { '/*@PAGE_CSS@*/': css },
                    ['<!--@SNAKEBOT_TITLE@-->', '<!--@SNAKEBOT_SUBTITLE@-->', '<!--@SNAKEBOT_CONVERGENCE@-->',

@@ -37,7 +37,8 @@ Table runs_table(const std::vector<RunRecord>& runs, const std::string& experime
   for (const auto& r : runs)
     for (const auto& [k, v] : r.extra) extras.insert(k);
   Table t{"runs", "Runs", {"run", "seed", "best_fitness", "best_generation", "generations", "stop", "heading_deg",
-                           "sidewinding", "joint_spread_rad", "valid", "fitness_fine_step", "seconds"}, {}};
+                           "sidewinding", "joint_spread_rad", "cs_loop_up_d", "cs_loop_along_d", "cs_loop_ratio",
+                           "valid", "fitness_fine_step", "seconds"}, {}};
   t.columns.insert(t.columns.end(), extras.begin(), extras.end());
   for (const auto& r : runs) {
     std::vector<std::string> row = {std::filesystem::relative(r.dir, experiment_dir).string(),
@@ -49,6 +50,9 @@ Table runs_table(const std::vector<RunRecord>& runs, const std::string& experime
                                     fixed(r.heading_deg, 1),
                                     r.heading_deg >= kSidewindingHeading ? "yes" : "no",
                                     fixed(r.joint_spread_rad, 3),
+                                    fixed(r.cs_loop.up_diameters, 2),
+                                    fixed(r.cs_loop.along_diameters, 2),
+                                    fixed(r.cs_loop.ratio, 3),
                                     r.valid ? "yes" : "no",
                                     fixed(r.fine_step_fitness, 3),
                                     fixed(r.seconds, 0)};
@@ -153,6 +157,12 @@ void sidewinding_experiment(const ExperimentOptions& o, const Config& config, Su
   s.figure({"...of which every joint moves in unison (a rolling arc, no wave along the body)",
             fmt::format("{}/{}", rolling, sidewinders), "not in the seed (Fig. 4: \"a rolling helix\")",
             fmt::format("joint_spread_rad < {} (runs.csv; docs/EXPERIMENTS.md)", kUnisonSpread)});
+  std::vector<double> loop_ratio, loop_up;
+  for (const auto& r : runs) loop_ratio.push_back(r.cs_loop.ratio), loop_up.push_back(r.cs_loop.up_diameters);
+  s.figure({"central segment's loop around the centre of mass, up / along", mean_sd_range(stats_of(loop_ratio), 3),
+            "\"circle-like\" (Fig. 4a)", "second half of the trial; ~1 = a circle, ~0 = a flat loop (runs.csv cs_loop_*)"});
+  s.figure({"central segment's loop, height (diameters)", mean_sd_range(stats_of(loop_up), 2), "not given as a number (Fig. 4a)",
+            "max - min of its height relative to the centre of mass"});
   const SerpenoidSearch serpenoid = tune_serpenoid(config, o.grid_levels, o.threads, o.out + "/serpenoid");
   const double tuned = serpenoid.tuned_score();
   const Stats& best = series.best;

@@ -47,7 +47,7 @@ Config experiment_config(const Experiment& e, const ExperimentOptions& o) {
 
 // DIR/experiment.json says what the directory holds; running the same experiment again continues it
 // (finished runs are kept), anything else is refused.
-void claim_directory(const ExperimentOptions& o, const Config& config) {
+void claim_directory(const ExperimentOptions& o, const Config& config, const std::vector<std::string>& adopts) {
   nlohmann::ordered_json settings = {{"experiment", o.name},
                                      {"runs", o.runs ? nlohmann::json(*o.runs) : nlohmann::json()},
                                      {"seed", o.seed},
@@ -77,7 +77,12 @@ void claim_directory(const ExperimentOptions& o, const Config& config) {
                                   o.out, saved.value("experiment", std::string("an"))));
     return;
   }
-  if (fs::exists(o.out) && !fs::is_empty(o.out, ec))
+  const auto adoptable = [&] {
+    for (const auto& entry : fs::directory_iterator(o.out, ec))
+      if (std::find(adopts.begin(), adopts.end(), entry.path().filename().string()) == adopts.end()) return false;
+    return !ec;
+  };
+  if (fs::exists(o.out) && !fs::is_empty(o.out, ec) && !adoptable())
     throw UserError(fmt::format("--out {}: exists and is not an experiment directory; choose another --out", o.out));
   fs::create_directories(o.out, ec);
   if (ec) throw UserError(fmt::format("--out {}: cannot create: {}", o.out, ec.message()));
@@ -91,13 +96,16 @@ const std::vector<Experiment>& experiments() {
   using enum FromDir;
   static const std::vector<Experiment> all = {
       // name          evolves takes_runs from      owned_keys                       world_seeds grid_levels
-      {"sidewinding",  true,   true,      Refused,  {},                              false,      true,  sidewinding_experiment},
-      {"forward",      true,   true,      Optional, {"fitness.task"},                false,      false, forward_experiment},
-      {"tunnel",       true,   true,      Optional, {"fitness.task", "world.name"},  false,      false, tunnel_experiment},
-      {"head",         true,   true,      Refused,  {"fitness.task"},                false,      false, head_experiment},
-      {"robustness",   false,  false,     Required, {"fitness.task", "world.name"},  true,       false, robustness_experiment},
-      {"adaptation",   false,  true,      Required, {"fitness.task", "damage.spec"}, false,      false, adaptation_experiment},
-      {"serpenoid",    false,  false,     Refused,  {},                              false,      true,  serpenoid_experiment},
+      {"sidewinding",  true,   true,      Refused,  {},                              false,      true,  sidewinding_experiment, {}},
+      {"forward",      true,   true,      Optional, {"fitness.task"},                false,      false, forward_experiment, {}},
+      {"tunnel",       true,   true,      Optional, {"fitness.task", "world.name"},  false,      false, tunnel_experiment, {}},
+      {"head",         true,   true,      Refused,  {"fitness.task"},                false,      false, head_experiment, {}},
+      {"robustness",   false,  false,     Required, {"fitness.task", "world.name"},  true,       false, robustness_experiment, {}},
+      {"adaptation",   false,  true,      Required, {"fitness.task", "damage.spec"}, false,      false, adaptation_experiment, {}},
+      {"serpenoid",    false,  false,     Refused,  {},                              false,      true,  serpenoid_experiment, {}},
+      {"paper",        false,  false,     Refused,  {"fitness.task", "world.name", "damage.spec"},
+                                                                                      true,       true,  paper_experiment,
+       {"sidewinding", "robustness", "adaptation", "forward", "tunnel", "head", "serpenoid", "paper.html"}},
   };
   return all;
 }
@@ -122,7 +130,7 @@ void run_experiment(const ExperimentOptions& o) {
   const Experiment& e = experiment_named(o.name);
   check_options(e, o);
   const Config config = experiment_config(e, o);
-  claim_directory(o, config);
+  claim_directory(o, config, e.adopts);
   if (!o.quiet) fmt::print(stderr, "experiment {}: in {}\n", o.name, o.out);
 
   Summary summary(fmt::format("Experiment `{}`", o.name));

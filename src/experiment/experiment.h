@@ -25,6 +25,9 @@ struct Experiment {
   bool takes_grid_levels = false;       // --grid-levels
   // Runs what it needs into options.out and fills the summary (experiments.h).
   void (*run)(const ExperimentOptions& options, const Config& config, Summary& summary) = nullptr;
+  // Entries a directory may hold without DIR/experiment.json and still be taken as this experiment's:
+  // paper adopts the section directories of a campaign started section by section.
+  std::vector<std::string> adopts;
 };
 
 const std::vector<Experiment>& experiments();

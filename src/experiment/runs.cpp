@@ -15,7 +15,9 @@
 #include "gp/genome_xml.h"
 #include "gp/run_directory.h"
 #include "gp/termination.h"
+#include "report/gait_measures.h"
 #include "report/history_csv.h"
+#include "report/record_trial.h"
 #include "report/run_report.h"
 #include "tasks/evaluate.h"
 
@@ -105,6 +107,9 @@ RunRecord read_and_recheck_run(const std::string& dir) {
   const Config config = load_config({dir + "/config.toml"});
   r.fine_step_fitness = fine_step_fitness(config, dir + "/best.xml");
   r.joint_spread_rad = joint_spread(config, dir + "/best.xml");
+  r.cs_loop = report::central_segment_loop(
+      report::record_trial(config, gp::read_genome_file(dir + "/best.xml"), dir + "/best.xml"),
+      config.fitness.measure_from);
   return r;
 }
 

@@ -8,6 +8,7 @@
 
 #include "core/config.h"
 #include "experiment/options.h"
+#include "report/gait_measures.h"
 
 namespace snakebot::experiment {
 
@@ -24,6 +25,7 @@ struct RunRecord {
   std::map<std::string, double> extra;  // the task's figures of the best
   double fine_step_fitness = 0;    // the best re-evaluated at fine_step_config's sub-steps
   double joint_spread_rad = 0;     // how differently the best commands its joints (joint_spread)
+  report::LoopShape cs_loop;       // the central segment's loop around the centre of mass (seed Fig. 4a)
   std::vector<double> best_per_generation;
   double seconds = 0;              // wall time of its generations (history.csv)
 };
@@ -49,7 +51,8 @@ std::vector<RunRecord> run_series(const RunSeries& series, const ExperimentOptio
 // the figures that need its best gait evaluated. Throws snakebot::UserError for missing or unreadable files.
 RunRecord read_run(const std::string& dir);
 
-// read_run, plus the best re-evaluated at the fine step (fine_step_config) and its joint spread.
+// read_run, plus the best re-evaluated at the fine step (fine_step_config), its joint spread and the loop
+// of its central segment (one recorded trial under the run's configuration).
 RunRecord read_and_recheck_run(const std::string& dir);
 
 // The mean over the trial's control steps of the spread (max - min over the joints) of the desired

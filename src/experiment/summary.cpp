@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <numeric>
 #include <stdexcept>
 
@@ -88,10 +89,20 @@ std::string Summary::figures_csv() const {
   return csv_table({"figure", "ours", "seed", "note"}, rows);
 }
 
+std::string Summary::json() const {
+  nlohmann::ordered_json j = {{"title", title_}, {"figures", nlohmann::json::array()}, {"tables", nlohmann::json::object()}};
+  for (const Figure& f : figures_)
+    j["figures"].push_back({{"name", f.name}, {"ours", f.ours}, {"seed", f.seed}, {"note", f.note}});
+  for (const Table& t : tables_) j["tables"][t.name] = {{"caption", t.caption}, {"columns", t.columns}, {"rows", t.rows}};
+  return j.dump(1) + "\n";
+}
+
 void Summary::write(const std::string& dir) const {
-  const std::string md = markdown(), csv = figures_csv();  // built (and checked) before anything is written
+  // built (and checked) before anything is written
+  const std::string md = markdown(), csv = figures_csv(), as_json = json();
   for (const auto& t : tables_) write_file_atomically(dir + "/" + t.name + ".csv", csv_table(t.columns, t.rows));
   write_file_atomically(dir + "/summary.csv", csv);
+  write_file_atomically(dir + "/summary.json", as_json);
   write_file_atomically(dir + "/summary.md", md);
 }
 

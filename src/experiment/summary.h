@@ -1,5 +1,5 @@
 #pragma once
-// DIR/summary.md and DIR/summary.csv of an experiment (docs/EXPERIMENTS.md): the figures, each with the
+// DIR/summary.md, DIR/summary.csv and DIR/summary.json of an experiment (docs/EXPERIMENTS.md): the figures, each with the
 // seed's figure on the same row; tables of the runs behind them (also written as DIR/NAME.csv); the
 // commands that reproduce them. Everything is built in memory and written atomically at the end.
 #include <string>
@@ -31,7 +31,10 @@ class Summary {
 
   std::string markdown() const;
   std::string figures_csv() const;  // figure,ours,seed,note
-  // summary.md, summary.csv and every table's NAME.csv in `dir`, each atomically.
+  // Everything for programs (the paper page, experiment/verdicts.h): {"title", "figures": [{name, ours,
+  // seed, note}], "tables": {NAME: {caption, columns, rows}}}.
+  std::string json() const;
+  // summary.md, summary.csv, summary.json and every table's NAME.csv in `dir`, each atomically.
   void write(const std::string& dir) const;
 
  private:

@@ -1,0 +1,214 @@
+#include "experiment/paper_page.h"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "core/config.h"
+#include "core/error.h"
+#include "core/files.h"
+#include "experiment/verdicts.h"
+#include "gp/genome_xml.h"
+#include "paper_page_html.h"
+#include "report/figures.h"
+#include "report/html.h"
+#include "report/record_trial.h"
+
+namespace fs = std::filesystem;
+
+namespace snakebot::experiment {
+namespace {
+
+namespace html = report::html;
+
+struct SectionText {
+  const char* name;     // DIR/NAME
+  const char* heading;  // as the paper numbers it
+  const char* claim;    // what the paper does and says there
+  const char* plot;     // the section's plot (DIR/NAME/...svg), or ""
+  std::vector<std::string> gait_figures;  // which of the seed's gait figures to show for its best gait
+};
+
+const std::vector<SectionText>& section_texts() {
+  static const std::vector<SectionText> texts = {
+      {"sidewinding", "3.1 Sidewinding under any-direction fitness",
+       "The seed evolves the fastest gait in any direction (Table 1 budget): all 10 runs converge to sidewinding "
+       "(Fig. 3), whose central segment moves on a circle-like loop around the centre of mass — a rolling helix "
+       "(Fig. 4a) — leaving parallel ground traces (Fig. 4b).",
+       "convergence.svg", {"top_view", "cs_around_cm", "ground_contacts", "front_view"}},
+      {"forward", "3.1 Forward locomotion only",
+       "Fitness counting only the forward direction: the evolved gaits are \"much inferior\" to sidewinding (Fig. 5).",
+       "convergence.svg", {"top_view"}},
+      {"tunnel", "3.1 Locomotion in a tunnel",
+       "Forward fitness in a tunnel three diameters wide: superior to forward, comparable to sidewinding; the velocity "
+       "\"drops dramatically\" once the body clears the tunnel (Fig. 6).",
+       "convergence.svg", {"top_view"}},
+      {"head", "3.1 Head elevation",
+       "A standstill posture holding the head as high as it can: about 3 diameters, 20 % of the length (Fig. 7).",
+       "convergence.svg", {"front_view", "top_view"}},
+      {"robustness", "3.2 Robustness",
+       "The evolved sidewinders, unchanged, in worlds of boxes, burial, rugged terrain and a pen keep 60–80 % of "
+       "their flat-ground velocity on average (Figs. 8–11).",
+       "", {}},
+      {"adaptation", "3.3 Adaptation to damage",
+       "With 1, 2, 4, 8 joints dead, evolution seeded with the healthy gaits recovers 100 % (by generation 25), 94 %, "
+       "77 % and 64 % of the healthy velocity (Fig. 12a).",
+       "recovery.svg", {}},
+      {"serpenoid", "The human design",
+       "Not in the seed (its motivation, Section 1: an automated design better than a human's). A grid of compound "
+       "serpenoid sidewinders, scored as evolved gaits are.",
+       "", {}},
+  };
+  return texts;
+}
+
+std::optional<nlohmann::json> read_summary(const std::string& dir, const std::string& section) {
+  const std::string path = fmt::format("{}/{}/summary.json", dir, section);
+  const std::optional<std::string> text = try_read_file(path);
+  if (!text) return std::nullopt;
+  try {
+    return nlohmann::json::parse(*text);
+  } catch (const nlohmann::json::exception& e) {
+    throw UserError(fmt::format("{}: not JSON: {}", path, e.what()));
+  }
+}
+
+std::string badge(Outcome o) {
+  const char* cls = o == Outcome::Reproduced ? "ok" : o == Outcome::Partly ? "partly" : o == Outcome::Not ? "bad" : "pending";
+  return fmt::format("<span class=\"badge {}\">{}</span>", cls, outcome_name(o));
+}
+
+std::string verdict_table(const std::vector<Verdict>& verdicts) {
+  std::string rows;
+  for (const Verdict& v : verdicts) {
+    rows += fmt::format("<tr class=\"verdict\" data-outcome=\"{}\"><td>{}</td><td>{}</td><td class=\"num\">{}</td><td>{}<br>"
+                        "<span class=\"hint\">{}</span></td></tr>\n",
+                        outcome_name(v.outcome), html::escape(v.section), html::escape(v.claim),
+                        html::escape(v.ours.empty() ? "—" : v.ours), badge(v.outcome), html::escape(v.rule));
+  }
+  if (rows.empty()) return "";
+  return "<table class=\"facts verdicts\">\n<tr><th>section</th><th>the seed</th><th>ours</th><th>verdict (our rule)</th></tr>\n" +
+         rows + "</table>\n";
+}
+
+std::string figures_table(const nlohmann::json& summary) {
+  std::string rows;
+  for (const auto& f : summary.at("figures"))
+    rows += fmt::format("<tr><th>{}</th><td class=\"num\">{}</td><td>{}</td><td class=\"hint\">{}</td></tr>\n",
+                        html::escape(f.at("name").get<std::string>()), html::escape(f.at("ours").get<std::string>()),
+                        html::escape(f.at("seed").get<std::string>()), html::escape(f.at("note").get<std::string>()));
+  return "<table class=\"facts figures-table\">\n<tr><th>figure</th><th>ours</th><th>the seed</th><th>note</th></tr>\n" +
+         rows + "</table>\n";
+}
+
+// An inline SVG with every id it defines and references prefixed, so that several figures of one kind
+// (and gnuplot's fixed ids) can share the page.
+std::string unique_svg(const std::string& svg, const std::string& prefix) {
+  std::string out = html::inline_svg(svg);
+  for (const std::string from : {" id=\"", " id='", "url(#", "href=\"#", "href='#"}) {
+    const std::string to = from + prefix + "-";
+    for (std::size_t at = out.find(from); at != std::string::npos; at = out.find(from, at + to.size()))
+      out.replace(at, from.size(), to);
+  }
+  return out;
+}
+
+std::string figure(const std::string& id, const std::string& svg, const std::string& caption) {
+  return fmt::format("<figure id=\"{}\">\n{}<figcaption>{}</figcaption>\n</figure>\n", id, svg, html::escape(caption));
+}
+
+// The run of the section's runs table with the highest best fitness: DIR/NAME/<its run column>.
+std::optional<std::string> best_run(const std::string& dir, const SectionText& s, const nlohmann::json& summary) {
+  const auto& tables = summary.at("tables");
+  if (!tables.contains("runs")) return std::nullopt;
+  const auto& columns = tables["runs"].at("columns");
+  std::size_t run_col = columns.size(), best_col = columns.size();
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (columns[i] == "run") run_col = i;
+    if (columns[i] == "best_fitness") best_col = i;
+  }
+  if (run_col == columns.size() || best_col == columns.size()) return std::nullopt;
+  std::optional<std::string> run;
+  double best = -1;
+  for (const auto& row : tables["runs"].at("rows")) {
+    const double f = std::stod(row.at(best_col).get<std::string>());
+    if (f > best) best = f, run = fmt::format("{}/{}/{}", dir, s.name, row.at(run_col).get<std::string>());
+  }
+  return run;
+}
+
+std::string best_gait_block(const std::string& dir, const SectionText& s, const nlohmann::json& summary) {
+  if (s.gait_figures.empty()) return "";
+  const std::optional<std::string> run = best_run(dir, s, summary);
+  if (!run || !fs::exists(*run + "/best.xml")) return "";
+  const Config config = load_config({*run + "/config.toml"});
+  const report::Recording recording = report::record_trial(config, gp::read_genome_file(*run + "/best.xml"), *run + "/best.xml");
+  std::string figures;
+  for (const report::Figure& f : report::gait_figures(recording)) {
+    if (std::find(s.gait_figures.begin(), s.gait_figures.end(), f.name) == s.gait_figures.end()) continue;
+    figures += figure(fmt::format("figure-{}-{}", s.name, f.name), unique_svg(f.svg, s.name), f.caption);
+  }
+  const std::string relative = fs::relative(*run, dir).generic_string();
+  return fmt::format("<h3>The best gait: {}</h3>\n<p><a class=\"replay\" href=\"{}/replay/report.html\">Open its 3D replay</a> · "
+                     "<a href=\"{}/best.xml\">best.xml</a> · <a href=\"{}/report.html\">its run's report</a></p>\n"
+                     "<div class=\"figures\">\n{}</div>\n",
+                     html::escape(relative), html::escape(relative), html::escape(relative), html::escape(relative), figures);
+}
+
+std::string section_html(const std::string& dir, const SectionText& s, const std::vector<Verdict>& verdicts) {
+  std::string body = fmt::format("<section id=\"section-{}\" class=\"paper-section\">\n<h2>{}</h2>\n<p class=\"claim\">{}</p>\n",
+                                 s.name, html::escape(s.heading), html::escape(s.claim));
+  std::vector<Verdict> mine;  // this section's: "3.1 tunnel" for tunnel
+  for (const Verdict& v : verdicts)
+    if (v.section.ends_with(std::string(" ") + s.name)) mine.push_back(v);
+  body += verdict_table(mine);
+  const std::optional<nlohmann::json> summary = read_summary(dir, s.name);
+  if (!summary) {
+    body += "<p class=\"pending\">Not run yet: <code>snakebot experiment paper</code> with the same --out runs (or "
+            "continues) it.</p>\n</section>\n";
+    return body;
+  }
+  body += figures_table(*summary);
+  if (*s.plot) {
+    const std::optional<std::string> svg = try_read_file(fmt::format("{}/{}/{}", dir, s.name, s.plot));
+    if (svg)
+      body += "<div class=\"figures\">\n" +
+              figure(fmt::format("figure-{}-plot", s.name), unique_svg(*svg, fmt::format("{}-plot", s.name)),
+                     fmt::format("{}/{} (the seed's Fig. {})", s.name, s.plot,
+                                 std::string(s.name) == "adaptation" ? "12a" : "3a, 5a, 6a"))
+              + "</div>\n";
+  }
+  body += best_gait_block(dir, s, *summary);
+  body += fmt::format("<p class=\"hint\">All of this section: <a href=\"{0}/summary.md\">{0}/summary.md</a>.</p>\n</section>\n",
+                      s.name);
+  return body;
+}
+
+}  // namespace
+
+std::string paper_page_html(const std::string& dir) {
+  const std::vector<Verdict> verdicts = paper_verdicts(dir);
+  int done = 0;
+  for (const SectionText& s : section_texts()) done += fs::exists(fmt::format("{}/{}/summary.json", dir, s.name));
+  std::string sections = "<section id=\"verdicts\">\n<h2>The seed's claims, and ours</h2>\n"
+                         "<p>Each claim of the seed's Section 3 with our figure and a plain verdict. The thresholds are "
+                         "ours (the seed states its claims in words or single numbers); docs/RESULTS.md lists them and "
+                         "docs/MODEL.md every place where our model departs from the seed's.</p>\n" +
+                         verdict_table(verdicts) + "</section>\n";
+  for (const SectionText& s : section_texts()) sections += section_html(dir, s, verdicts);
+  std::string page = embedded::paper_page_html;
+  std::string subtitle = fmt::format("{} of {} sections finished", done, section_texts().size());
+  if (const auto config = try_read_file(dir + "/sidewinding/runs/run_01/config.toml")) {
+    const Config c = config_from_toml(*config, dir + "/sidewinding/runs/run_01/config.toml");
+    subtitle += fmt::format(" · population {}, generations 0–{}, {} physics sub-steps", c.gp.population,
+                            c.gp.generations, c.physics.substeps);
+  }
+  html::fill(page, "<!--@SNAKEBOT_SUBTITLE@-->", html::escape(subtitle));
+  html::fill(page, "<!--@SNAKEBOT_SECTIONS@-->", sections);
+  return page;
+}
+
+void write_paper_page(const std::string& dir) { write_file_atomically(dir + "/paper.html", paper_page_html(dir)); }
+
+}  // namespace snakebot::experiment

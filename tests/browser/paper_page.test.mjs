@@ -1,0 +1,101 @@
+// Browser test of the paper page (docs/EXPERIMENTS.md "paper"), run by CTest as `browser_paper`:
+//   node paper_page.test.mjs SNAKEBOT_BINARY SOURCE_DIR OUT_DIR
+// Runs a tiny `snakebot experiment paper` into OUT_DIR/paper, opens its paper.html from file:// in headless
+// Debian Chromium and checks that every section of the seed's Section 3 is there with its verdicts, figures
+// and plots, that the best gaits' replay links lead to files that exist, that the page fetches nothing and
+// logs no errors. Keeps a screenshot in OUT_DIR.
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { existsSync, rmSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { dirname, join, resolve } from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+
+const [binary, sourceDir, outArg] = process.argv.slice(2);
+if (!outArg) {
+  console.error('usage: node paper_page.test.mjs SNAKEBOT_BINARY SOURCE_DIR OUT_DIR');
+  process.exit(2);
+}
+const outDir = resolve(outArg);
+const CHROMIUM = '/usr/bin/chromium';
+if (!existsSync(CHROMIUM)) {
+  console.error(`${CHROMIUM} is missing: apt-get install chromium (README, set-up)`);
+  process.exit(1);
+}
+const { chromium } = createRequire(join(sourceDir, 'web', 'package.json'))('playwright-core');
+const CHROMIUM_ARGS = ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+
+const paperDir = join(outDir, 'paper');
+rmSync(paperDir, { recursive: true, force: true });
+execFileSync(resolve(binary), ['experiment', 'paper', '--out', paperDir, '--grid-levels', '1', '--threads', '2',
+  '--quiet', '--set', 'gp.population=12', '--set', 'gp.generations=1', '--set', 'trial.steps=20',
+  '--set', 'world.box_count=8', '--set', 'world.rugged_count=10'], { stdio: 'inherit' });
+
+const SECTIONS = ['sidewinding', 'forward', 'tunnel', 'head', 'robustness', 'adaptation', 'serpenoid'];
+const browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS });
+let failed = false;
+async function check(name, body) {
+  try {
+    await body();
+    console.log(`ok    ${name}`);
+  } catch (e) {
+    failed = true;
+    console.log(`FAIL  ${name}\n${e.stack || e}`);
+  }
+}
+
+const page = await browser.newPage({ viewport: { width: 1300, height: 1000 } });
+const problems = [];
+page.on('console', (m) => { if (m.type() === 'error') problems.push(`console error: ${m.text()}`); });
+page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+page.on('request', (r) => {
+  if (!/^(file|data|blob):/.test(r.url())) problems.push(`network request: ${r.url()}`);
+});
+const pagePath = join(paperDir, 'paper.html');
+await page.goto(pathToFileURL(pagePath).href);
+await page.waitForLoadState('load');
+
+await check('every section of the seed\'s Section 3 is on the page, in the paper\'s order', async () => {
+  const ids = await page.$$eval('section.paper-section', (s) => s.map((e) => e.id));
+  assert.deepEqual(ids, SECTIONS.map((s) => `section-${s}`));
+  const headings = await page.$$eval('section.paper-section h2', (h) => h.map((e) => e.textContent));
+  for (const n of ['3.1', '3.2', '3.3']) assert.ok(headings.some((h) => h.startsWith(n)), `no ${n} heading`);
+});
+
+await check('the verdict table has every claim graded (none pending after a finished run)', async () => {
+  const outcomes = await page.$$eval('#verdicts tr.verdict', (r) => r.map((e) => e.dataset.outcome));
+  assert.equal(outcomes.length, 11);
+  for (const o of outcomes) assert.ok(['reproduced', 'partly', 'not reproduced'].includes(o), o);
+  assert.equal(await page.locator('p.pending').count(), 0);
+});
+
+await check('each section shows its figures beside the seed\'s, and its plot', async () => {
+  for (const s of SECTIONS) {
+    const rows = await page.locator(`#section-${s} table.figures-table tr`).count();
+    assert.ok(rows > 2, `${s}: ${rows} rows`);
+  }
+  for (const s of ['sidewinding', 'forward', 'tunnel', 'head', 'adaptation'])
+    assert.equal(await page.locator(`#figure-${s}-plot svg`).count(), 1, `${s} plot`);
+});
+
+await check('the best gaits are drawn as the seed draws them, and their replays exist', async () => {
+  for (const f of ['top_view', 'cs_around_cm', 'ground_contacts', 'front_view'])
+    assert.equal(await page.locator(`#figure-sidewinding-${f} svg`).count(), 1, f);
+  // One body snapshot at least in the sidewinder's top view; ids made unique across sections.
+  assert.ok(await page.locator('#figure-sidewinding-top_view svg .snapshot').count() > 0);
+  const ids = await page.$$eval('[id]', (e) => e.map((x) => x.id));
+  assert.equal(new Set(ids).size, ids.length, 'duplicate ids');
+  const links = await page.$$eval('a.replay', (a) => a.map((e) => e.href));
+  assert.ok(links.length >= 4, `${links.length} replay links`);
+  for (const l of links) assert.ok(existsSync(fileURLToPath(l)), `missing ${l}`);
+});
+
+await check('no network, no console errors', async () => {
+  assert.deepEqual(problems, []);
+});
+
+await page.screenshot({ path: join(outDir, 'paper.png'), fullPage: false });
+await browser.close();
+if (failed) process.exit(1);
+console.log(`paper page: ${pagePath}`);
