@@ -65,6 +65,26 @@ TEST(Damage, ADamagedJointExertsNoTorqueAndHangsUnderGravity) {
   EXPECT_NEAR(damaged.last, 0.2, 1e-3);       // the limp joint lets it lie on the ground
 }
 
+// damage.mode = "frozen" (the sensitivity study's alternative reading): the joint is locked straight; the
+// head neither rises (no motor follows the command) nor hangs (the joint holds against gravity).
+TEST(Damage, AFrozenJointHoldsStraightWhateverIsCommanded) {
+  LiftHead lift;
+  HeadHeight frozen;
+  const Config c = load_config({}, {"trial.steps=40", "damage.spec=13", "damage.mode=frozen"});
+  sim::Scene scene(c);
+  EXPECT_FALSE(scene.body().joint_powered(13));
+  EXPECT_TRUE(scene.body().joint_powered(12));
+  tasks::evaluate(c, lift, &frozen);
+  EXPECT_NEAR(frozen.last, 0.2, 1e-3);
+  // Frozen and limp differ on a moving gait: the frozen joint carries its neighbours' torque.
+  const gp::Genome g = gp::read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/sidewinding.xml");
+  const auto limp = tasks::evaluate(load_config({}, {"damage.spec=k:4", "trial.steps=60"}), g);
+  const auto locked = tasks::evaluate(load_config({}, {"damage.spec=k:4", "damage.mode=frozen", "trial.steps=60"}), g);
+  EXPECT_TRUE(limp.valid);
+  EXPECT_TRUE(locked.valid);
+  EXPECT_NE(limp.distance, locked.distance);
+}
+
 TEST(Damage, ABodyWithEveryJointDamagedCannotMove) {
   const gp::Genome g = gp::read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/sidewinding.xml");
   auto r = tasks::evaluate(load_config({}, {"damage.spec=k:14", "trial.steps=60"}), g);

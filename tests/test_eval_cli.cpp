@@ -25,6 +25,24 @@ TEST(EvalCli, JsonHasTheContractFields) {
   EXPECT_TRUE(j["flags"].is_array());
 }
 
+// --loop adds the central segment's loop around the centre of mass (seed Fig. 4a) and changes nothing else.
+TEST(EvalCli, LoopMeasuresTheCentralSegmentsLoopOfTheSameTrial) {
+  const std::string genome = "eval '" + kRoot + "/genomes/evolved_sidewinding.xml' --json";
+  const auto plain = run_snakebot(genome), looped = run_snakebot(genome + " --loop");
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  ASSERT_EQ(looped.status, 0) << looped.err;
+  auto a = nlohmann::json::parse(plain.out), b = nlohmann::json::parse(looped.out);
+  EXPECT_FALSE(a.contains("cs_loop"));
+  const auto loop = b.at("cs_loop");
+  b.erase("cs_loop");
+  EXPECT_EQ(a, b);
+  // A sidewinder lifts its central segment a little and sweeps it far along the travel: a flat loop.
+  EXPECT_GT(loop.at("up_diameters").get<double>(), 0.1);
+  EXPECT_GT(loop.at("along_diameters").get<double>(), loop.at("up_diameters").get<double>());
+  EXPECT_NEAR(loop.at("ratio").get<double>(),
+              loop.at("up_diameters").get<double>() / loop.at("along_diameters").get<double>(), 1e-12);
+}
+
 TEST(EvalCli, PlainOutputIsOneLine) {
   auto r = run_snakebot("eval '" + kRoot + "/genomes/motionless.xml' --set trial.steps=20");
   ASSERT_EQ(r.status, 0) << r.err;

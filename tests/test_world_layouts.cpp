@@ -91,6 +91,24 @@ TEST(WorldLayout, RuggedHas200StaticObstaclesOfSizesInRange) {
   EXPECT_GT(largest, 0.95 * kD);
 }
 
+// world.rugged_obstacles = "dynamic" (ours, for the sensitivity study): the same kind of field, as boxes of
+// the box worlds' density that start apart from each other; "static" is the default and is unchanged.
+TEST(WorldLayout, DynamicRuggedObstaclesAreBoxesOfTheBoxDensityThatDoNotOverlap) {
+  const auto rocks = built({"world.name=rugged", "world.rugged_obstacles=dynamic", "world.rugged_count=60"});
+  ASSERT_EQ(rocks.size(), 60u);
+  const double density = 0.25 / (kD * kD * kD);  // box_mass per box of one diameter
+  for (std::size_t i = 0; i < rocks.size(); ++i) {
+    EXPECT_TRUE(rocks[i].dynamic);
+    EXPECT_NEAR(rocks[i].mass, density * std::pow(rocks[i].size[0], 3), 1e-9);
+    for (std::size_t k = 0; k < i; ++k) {
+      const double dx = rocks[i].position[0] - rocks[k].position[0], dy = rocks[i].position[1] - rocks[k].position[1];
+      EXPECT_GE(std::hypot(dx, dy), (rocks[i].size[0] + rocks[k].size[0]) * std::sqrt(0.5) - 0.01) << i << " " << k;
+    }
+  }
+  const auto fixed = built({"world.name=rugged", "world.rugged_count=60"});
+  for (const Obstacle& o : fixed) EXPECT_FALSE(o.dynamic);
+}
+
 TEST(WorldLayout, BoxesAreTwoPilesOfDynamicBoxesBesideTheBody) {
   auto boxes = built({"world.name=boxes"});
   ASSERT_EQ(boxes.size(), 80u);

@@ -9,6 +9,8 @@
 #include "sim/trial_json.h"
 #include "cli/scenario_options.h"
 #include "gp/genome_xml.h"
+#include "report/gait_measures.h"
+#include "report/recording.h"
 #include "tasks/evaluate.h"
 
 namespace snakebot::cli {
@@ -17,6 +19,7 @@ namespace {
 struct EvalOptions {
   std::string genome;
   bool json = false;
+  bool loop = false;  // --loop: also the central segment's loop around the centre of mass (seed Fig. 4a)
   ConfigOptions config;
   ScenarioOptions scenario;
 };
@@ -31,16 +34,30 @@ std::string extras(const sim::TrialResult& r) {
 void run_eval(const EvalOptions& o) {
   Config config = load_config(o.config.files, o.config.overrides, o.scenario.values());
   gp::Genome genome = gp::read_genome_file(o.genome);
-  sim::TrialResult r = tasks::evaluate(config, genome);
+  report::Recorder recorder;  // with --loop: the trial's frames (a sink observes; it changes nothing)
+  const sim::TrialResult r = tasks::evaluate(config, genome, o.loop ? &recorder : nullptr);
+  std::optional<report::LoopShape> loop;
+  if (o.loop) {
+    report::Recording recording;
+    recording.segments = config.body.segments;
+    recording.radius = config.body.radius;
+    recording.frames = recorder.take_frames();
+    loop = report::central_segment_loop(recording, config.fitness.measure_from);
+  }
   if (o.json) {
     nlohmann::ordered_json j = to_json(r);
     j["genome"] = o.genome;
+    if (loop)
+      j["cs_loop"] = {{"up_diameters", loop->up_diameters}, {"along_diameters", loop->along_diameters}, {"ratio", loop->ratio}};
     fmt::print("{}\n", j.dump(2));
     return;
   }
   fmt::print("{}: fitness {:.2f}  distance {:.3f}  velocity {:.3f}/s  heading {:.1f} deg  {}{}{}\n", o.genome,
              r.fitness, r.distance, r.velocity, r.heading_deg, r.valid ? "valid" : "INVALID",
              r.flags.empty() ? "" : fmt::format(" [{}]", fmt::join(r.flags, ", ")), extras(r));
+  if (loop)
+    fmt::print("  central segment's loop (second part of the trial): up {:.2f} d, along {:.2f} d, up/along {:.3f}\n",
+               loop->up_diameters, loop->along_diameters, loop->ratio);
 }
 
 }  // namespace
@@ -50,6 +67,8 @@ void add_eval_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("eval", "Run one trial of a genome and print its fitness");
   cmd->add_option("genome", opts->genome, "Genome XML file")->required();
   cmd->add_flag("--json", opts->json, "Print the result as one JSON object");
+  cmd->add_flag("--loop", opts->loop,
+                "Also measure the central segment's loop around the centre of mass (seed Fig. 4a; JSON: cs_loop)");
   opts->config.add_to(*cmd);
   opts->scenario.add_to(*cmd);
   cmd->callback([opts] { run_eval(*opts); });

@@ -63,7 +63,8 @@ struct WorldParams {
   double pile_gap_diameters{};   // boxes: clear gap between the body's axis and each pile
   int pile_width_boxes{};        // boxes: columns of a pile's bottom layer
   int burial_width_boxes{};      // burial: columns of the bottom layer over the body
-  int rugged_count{};            // rugged: static obstacles (seed: 200)
+  int rugged_count{};            // rugged: obstacles (seed: 200)
+  std::string rugged_obstacles;  // rugged: "static" (fixed to the ground) or "dynamic" (boxes the body can push)
   double rugged_min_diameters{}; // rugged: obstacle edge, uniform in [min, max] (seed: 0.1 .. 1)
   double rugged_max_diameters{};
   double rugged_half_extent_bodies{};  // rugged: the square they are scattered over, around the start
@@ -79,6 +80,9 @@ struct WorldParams {
 // body, or "3,7,11" explicit joint indices (core/damage_spec.h).
 struct DamageParams {
   std::string spec;
+  // "limp": no torque, the joint swings within its stops (our reading of the seed's "complete loss of
+  // functionality"); "frozen": the joint locked straight, as a seized gearbox would hold it.
+  std::string mode;
 };
 
 struct FitnessParams {

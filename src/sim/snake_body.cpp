@@ -60,6 +60,7 @@ double SnakeBody::angle_h(int j) const { return dJointGetUniversalAngle1(joints_
 double SnakeBody::angle_v(int j) const { return dJointGetUniversalAngle2(joints_[j]); }
 
 void SnakeBody::set_velocity(int j, double vel_h, double vel_v) {
+  if (!frozen_.empty() && frozen_[j]) vel_h = vel_v = 0;
   dJointSetAMotorParam(motors_[j], dParamVel, vel_h);
   dJointSetAMotorParam(motors_[j], dParamVel3, vel_v);
 }
@@ -69,7 +70,17 @@ void SnakeBody::disable_joint(int j) {
   dJointSetAMotorParam(motors_[j], dParamFMax3, 0);
 }
 
+void SnakeBody::freeze_joint(int j) {
+  if (frozen_.empty()) frozen_.assign(motors_.size(), 0);
+  frozen_[j] = 1;
+  dJointSetAMotorParam(motors_[j], dParamVel, 0);
+  dJointSetAMotorParam(motors_[j], dParamVel3, 0);
+  dJointSetAMotorParam(motors_[j], dParamFMax, dInfinity);
+  dJointSetAMotorParam(motors_[j], dParamFMax3, dInfinity);
+}
+
 bool SnakeBody::joint_powered(int j) const {
+  if (!frozen_.empty() && frozen_[j]) return false;
   return dJointGetAMotorParam(motors_[j], dParamFMax) > 0 || dJointGetAMotorParam(motors_[j], dParamFMax3) > 0;
 }
 

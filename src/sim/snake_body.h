@@ -37,7 +37,10 @@ class SnakeBody {
   void set_velocity(int j, double vel_h, double vel_v);
   // Switches joint j's actuators off (damage): FMax 0, the joint then only resists with its stops.
   void disable_joint(int j);
-  // Whether joint j's actuators still work (false after disable_joint), read from ODE.
+  // Locks joint j where it is (damage.mode "frozen"): its motors hold zero velocity with unbounded
+  // torque, whatever set_velocity commands.
+  void freeze_joint(int j);
+  // Whether joint j's actuators still work (false after disable_joint or freeze_joint), read from ODE.
   bool joint_powered(int j) const;
   // Held, the spheres are kinematic: gravity, joints and boxes landing on them do not move them (the
   // burial world settles its boxes on the body this way). Released, they are dynamic again, at rest.
@@ -49,6 +52,7 @@ class SnakeBody {
   std::vector<dBodyID> spheres_;
   std::vector<dJointID> joints_;  // universal joints
   std::vector<dJointID> motors_;  // dAMotorEuler
+  std::vector<char> frozen_;      // per joint: freeze_joint was called
   double total_mass_ = 0;
 };
 
