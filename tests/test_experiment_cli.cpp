@@ -193,12 +193,16 @@ TEST_F(ExperimentCli, AdaptationRecoveryIsTheDamagedBestOverTheHealthyBest) {
   EXPECT_EQ(rows[1][0], "1");
   EXPECT_EQ(rows[1][1], "7");  // the middle joint
   EXPECT_EQ(rows[4][1], "1 2 4 6 7 9 11 12");
-  EXPECT_EQ(rows[3][6], "77 %");
+  EXPECT_EQ(rows[3][7], "77 %");
   // Healthy best = the better seeded gait under this configuration = the better run's best.
-  const double healthy = std::max(best_json(sidewinding_ / "runs/run_01").at("fitness").get<double>(),
-                                  best_json(sidewinding_ / "runs/run_02").at("fitness").get<double>());
-  const double damaged = best_json(out / "k2/run_01").at("fitness").get<double>();
-  EXPECT_EQ(rows[2][3], fmt::format("{:.1f}", 100 * damaged / healthy));
+  const nlohmann::json a = best_json(sidewinding_ / "runs/run_01"), b = best_json(sidewinding_ / "runs/run_02");
+  const nlohmann::json& fittest = a.at("fitness").get<double>() >= b.at("fitness").get<double>() ? a : b;
+  const double healthy = fittest.at("fitness").get<double>();
+  const nlohmann::json damaged = best_json(out / "k2/run_01");
+  EXPECT_EQ(rows[2][3], fmt::format("{:.1f}", 100 * damaged.at("fitness").get<double>() / healthy));
+  // The seed's measure beside it: the velocities of the same two gaits.
+  EXPECT_EQ(rows[2][6], fmt::format("{:.1f}", 100 * damaged.at("velocity").get<double>() /
+                                                  fittest.at("velocity").get<double>()));
   EXPECT_TRUE(fs::exists(out / "recovery.svg"));
   EXPECT_TRUE(fs::exists(out / "seeds/gait_02.xml"));
   EXPECT_EQ(read_csv(out / "recovery_k2.csv").size(), 3u);  // header + generations 0 and 1

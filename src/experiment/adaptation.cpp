@@ -53,8 +53,9 @@ void adaptation_experiment(const ExperimentOptions& o, const Config& config, Sum
   std::vector<std::function<sim::TrialResult()>> jobs;
   for (const auto& g : genomes) jobs.push_back([&config, &g] { return tasks::evaluate(config, g); });
   const auto healthy_results = run_trials(jobs, o.threads);
-  double healthy = 0;
-  for (const auto& r : healthy_results) healthy = std::max(healthy, r.fitness);
+  double healthy = 0, healthy_velocity = 0;  // of the fittest healthy gait
+  for (const auto& r : healthy_results)
+    if (r.fitness > healthy) healthy = r.fitness, healthy_velocity = r.valid ? r.velocity : 0;
   if (healthy <= 0) throw UserError(fmt::format("--from {}: none of its gaits moves on the healthy body", o.from));
 
   const int count = o.runs.value_or(4);
@@ -65,9 +66,11 @@ void adaptation_experiment(const ExperimentOptions& o, const Config& config, Sum
                           gaits.size(), o.from, healthy, config.gp.population - static_cast<int>(gaits.size()),
                           count, o.seed));
   s.figure({"best healthy fitness", fixed(healthy, 3), "not given as a number", "the best of the seeded gaits"});
+  s.figure({"its velocity (units/s)", fixed(healthy_velocity, 4), "not given as a number",
+            "whole trial, centre of mass: the seed's measure"});
   Table t{"adaptation", "Recovery per damage level",
           {"damaged_joints", "joints", "recovery_gen0_pct", "recovery_final_pct", "sd", "generation_reaching_100",
-           "seed"},
+           "velocity_recovery_final_pct", "seed"},
           {}};
   std::vector<std::string> curves, labels;
   for (std::size_t level = 0; level < std::size(paper::kDamageLevels); ++level) {
@@ -83,8 +86,12 @@ void adaptation_experiment(const ExperimentOptions& o, const Config& config, Sum
                                  o);
     const std::vector<double> curve = mean_recovery(runs, healthy);
     std::vector<double> finals;
-    for (const auto& r : runs) finals.push_back(100.0 * r.best / healthy);
-    const Stats final_stats = stats_of(finals);
+    std::vector<double> velocity_finals;  // the seed's measure: the best's velocity / the healthy gait's
+    for (const auto& r : runs) {
+      finals.push_back(100.0 * r.best / healthy);
+      if (healthy_velocity > 0) velocity_finals.push_back(100.0 * r.velocity / healthy_velocity);
+    }
+    const Stats final_stats = stats_of(finals), velocity_stats = stats_of(velocity_finals);
     const auto reached = std::find_if(curve.begin(), curve.end(), [](double v) { return v >= 100.0; });
     std::vector<std::vector<std::string>> rows;
     for (std::size_t g = 0; g < curve.size(); ++g) rows.push_back({fmt::format("{}", g), fmt::format("{}", curve[g])});
@@ -96,10 +103,14 @@ void adaptation_experiment(const ExperimentOptions& o, const Config& config, Sum
     const std::string reached_text =
         reached == curve.end() ? "not reached" : fmt::format("{}", reached - curve.begin());
     t.rows.push_back({fmt::format("{}", k), joints, fixed(curve.front(), 1), fixed(final_stats.mean, 1),
-                      fixed(final_stats.sd, 1), reached_text, paper::kRecovery[level]});
+                      fixed(final_stats.sd, 1), reached_text,
+                      velocity_stats.n > 0 ? fixed(velocity_stats.mean, 1) : "n/a", paper::kRecovery[level]});
     s.figure({fmt::format("recovery with {} damaged joint{} (%)", k, k > 1 ? "s" : ""), mean_sd_range(final_stats, 1),
               paper::kRecovery[level],
-              fmt::format("generation 0: {:.1f} %; mean reaches 100 %: {}", curve.front(), reached_text)});
+              fmt::format("by fitness (ours); generation 0: {:.1f} %; mean reaches 100 %: {}", curve.front(), reached_text)});
+    s.figure({fmt::format("velocity recovery with {} damaged joint{} (%)", k, k > 1 ? "s" : ""),
+              velocity_stats.n > 0 ? mean_sd_range(velocity_stats, 1) : "n/a", paper::kRecovery[level],
+              "the seed's measure: whole-trial velocity of each run's best / of the fittest healthy gait"});
   }
   report::write_convergence_svg(curves, o.out + "/recovery.svg",
                                 {"Recovery from damage (% of the best healthy fitness)", labels});

@@ -89,6 +89,7 @@ RunRecord read_run(const std::string& dir) {
     r.heading_deg = best.at("heading_deg").get<double>();
     r.valid = best.at("valid").get<bool>();
     r.distance = best.at("distance").get<double>();
+    r.velocity = best.value("velocity", 0.0);
     for (const auto& [key, value] : best.at("extra").items()) r.extra[key] = value.get<double>();
   } catch (const nlohmann::json::exception& e) {
     throw UserError(fmt::format("{}/best.json: {}", dir, e.what()));

@@ -22,6 +22,7 @@ struct RunRecord {
   double heading_deg = 0;
   bool valid = false;
   double distance = 0;
+  double velocity = 0;             // best.json: the centre of mass's velocity over the whole trial (the seed's measure)
   std::map<std::string, double> extra;  // the task's figures of the best
   double fine_step_fitness = 0;    // the best re-evaluated at fine_step_config's sub-steps
   double joint_spread_rad = 0;     // how differently the best commands its joints (joint_spread)

@@ -208,13 +208,19 @@ std::vector<Verdict> paper_verdicts(const std::string& dir) {
     const int k = paper::kDamageLevels[level];
     Verdict v{"3.3 adaptation", fmt::format("recovery with {} damaged: {} (Fig. 12a)", k, paper::kRecovery[level]), "",
               "", Outcome::NotRun};
-    v.rule = fmt::format("mean final recovery (best damaged / best healthy fitness): >= {} % reproduced, >= {} % partly",
+    v.rule = fmt::format("mean final recovery of the velocity (the seed's measure: each run's best / the fittest healthy "
+                         "gait; by fitness where a summary has no velocity column): >= {} % reproduced, >= {} % partly",
                          seed_recovery[level] - 10, seed_recovery[level] / 2);
     if (adaptation) {
       for (std::size_t i = 0; i < adaptation->size(); ++i) {
         if (adaptation->text(i, "damaged_joints") != fmt::format("{}", k)) continue;
-        const double r = adaptation->number(i, "recovery_final_pct").value_or(0);
-        v.ours = fmt::format("{} %", fixed(r, 1));
+        const double by_fitness = adaptation->number(i, "recovery_final_pct").value_or(0);
+        const std::optional<double> by_velocity = adaptation->has("velocity_recovery_final_pct")
+                                                      ? adaptation->number(i, "velocity_recovery_final_pct")
+                                                      : std::nullopt;
+        const double r = by_velocity.value_or(by_fitness);
+        v.ours = by_velocity ? fmt::format("{} % (by fitness {} %)", fixed(r, 1), fixed(by_fitness, 1))
+                             : fmt::format("{} %", fixed(r, 1));
         v.outcome = grade_at_least(r, seed_recovery[level] - 10, seed_recovery[level] / 2);
         if (k == 1) {
           const std::string reached = adaptation->text(i, "generation_reaching_100");
