@@ -111,6 +111,21 @@ TEST(GenomeController, EvaluatesFig2AtStepAndJointWithAdfFromGenH) {
   EXPECT_EQ(ctl.nonfinite_count(), 0);
 }
 
+// The sensitivity study's other bindings ([genome] segment_id = "segment", time = "seconds"): segment_ID
+// is the index of the segment the joint turns (j + 1), time the step's start in seconds.
+TEST(GenomeController, OtherTerminalBindingsShiftSegmentIdAndScaleTime) {
+  Genome g;
+  g.h = ex({n(Op::Mul), n(Op::Time), n(Op::SegmentId)});
+  g.v = ex({n(Op::SegmentId)});
+  GenomeController ctl(g, {.segment_id_offset = 1, .time_per_step = 1.0 / 20});
+  std::vector<double> h(14), v(14);
+  ctl.desired_angles(40, h, v);
+  for (int j = 0; j < 14; ++j) {
+    EXPECT_DOUBLE_EQ(h[j], 2.0 * (j + 1)) << j;
+    EXPECT_EQ(v[j], j + 1.0) << j;
+  }
+}
+
 TEST(GenomeController, NonFiniteOutputsBecomeZeroAndAreCounted) {
   Genome g;
   g.h = repeated_square(11);           // inf at every joint

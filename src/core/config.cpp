@@ -163,6 +163,8 @@ const std::vector<Field>& fields() {
       real_field("world.tunnel_height_diameters", &C::world, &WorldParams::tunnel_height_diameters, 0.01, 100),
       string_field("damage.spec", &C::damage, &DamageParams::spec),
       choice_field("damage.mode", &C::damage, &DamageParams::mode, {"limp", "frozen"}),
+      choice_field("genome.segment_id", &C::genome, &GenomeParams::segment_id, {"joint", "segment"}),
+      choice_field("genome.time", &C::genome, &GenomeParams::time, {"steps", "seconds"}),
       choice_field("fitness.task", &C::fitness, &FitnessParams::task, {"any", "forward", "tunnel", "head"}),
       int_field("fitness.confirm_finer", &C::fitness, &FitnessParams::confirm_finer, 0, 16),
       real_field("fitness.confirm_top", &C::fitness, &FitnessParams::confirm_top, 0, 1),

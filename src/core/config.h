@@ -85,6 +85,12 @@ struct DamageParams {
   std::string mode;
 };
 
+// How the genome's terminals are bound (docs/GENOME.md; gp::TerminalBinding).
+struct GenomeParams {
+  std::string segment_id;  // "joint": joint index 0..13 (ours) | "segment": 1..14, the segment the joint turns (Fig. 1)
+  std::string time;        // "steps": the step counter, as Fig. 2 | "seconds": t / trial.control_hz
+};
+
 struct FitnessParams {
   std::string task;                 // any, forward, tunnel, head (docs/TASKS.md)
   double measure_from{};            // any/forward/tunnel: displacement counted from this fraction of the trial
@@ -120,6 +126,7 @@ struct Config {
   ValidityParams validity;
   WorldParams world;
   DamageParams damage;
+  GenomeParams genome;
   FitnessParams fitness;
   GpParams gp;
 };

@@ -61,7 +61,7 @@ double fine_step_fitness(const Config& config, const std::string& genome_path) {
 }
 
 double joint_spread(const Config& config, const std::string& genome_path) {
-  gp::GenomeController controller(gp::read_genome_file(genome_path));
+  gp::GenomeController controller(gp::read_genome_file(genome_path), tasks::terminal_binding(config));
   const int joints = config.body.segments - 1;
   const double stop = config.actuator.stop_deg * std::numbers::pi / 180;
   std::vector<double> h(joints), v(joints);

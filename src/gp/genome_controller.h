@@ -9,11 +9,19 @@
 
 namespace snakebot::gp {
 
+// How the genome's terminals are bound at control step t and joint j (config section [genome],
+// docs/GENOME.md): time = t · time_per_step (1: the step counter, as Fig. 2 passes it), segment_ID =
+// j + segment_id_offset (0: the joint index, ours; 1: the index of the segment the joint turns, Fig. 1).
+struct TerminalBinding {
+  double segment_id_offset = 0;
+  double time_per_step = 1;
+};
+
 class GenomeController : public sim::Controller {
  public:
   // The genome must be well formed (as read_genome_file and the GP operators guarantee);
   // throws std::invalid_argument otherwise.
-  explicit GenomeController(const Genome& genome);
+  explicit GenomeController(const Genome& genome, TerminalBinding binding = {});
 
   // Fills h and v (same size: one entry per joint). A non-finite value (inf, NaN from a runaway
   // expression) becomes 0, the neutral angle; clamping to the joint stops is the trial's job.
@@ -26,6 +34,7 @@ class GenomeController : public sim::Controller {
   double finite_or_zero(double x);
 
   Genome genome_;
+  TerminalBinding binding_;
   std::int64_t nonfinite_count_ = 0;
 };
 

@@ -98,6 +98,11 @@ sim::TrialResult first_genome_trial(const Config& config, gp::GenomeController& 
 
 }  // namespace
 
+gp::TerminalBinding terminal_binding(const Config& config) {
+  return {.segment_id_offset = config.genome.segment_id == "segment" ? 1.0 : 0.0,
+          .time_per_step = config.genome.time == "seconds" ? 1.0 / config.trial.control_hz : 1.0};
+}
+
 sim::TrialResult evaluate(const Config& config, sim::Controller& controller, sim::FrameSink* sink,
                           sim::TrialOptions options) {
   return confirmed(config, controller, run_and_score(config, controller, sink, options));
@@ -105,18 +110,18 @@ sim::TrialResult evaluate(const Config& config, sim::Controller& controller, sim
 
 sim::TrialResult evaluate(const Config& config, const gp::Genome& genome, sim::FrameSink* sink,
                           sim::TrialOptions options) {
-  gp::GenomeController controller(genome);
+  gp::GenomeController controller(genome, terminal_binding(config));
   sim::TrialResult first = first_genome_trial(config, controller, sink, options);
   return confirmed(config, controller, std::move(first));
 }
 
 sim::TrialResult first_trial(const Config& config, const gp::Genome& genome, sim::TrialOptions options) {
-  gp::GenomeController controller(genome);
+  gp::GenomeController controller(genome, terminal_binding(config));
   return first_genome_trial(config, controller, nullptr, options);
 }
 
 sim::TrialResult confirm(const Config& config, const gp::Genome& genome, const sim::TrialResult& first) {
-  gp::GenomeController controller(genome);
+  gp::GenomeController controller(genome, terminal_binding(config));
   return confirmed(config, controller, first);
 }
 

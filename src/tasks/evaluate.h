@@ -17,6 +17,7 @@
 // give it (docs/TASKS.md "Confirming trial"). The sink sees the first trial only.
 #include "core/config.h"
 #include "gp/genome.h"
+#include "gp/genome_controller.h"
 #include "gp/parallel_eval.h"
 #include "sim/controller.h"
 #include "sim/trial.h"
@@ -25,6 +26,9 @@ namespace snakebot::tasks {
 
 // Any controller (hand-designed gaits and postures, tests). Its desired angles must depend on (t, j) only:
 // the confirming trial asks it again.
+// The binding of the genome's terminals the config's [genome] section names.
+gp::TerminalBinding terminal_binding(const Config& config);
+
 sim::TrialResult evaluate(const Config& config, sim::Controller& controller, sim::FrameSink* sink = nullptr,
                           sim::TrialOptions options = {});
 // A genome: its controller, and the count of its non-finite outputs (in the first trial) in the result.
