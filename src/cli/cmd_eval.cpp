@@ -12,6 +12,7 @@
 #include "report/gait_measures.h"
 #include "report/recording.h"
 #include "tasks/evaluate.h"
+#include "tasks/task.h"
 
 namespace snakebot::cli {
 namespace {
@@ -52,8 +53,10 @@ void run_eval(const EvalOptions& o) {
     fmt::print("{}\n", j.dump(2));
     return;
   }
-  fmt::print("{}: fitness {:.2f}  distance {:.3f}  velocity {:.3f}/s  heading {:.1f} deg  {}{}{}\n", o.genome,
-             r.fitness, r.distance, r.velocity, r.heading_deg, r.valid ? "valid" : "INVALID",
+  // Which part of the trial each figure covers: the fitness the task's measured part, the rest the whole trial.
+  fmt::print("{}: fitness {:.2f} ({})  distance {:.3f}  velocity {:.3f}/s (whole trial)  heading {:.1f} deg  {}{}{}\n",
+             o.genome, r.fitness, tasks::fitness_scope(config), r.distance, r.velocity, r.heading_deg,
+             r.valid ? "valid" : "INVALID",
              r.flags.empty() ? "" : fmt::format(" [{}]", fmt::join(r.flags, ", ")), extras(r));
   if (loop)
     fmt::print("  central segment's loop (second part of the trial): up {:.2f} d, along {:.2f} d, up/along {:.3f}\n",

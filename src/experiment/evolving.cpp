@@ -12,6 +12,7 @@
 #include "experiment/runs.h"
 #include "experiment/serpenoid.h"
 #include "report/convergence.h"
+#include "tasks/task.h"
 
 namespace snakebot::experiment {
 namespace {
@@ -132,7 +133,7 @@ Series evolve_series(const ExperimentOptions& o, const Config& config, Summary& 
   s.figure({"runs", fmt::format("{}", count), paper_runs, ""});
   s.figure({"best fitness per run", mean_sd_range(series.best),
             fmt::format("not given as a number ({})", paper_convergence),
-            "mean +- sd (min .. max); 100 = two body lengths per trial"});
+            fmt::format("mean +- sd (min .. max); 100 = two body lengths per trial; {}", tasks::fitness_scope(config))});
   s.figure({fmt::format("best fitness at {} physics sub-steps", fine_step_config(config).physics.substeps),
             mean_sd_range(fine), "not in the seed",
             "the same gaits re-evaluated; a large drop means an integrator artefact"});

@@ -16,6 +16,7 @@
 #include "report/record_trial.h"
 #include "report/replay_directory.h"
 #include "run_page_html.h"
+#include "tasks/task.h"
 
 namespace snakebot::report {
 namespace {
@@ -40,7 +41,7 @@ std::string last_generation_table(const History& h) {
          rows + "</table>\n";
 }
 
-std::string result_table(const nlohmann::ordered_json& result) {
+std::string result_table(const nlohmann::ordered_json& result, const std::string& fitness_scope) {
   const auto number = [&](const char* key, int decimals) {
     return result.contains(key) ? fmt::format("{:.{}f}", result[key].get<double>(), decimals) : std::string("?");
   };
@@ -48,13 +49,14 @@ std::string result_table(const nlohmann::ordered_json& result) {
   const std::vector<std::string> flags = result.value("flags", std::vector<std::string>{});
   return fmt::format(
       "<table class=\"facts\" id=\"best-result\">\n"
-      "<tr><th>fitness</th><td class=\"num\">{}</td><td class=\"hint\">100 = 2 body lengths per trial</td></tr>\n"
-      "<tr><th>velocity</th><td class=\"num\">{}</td><td class=\"hint\">units/s</td></tr>\n"
+      "<tr><th>fitness</th><td class=\"num\">{}</td><td class=\"hint\">100 = 2 body lengths per trial; {}</td></tr>\n"
+      "<tr><th>velocity</th><td class=\"num\">{}</td><td class=\"hint\">units/s of the centre of mass, the whole "
+      "trial</td></tr>\n"
       "<tr><th>heading</th><td class=\"num\">{}</td><td class=\"hint\">degrees to the initial axis; 90 = "
       "sidewinding</td></tr>\n"
       "<tr><th>valid</th><td><span class=\"badge {}\">{}</span></td><td class=\"hint\">{}</td></tr>\n"
       "</table>\n",
-      number("fitness", 2), number("velocity", 3), number("heading_deg", 1), valid ? "ok" : "bad",
+      number("fitness", 2), html::escape(fitness_scope), number("velocity", 3), number("heading_deg", 1), valid ? "ok" : "bad",
       valid ? "valid" : "invalid", html::escape(flags.empty() ? "" : fmt::format("{}", fmt::join(flags, ", "))));
 }
 
@@ -89,7 +91,7 @@ void write_run_report(const std::string& run_dir) {
                     "Best fitness per generation (seed Fig. 3a).") +
                  last_generation_table(history));
   html::fill(page, "<!--@SNAKEBOT_BEST@-->",
-             result_table(recording.result) + "<div class=\"figures\">\n" +
+             result_table(recording.result, tasks::fitness_scope(config)) + "<div class=\"figures\">\n" +
                  figure("figure-top_view", top_view_svg(recording), "The best gait from above (seed Fig. 3b/c).") +
                  "</div>\n");
   write_file_atomically((dir / "report.html").string(), page);

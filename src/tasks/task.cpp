@@ -1,5 +1,7 @@
 #include "tasks/task.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -34,6 +36,21 @@ std::unique_ptr<Task> make_task(const Config& config) {
   if (name == "head") return std::make_unique<HeadElevation>(config);
   // The config loader admits only the names above.
   throw std::logic_error("make_task: unknown task " + name);
+}
+
+std::string fitness_scope(const Config& config) {
+  const auto& f = config.fitness;
+  std::string part;
+  if (f.task == "head")
+    part = fmt::format("head elevation over the final {:.0f} % of the trial", 100 * f.head_window);
+  else if (f.measure_from > 0)
+    part = fmt::format("displacement from {:.0f} % of the trial on, scaled to a whole trial", 100 * f.measure_from);
+  else
+    part = "the whole trial";
+  if (f.confirm_finer > 0)
+    part += fmt::format(", the lower of {} and {} sub-steps", config.physics.substeps,
+                        config.physics.substeps * f.confirm_finer);
+  return part;
 }
 
 }  // namespace snakebot::tasks

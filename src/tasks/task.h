@@ -36,6 +36,10 @@ class Task : public sim::FrameSink {
 
 std::unique_ptr<Task> make_task(const Config& config);
 
+// Which part of the trial the fitness covers, for every place that shows it beside the velocity (which is
+// always the whole trial): e.g. "second half of the trial, the lower of 5 and 10 sub-steps".
+std::string fitness_scope(const Config& config);
+
 // The seed's normalization (Section 2.2): 100 = a displacement of twice the body length over the trial.
 inline double per_two_body_lengths(double body_length, double displacement) {
   return 100.0 * displacement / (2 * body_length);

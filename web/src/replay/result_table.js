@@ -2,8 +2,9 @@
 // headline fields first, in the order a reader asks about them, then whatever else the result carries.
 // [key, label, decimals, hint]
 const HEADLINE = [
-  ['fitness', 'fitness', 2, '100 = a displacement of 2 body lengths over the trial'],
-  ['velocity', 'velocity', 3, 'units/s of the centre of mass'],
+  ['fitness', 'fitness', 2, '100 = a displacement of 2 body lengths over the trial; the task\'s measured part ' +
+   '(by default the second half) and the lower of the confirming trials (config: fitness.*)'],
+  ['velocity', 'velocity', 3, 'units/s of the centre of mass over the whole trial (the seed\'s measure)'],
   ['distance', 'distance', 3, 'units, horizontal'],
   ['heading_deg', 'heading', 1, 'degrees to the initial long axis: 90 = sidewinding, 0 = forward'],
   ['valid', 'valid', null, ''],
