@@ -61,14 +61,18 @@ TEST(ExperimentSerpenoid, TheGridSpansTheRangesAndOneLevelIsTheMiddle) {
   EXPECT_EQ(serpenoid_grid(3).size(), 243u);
   const auto one = serpenoid_grid(1);
   ASSERT_EQ(one.size(), 1u);
-  EXPECT_DOUBLE_EQ(one[0].amp_h, 0.35);
-  EXPECT_DOUBLE_EQ(one[0].omega_t, 0.25);
-  EXPECT_DOUBLE_EQ(one[0].omega_s, 0.8);
+  EXPECT_DOUBLE_EQ(one[0].amp_h, 0.45);
+  EXPECT_DOUBLE_EQ(one[0].omega_t, 0.4);
+  EXPECT_DOUBLE_EQ(one[0].omega_s, 1.2);
   EXPECT_DOUBLE_EQ(one[0].phase, std::numbers::pi / 2);
   const auto two = serpenoid_grid(2);
   EXPECT_DOUBLE_EQ(two.front().amp_h, 0.1);
-  EXPECT_DOUBLE_EQ(two.back().amp_h, 0.6);
+  EXPECT_DOUBLE_EQ(two.back().amp_h, 0.8);
   EXPECT_DOUBLE_EQ(two.back().phase, std::numbers::pi);
+  // The old grid's tuned point (amp_v 0.6, omega_t 0.4, omega_s 1.2 on its upper bounds) is inside this one.
+  EXPECT_TRUE(on_grid_edge({0.45, 0.45, 0.4, 1.2, std::numbers::pi / 2}, 3).empty());
+  EXPECT_EQ(on_grid_edge({0.1, 0.45, 0.7, 1.2, 0}, 3), (std::vector<std::string>{"amp_h", "omega_t", "phase"}));
+  EXPECT_TRUE(on_grid_edge(one[0], 1).empty());
 }
 
 TEST(ExperimentSerpenoid, ItsGenomeGivesTheSerpenoidsAngles) {

@@ -1,6 +1,7 @@
 #include "experiment/serpenoid.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -40,14 +41,35 @@ double SerpenoidSearch::tuned_score() const {
   return std::min(p.fitness, p.fine_step_fitness);
 }
 
+const std::vector<SerpenoidRange>& serpenoid_ranges() {
+  // Wide enough that the tuned gait is not on an edge (issue 12): the old grid's best sat at amp_v 0.6,
+  // omega_t 0.4 and omega_s 1.2, its upper bounds. Amplitudes stop below the joints' +-50 deg (0.87 rad).
+  static const std::vector<SerpenoidRange> ranges = {{"amp_h", 0.1, 0.8},   {"amp_v", 0.1, 0.8},
+                                                     {"omega_t", 0.1, 0.7}, {"omega_s", 0.4, 2.0},
+                                                     {"phase", 0, std::numbers::pi}};
+  return ranges;
+}
+
 std::vector<sim::SerpenoidParams> serpenoid_grid(int levels) {
+  const auto& r = serpenoid_ranges();
   std::vector<sim::SerpenoidParams> grid;
-  for (double ah : levels_over(0.1, 0.6, levels))
-    for (double av : levels_over(0.1, 0.6, levels))
-      for (double wt : levels_over(0.1, 0.4, levels))
-        for (double ws : levels_over(0.4, 1.2, levels))
-          for (double ph : levels_over(0, std::numbers::pi, levels)) grid.push_back({ah, av, wt, ws, ph});
+  for (double ah : levels_over(r[0].lo, r[0].hi, levels))
+    for (double av : levels_over(r[1].lo, r[1].hi, levels))
+      for (double wt : levels_over(r[2].lo, r[2].hi, levels))
+        for (double ws : levels_over(r[3].lo, r[3].hi, levels))
+          for (double ph : levels_over(r[4].lo, r[4].hi, levels)) grid.push_back({ah, av, wt, ws, ph});
   return grid;
+}
+
+std::vector<std::string> on_grid_edge(const sim::SerpenoidParams& p, int levels) {
+  if (levels < 2) return {};
+  const double values[] = {p.amp_h, p.amp_v, p.omega_t, p.omega_s, p.phase};
+  std::vector<std::string> edges;
+  for (std::size_t i = 0; i < serpenoid_ranges().size(); ++i) {
+    const SerpenoidRange& r = serpenoid_ranges()[i];
+    if (values[i] == r.lo || values[i] == r.hi) edges.push_back(r.name);
+  }
+  return edges;
 }
 
 std::string serpenoid_genome_xml(const sim::SerpenoidParams& p) {
@@ -65,6 +87,7 @@ std::string serpenoid_genome_xml(const sim::SerpenoidParams& p) {
 
 SerpenoidSearch tune_serpenoid(const Config& config, int levels, int threads, const std::string& dir) {
   SerpenoidSearch search;
+  search.levels = levels;
   std::vector<gp::Genome> genomes;
   for (const auto& p : serpenoid_grid(levels)) {
     search.grid.push_back({p});
@@ -126,6 +149,9 @@ void add_serpenoid_figures(const SerpenoidSearch& search, Summary& summary) {
                   "40 physics sub-steps (or 4x the run's, if finer)"});
   summary.figure({"tuned serpenoid heading_deg", fixed(t.heading_deg, 1), paper::kSerpenoid, "90 = sidewinding"});
   summary.figure({"tuned serpenoid parameters", params_text(t.params), paper::kSerpenoid, ""});
+  const std::vector<std::string> edges = on_grid_edge(t.params, search.levels);
+  summary.figure({"tuned serpenoid on the grid's edge in", edges.empty() ? "none" : fmt::format("{}", fmt::join(edges, ", ")),
+                  paper::kSerpenoid, "an edge means a better gait may lie outside the grid (widen it)"});
 }
 
 void serpenoid_experiment(const ExperimentOptions& o, const Config& config, Summary& s) {

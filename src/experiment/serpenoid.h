@@ -24,12 +24,21 @@ struct SerpenoidPoint {
 struct SerpenoidSearch {
   std::vector<SerpenoidPoint> grid;  // in grid order
   std::size_t tuned = 0;             // index of the tuned gait in grid
+  int levels = 1;                    // values per parameter
   double tuned_score() const;        // min(fitness, fine_step_fitness) of the tuned gait
 };
 
-// `levels` values per parameter, evenly spaced over amp_h, amp_v in [0.1, 0.6] rad, omega_t in [0.1, 0.4]
-// rad/step, omega_s in [0.4, 1.2] rad/joint, phase in [0, pi] (one level: the middle of each range).
+// `levels` values per parameter, evenly spaced over serpenoid_ranges(): amp_h, amp_v in [0.1, 0.8] rad,
+// omega_t in [0.1, 0.7] rad/step, omega_s in [0.4, 2.0] rad/joint, phase in [0, pi] (one level: the middle
+// of each range). The grid's range of each parameter, in the order of sim::SerpenoidParams.
+struct SerpenoidRange {
+  const char* name;
+  double lo, hi;
+};
+const std::vector<SerpenoidRange>& serpenoid_ranges();
 std::vector<sim::SerpenoidParams> serpenoid_grid(int levels);
+// The parameters of `p` that sit on a bound of their range (none for a grid of one level).
+std::vector<std::string> on_grid_edge(const sim::SerpenoidParams& p, int levels);
 
 // The genome of one serpenoid gait.
 std::string serpenoid_genome_xml(const sim::SerpenoidParams& p);
