@@ -9,12 +9,13 @@
 #include "experiment/paper_figures.h"
 #include "experiment/parallel_trials.h"
 #include "gp/genome_xml.h"
+#include "sim/worlds/layout.h"
 #include "tasks/evaluate.h"
 
 namespace snakebot::experiment {
 namespace {
 
-const std::vector<std::string> kWorlds = {"boxes", "burial", "rugged", "pen"};
+const std::vector<std::string>& kWorlds = sim::obstacle_worlds();
 
 // The gait's own run configuration (when it has one), then the experiment's --config files and --set values.
 Config gait_config(const ExperimentOptions& o, const Gait& g, const std::string& world, int world_seed) {

@@ -1,5 +1,5 @@
 #pragma once
-// The JSON form of a trial result: the contract of `eval --json` (DESIGN.md), also the form of best.json,
+// The JSON form of a trial result: the contract of `eval --json` (README "Using it", docs/GP.md), also the form of best.json,
 // checkpoints and recordings.
 #include <nlohmann/json.hpp>
 

@@ -4,6 +4,7 @@
 #include <functional>
 
 #include "gp/genome_controller.h"
+#include "sim/worlds/layout.h"
 #include "tasks/task.h"
 
 namespace snakebot::tasks {
@@ -29,8 +30,9 @@ class Tee : public sim::FrameSink {
 
 // The worlds whose obstacles can lift the body or let it fall (docs/WORLDS.md).
 bool launch_judged_on_flat(const Config& config) {
-  const std::string& w = config.world.name;
-  return config.validity.launch_world == "flat" && (w == "boxes" || w == "burial" || w == "rugged" || w == "pen");
+  const auto& worlds = sim::obstacle_worlds();
+  return config.validity.launch_world == "flat" &&
+         std::find(worlds.begin(), worlds.end(), config.world.name) != worlds.end();
 }
 
 // Called with the trial's result before anything else runs the controller again.

@@ -6,6 +6,11 @@
 
 namespace snakebot::sim {
 
+const std::vector<std::string>& obstacle_worlds() {
+  static const std::vector<std::string> worlds = {"boxes", "burial", "rugged", "pen"};
+  return worlds;
+}
+
 WorldLayout build_world_layout(const Config& config) {
   const std::string& name = config.world.name;
   if (name == "flat") return {};

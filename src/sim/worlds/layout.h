@@ -1,6 +1,7 @@
 #pragma once
 // The worlds of seed Section 3 (docs/WORLDS.md): the obstacles around the body's rest pose, built from
 // config.world. The same config (including world.seed) builds the same list, box for box.
+#include <string>
 #include <vector>
 
 #include "core/config.h"
@@ -14,6 +15,10 @@ struct WorldLayout {
   // before the trial starts (sim::Scene).
   double settle_s = 0;
 };
+
+// The obstacle worlds of seed Section 3.2 (Figs. 8-11), in the paper's order: where robustness is measured
+// and where the launch rule is judged on flat ground (tasks/evaluate.h). The one list of them.
+const std::vector<std::string>& obstacle_worlds();
 
 // Dispatches on config.world.name; "flat" is the ground alone.
 WorldLayout build_world_layout(const Config& config);
