@@ -148,8 +148,9 @@ TEST_F(PaperCli, AKilledCampaignAndItsLightFilesContinueToTheUninterruptedSummar
   ASSERT_EQ(again.status, 0) << again.err;
   expect_same_campaign(whole_, killed);
 
-  // What a campaign keeps in git (no replays, no run report pages), plus a section started by hand before
-  // the paper command existed: the paper command adopts it and gives the same summary.
+  // What a campaign keeps in git (no replays, no run report pages, no checkpoints of finished runs), plus a
+  // section started by hand before the paper command existed: the paper command adopts it and gives the
+  // same summary.
   const fs::path light = scratch_->path() / "light";
   fs::create_directories(light);
   fs::copy(whole_ / "sidewinding", light / "sidewinding", fs::copy_options::recursive);
@@ -159,6 +160,12 @@ TEST_F(PaperCli, AKilledCampaignAndItsLightFilesContinueToTheUninterruptedSummar
       fs::remove_all(p);
       it.disable_recursion_pending();
     }
+  }
+  // A finished run keeps its stopped record instead of its checkpoint (megabytes of population and cache).
+  for (int i = 1; i <= 10; ++i) {
+    const fs::path run = light / "sidewinding/runs" / fmt::format("run_{:02d}", i);
+    ASSERT_TRUE(fs::exists(run / "stopped.json")) << run;
+    fs::remove(run / "checkpoint.json");
   }
   ASSERT_FALSE(fs::exists(light / "sidewinding/runs/run_01/replay"));
   ASSERT_FALSE(fs::exists(light / "experiment.json"));  // as if `experiment sidewinding --out DIR/sidewinding` alone ran

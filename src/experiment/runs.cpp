@@ -36,11 +36,18 @@ nlohmann::json read_json(const std::string& path) {
   }
 }
 
-// A run whose checkpoint says a termination rule fired. If it was stopped while writing its report, the
-// report is written now.
+// A run with a stopped record, or whose checkpoint says a termination rule fired (then the record is
+// written now: a run finished by an older version, or killed between the two). If it was stopped while
+// writing its report, or its report is not kept (a campaign in git), the report is written now.
 bool finished(const std::string& dir) {
-  const std::string checkpoint = dir + "/checkpoint.json";
-  if (!fs::exists(checkpoint) || !gp::read_checkpoint(checkpoint).state.stopped) return false;
+  if (!gp::read_stopped_record(dir)) {
+    const std::string checkpoint = dir + "/checkpoint.json";
+    if (!fs::exists(checkpoint)) return false;
+    const gp::Checkpoint c = gp::read_checkpoint(checkpoint);
+    if (!c.state.stopped) return false;
+    gp::write_stopped_record(dir, gp::describe(*c.state.stopped, load_config({dir + "/config.toml"}).gp),
+                             c.state.history.back().generation);
+  }
   if (!fs::exists(dir + "/report.html")) report::write_run_report(dir);
   return true;
 }
@@ -98,8 +105,12 @@ RunRecord read_run(const std::string& dir) {
   r.best_per_generation = history.numbers("best");
   r.generations = static_cast<int>(r.best_per_generation.size());
   for (double t : history.numbers("seconds")) r.seconds += t;
-  const gp::Checkpoint checkpoint = gp::read_checkpoint(dir + "/checkpoint.json");
-  r.stop = checkpoint.state.stopped ? gp::describe(*checkpoint.state.stopped, config.gp) : "not finished";
+  if (const std::optional<std::string> stop = gp::read_stopped_record(dir)) {
+    r.stop = *stop;
+  } else {
+    const gp::Checkpoint checkpoint = gp::read_checkpoint(dir + "/checkpoint.json");
+    r.stop = checkpoint.state.stopped ? gp::describe(*checkpoint.state.stopped, config.gp) : "not finished";
+  }
   return r;
 }
 

@@ -14,6 +14,7 @@
 #include "gp/genome_xml.h"
 #include "gp/seed_genomes.h"
 #include "gp/selection.h"
+#include "gp/termination.h"
 
 namespace snakebot::gp {
 namespace {
@@ -101,6 +102,23 @@ void RunDirectory::record(const RunState& state, std::span<const Individual> eva
   write_file_atomically(path("best.json"), best.dump(2) + "\n");
   kill_before_checkpoint_if_requested(row.generation);
   write_checkpoint(path(kCheckpoint), to_toml(config_), state);
+  if (state.stopped) write_stopped_record(dir_, describe(*state.stopped, config_.gp), row.generation);
+}
+
+void write_stopped_record(const std::string& dir, const std::string& stop, int generation) {
+  const nlohmann::ordered_json j = {{"stop", stop}, {"generation", generation}};
+  write_file_atomically(dir + "/" + kStoppedRecord, j.dump(2) + "\n");
+}
+
+std::optional<std::string> read_stopped_record(const std::string& dir) {
+  const std::string path = dir + "/" + kStoppedRecord;
+  const std::optional<std::string> text = try_read_file(path);
+  if (!text) return std::nullopt;
+  try {
+    return nlohmann::json::parse(*text).at("stop").get<std::string>();
+  } catch (const nlohmann::json::exception& e) {
+    throw UserError(fmt::format("{}: not a stopped record: {}", path, e.what()));
+  }
 }
 
 }  // namespace snakebot::gp

@@ -7,6 +7,7 @@
 //   checkpoint.json                  what --resume needs (gp/checkpoint.h)
 // Every file is replaced atomically, and the checkpoint is written last in each generation, so a run
 // killed at any moment resumes from a checkpoint whose outputs all exist.
+#include <optional>
 #include <span>
 #include <string>
 
@@ -35,7 +36,8 @@ class RunDirectory {
   const Config& config() const { return config_; }
   std::string path(const std::string& name) const { return dir_ + "/" + name; }
 
-  // The outputs of the generation just evaluated (history.back()), then the checkpoint of `state`.
+  // The outputs of the generation just evaluated (history.back()), then the checkpoint of `state`, then,
+  // when the run has stopped, its stopped record.
   void record(const RunState& state, std::span<const Individual> evaluated) const;
 
  private:
@@ -43,5 +45,14 @@ class RunDirectory {
   std::string dir_;
   Config config_;
 };
+
+// DIR/stopped.json: why a finished run stopped and its last generation, a few bytes that stand for the
+// finished run's checkpoint (megabytes: the population and the fitness cache) where only "finished, and
+// why" is needed -- a campaign kept in git keeps these instead (docs/RESULTS.md). Written after the
+// checkpoint of the last generation; read_stopped_record gives the "stop" text, or nullopt when there is
+// none, and throws snakebot::UserError for a file that is not one.
+inline constexpr const char* kStoppedRecord = "stopped.json";
+void write_stopped_record(const std::string& dir, const std::string& stop, int generation);
+std::optional<std::string> read_stopped_record(const std::string& dir);
 
 }  // namespace snakebot::gp
