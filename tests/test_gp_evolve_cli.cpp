@@ -208,6 +208,28 @@ TEST_F(GpEvolveCli, AKillBetweenAGenerationsOutputsAndItsCheckpointResumesToTheU
   expect_same_run(whole, killed);
 }
 
+// A run written by a version without some config key (neither its config.toml nor its checkpoint has the
+// line) resumes under one that has it, to the uninterrupted result: the key reads its default.
+TEST_F(GpEvolveCli, ARunFromBeforeANewConfigKeyResumes) {
+  const fs::path whole = base / "whole", older = base / "older";
+  ASSERT_EQ(run(small_run(whole)).status, 0);
+  const Child k = start(small_run(older), {{"SNAKEBOT_TEST_KILL_BEFORE_CHECKPOINT", "1"}});
+  EXPECT_EQ(wait(k).status, -SIGKILL);
+  const std::string line = "mode = \"limp\"\n";
+  std::string config = slurp(older / "config.toml");
+  ASSERT_NE(config.find(line), std::string::npos);
+  config.erase(config.find(line), line.size());
+  std::ofstream(older / "config.toml") << config;
+  nlohmann::json checkpoint = nlohmann::json::parse(slurp(older / "checkpoint.json"));
+  std::string saved = checkpoint.at("config_toml").get<std::string>();
+  ASSERT_NE(saved.find(line), std::string::npos);
+  checkpoint["config_toml"] = saved.erase(saved.find(line), line.size());
+  std::ofstream(older / "checkpoint.json") << checkpoint.dump();
+  const Finished r = run({"--resume", older.string(), "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  expect_same_run(whole, older);
+}
+
 TEST_F(GpEvolveCli, ProgressLinesAndPreset) {
   const fs::path dir = base / "progress";
   const Finished f = run({"--preset", "sidewinding", "--set", "gp.population=6", "--set", "gp.generations=1",

@@ -272,7 +272,7 @@ void resume_islands(const std::string& path, const IslandRun& run) {
                                   record.islands));
     const std::string checkpoint = dir->checkpoint_path(w.rank, record.slot());
     gp::Checkpoint c = gp::read_checkpoint(checkpoint);
-    if (c.config_toml != to_toml(dir->config()))
+    if (to_toml(config_from_toml(c.config_toml, checkpoint)) != to_toml(dir->config()))  // as values (run_directory.cpp)
       throw UserError(fmt::format("{}/config.toml: differs from the configuration saved in {}", path, checkpoint));
     if (c.state.history.size() != record.history.size())
       throw UserError(fmt::format("{}: holds generation {}, archipelago.json generation {}", checkpoint,

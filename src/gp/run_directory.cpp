@@ -75,7 +75,9 @@ RunDirectory RunDirectory::resume(const std::string& dir, RunState& state) {
                                 dir));
   Checkpoint c = read_checkpoint(checkpoint_path);
   Config config = load_config({dir + "/" + kConfig});
-  if (to_toml(config) != c.config_toml)
+  // Compared as values: a checkpoint written before a config key existed reads that key's default, so a
+  // run (a campaign's) continues across versions that only add options.
+  if (to_toml(config) != to_toml(config_from_toml(c.config_toml, checkpoint_path)))
     throw UserError(fmt::format("{}/{}: differs from the configuration saved in {}; a run resumes with its own "
                                 "configuration",
                                 dir, kConfig, checkpoint_path));
