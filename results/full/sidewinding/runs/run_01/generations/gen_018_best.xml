@@ -1,0 +1,48 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="18" fitness="52.45144264582262" valid="true" heading_deg="83.48081943042122"/>
+  <GenH>
+    <sin>
+      <cos>
+        <sub>
+          <cos>
+            <sub>
+              <sin>
+                <sin>
+                  <mul>
+                    <cos>
+                      <sub>
+                        <sin>
+                          <time/>
+                        </sin>
+                        <const value="1.472147592665287"/>
+                      </sub>
+                    </cos>
+                    <cos>
+                      <mul>
+                        <time/>
+                        <time/>
+                      </mul>
+                    </cos>
+                  </mul>
+                </sin>
+              </sin>
+              <sin>
+                <Pi/>
+              </sin>
+            </sub>
+          </cos>
+          <add>
+            <Pi/>
+            <time/>
+          </add>
+        </sub>
+      </cos>
+    </sin>
+  </GenH>
+  <GenV>
+    <cos>
+      <time/>
+    </cos>
+  </GenV>
+</genome>

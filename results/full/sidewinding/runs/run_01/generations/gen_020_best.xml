@@ -1,0 +1,98 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="20" fitness="60.852788594654136" valid="true" heading_deg="88.64038579787113"/>
+  <GenH>
+    <sin>
+      <cos>
+        <sub>
+          <cos>
+            <sub>
+              <sin>
+                <time/>
+              </sin>
+              <sin>
+                <Pi/>
+              </sin>
+            </sub>
+          </cos>
+          <add>
+            <Pi/>
+            <time/>
+          </add>
+        </sub>
+      </cos>
+    </sin>
+  </GenH>
+  <GenV>
+    <cos>
+      <add>
+        <sin>
+          <const value="1.7726817228885976"/>
+        </sin>
+        <add>
+          <sub>
+            <sub>
+              <Pi/>
+              <Pi/>
+            </sub>
+            <mul>
+              <cos>
+                <add>
+                  <div>
+                    <cos>
+                      <add>
+                        <cos>
+                          <time/>
+                        </cos>
+                        <time/>
+                      </add>
+                    </cos>
+                    <segment_ID/>
+                  </div>
+                  <time/>
+                </add>
+              </cos>
+              <div>
+                <mul>
+                  <sin>
+                    <Pi/>
+                  </sin>
+                  <mul>
+                    <sin>
+                      <sub>
+                        <sub>
+                          <Pi/>
+                          <Pi/>
+                        </sub>
+                        <mul>
+                          <const value="1.8000163192296204"/>
+                          <const value="1.0085341520135533"/>
+                        </mul>
+                      </sub>
+                    </sin>
+                    <div>
+                      <cos>
+                        <segment_ID/>
+                      </cos>
+                      <cos>
+                        <sub>
+                          <time/>
+                          <segment_ID/>
+                        </sub>
+                      </cos>
+                    </div>
+                  </mul>
+                </mul>
+                <mul>
+                  <const value="1.8000163192296204"/>
+                  <const value="1.0085341520135533"/>
+                </mul>
+              </div>
+            </mul>
+          </sub>
+          <time/>
+        </add>
+      </add>
+    </cos>
+  </GenV>
+</genome>
