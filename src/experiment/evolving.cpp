@@ -17,8 +17,6 @@
 namespace snakebot::experiment {
 namespace {
 
-constexpr double kSidewindingHeading = 60;  // heading_deg at or above this counts as sidewinding
-constexpr double kUnisonSpread = 0.05;      // rad: joints commanded within this of each other move in unison
 
 std::vector<double> column(const std::vector<RunRecord>& runs, double RunRecord::*field) {
   std::vector<double> v;

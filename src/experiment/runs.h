@@ -12,6 +12,10 @@
 
 namespace snakebot::experiment {
 
+// How a best gait is classified, by the summaries and by the paper's verdicts alike.
+inline constexpr double kSidewindingHeading = 60;  // heading_deg at or above this counts as sidewinding
+inline constexpr double kUnisonSpread = 0.05;      // rad: joints commanded within this of each other move in unison
+
 struct RunRecord {
   std::string dir;
   long long seed = 0;

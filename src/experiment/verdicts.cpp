@@ -9,12 +9,12 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "experiment/paper_figures.h"
+#include "experiment/runs.h"
 #include "experiment/summary.h"
 
 namespace snakebot::experiment {
 namespace {
 
-constexpr double kUnisonSpread = 0.05;  // rad, as the sidewinding summary counts rolling arcs
 
 // One table of a section's summary.json, its cells by column name.
 class SummaryTable {
