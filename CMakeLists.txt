@@ -8,6 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
+include(cmake/sanitize.cmake)
 
 # Every dependency is a Debian package found through CMake configs or pkg-config; nothing is vendored.
 find_package(PkgConfig REQUIRED)
@@ -93,6 +94,27 @@ if(SNAKEBOT_TESTS)
   add_test(NAME browser_paper COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/browser/paper_page.test.mjs
            $<TARGET_FILE:snakebot> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/browser_paper)
   set_tests_properties(browser_paper PROPERTIES TIMEOUT 600)
+  # Every fuzz target of tests/fuzz/ (docs/HARDENING.md) is also a plain program that runs its seed corpus and
+  # its regression inputs once, so every build replays them; the libFuzzer build links the same file with
+  # libFuzzer instead.
+  file(GLOB FUZZ_TARGET_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/fuzz/*_fuzz.cpp)
+  foreach(source ${FUZZ_TARGET_SOURCES})
+    get_filename_component(target ${source} NAME_WE)
+    string(REGEX REPLACE "_fuzz$" "" name ${target})
+    if(name STREQUAL "migrant" AND NOT MPI_CXX_FOUND)
+      continue()  # the island model's messages exist only in builds with MPI
+    endif()
+    add_executable(${target}_replay ${source} ${CMAKE_SOURCE_DIR}/tests/fuzz/support/replay_main.cpp)
+    target_link_libraries(${target}_replay PRIVATE snakebot_lib)
+    add_test(NAME fuzz_replay.${name} COMMAND ${target}_replay ${CMAKE_SOURCE_DIR}/tests/fuzz/corpus/${name}
+                                              ${CMAKE_SOURCE_DIR}/tests/fuzz/regressions/${name})
+    set_tests_properties(fuzz_replay.${name} PROPERTIES TIMEOUT 300)
+    if(SNAKEBOT_FUZZ)
+      add_executable(${target} ${source})
+      target_link_libraries(${target} PRIVATE snakebot_lib)
+      target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+    endif()
+  endforeach()
   if(MPI_CXX_FOUND)
     # Unit tests of the island model (one process), then real `mpirun -np 2` runs checked by a script.
     file(GLOB DIST_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/dist/*.cpp)

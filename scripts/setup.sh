@@ -1,8 +1,18 @@
 #!/usr/bin/env bash
-# Installs what is missing (Debian 12 packages; npm packages for the replay page) and builds Snakebot
-# into build/. Safe to re-run: it installs nothing that is already there and rebuilds incrementally.
+# Installs what is missing (Debian 12 packages; npm packages for the replay page) and builds Snakebot.
+# Safe to re-run: it installs nothing that is already there and rebuilds incrementally.
+#   bash scripts/setup.sh                     the default build, into build/
+#   bash scripts/setup.sh --sanitize address  clang, AddressSanitizer + UndefinedBehaviorSanitizer and the
+#                                             libFuzzer targets, into build-asan/ (docs/HARDENING.md)
+#   bash scripts/setup.sh --sanitize thread   clang, ThreadSanitizer, into build-tsan/
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+sanitize=""
+if [[ ${1:-} == --sanitize ]]; then
+  sanitize=${2:?"--sanitize needs address or thread"}
+  [[ $sanitize == address || $sanitize == thread ]] || { echo "setup: --sanitize address|thread, not $sanitize" >&2; exit 2; }
+fi
 
 packages=(
   build-essential cmake pkg-config
@@ -11,6 +21,8 @@ packages=(
   openmpi-bin libopenmpi-dev
   gnuplot-nox chromium
 )
+# The sanitized builds and the fuzz targets need clang and its runtime libraries (libFuzzer, the sanitizers).
+[[ -n $sanitize ]] && packages+=(clang libclang-rt-dev)
 # Node.js and npm build the replay page; machines that already have them (from any source) keep theirs.
 command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 missing=()
@@ -30,5 +42,16 @@ if [[ ! -d web/node_modules ]] || ! diff -q web/package-lock.json web/node_modul
   npm ci --prefix web --no-audit --no-fund --loglevel=error
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build build -j"$(nproc)"
+case $sanitize in
+  "")
+    cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+    cmake --build build -j"$(nproc)" ;;
+  address)
+    CXX=clang++ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSNAKEBOT_SANITIZE=address \
+      -DSNAKEBOT_FUZZ=ON -DSNAKEBOT_BENCH=OFF >/dev/null
+    cmake --build build-asan -j"$(nproc)" ;;
+  thread)
+    CXX=clang++ cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSNAKEBOT_SANITIZE=thread \
+      -DSNAKEBOT_BENCH=OFF >/dev/null
+    cmake --build build-tsan -j"$(nproc)" ;;
+esac

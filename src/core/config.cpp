@@ -12,6 +12,7 @@
 
 #include "core/damage_spec.h"
 #include "core/error.h"
+#include "core/files.h"
 #include "default_config_toml.h"
 
 namespace snakebot {
@@ -119,7 +120,7 @@ Field string_field(std::string path, Section Config::*section, std::string Secti
 const std::vector<Field>& fields() {
   using C = Config;
   static const std::vector<Field> all = {
-      int_field("body.segments", &C::body, &BodyParams::segments, 2, 100),
+      int_field("body.segments", &C::body, &BodyParams::segments, 2, kMaxSegments),
       real_field("body.radius", &C::body, &BodyParams::radius, 1e-3, 10),
       real_field("body.segment_mass", &C::body, &BodyParams::segment_mass, 1e-3, 1e3),
       real_field("actuator.max_force", &C::actuator, &ActuatorParams::max_force, 0, 1e4),
@@ -172,8 +173,8 @@ const std::vector<Field>& fields() {
       real_field("fitness.head_window", &C::fitness, &FitnessParams::head_window, 0.01, 1),
       real_field("fitness.head_target_diameters", &C::fitness, &FitnessParams::head_target_diameters, 0.01, 1000),
       real_field("fitness.head_drift_weight", &C::fitness, &FitnessParams::head_drift_weight, 0, 1e6),
-      int_field("gp.population", &C::gp, &GpParams::population, 2, 1000000),
-      int_field("gp.generations", &C::gp, &GpParams::generations, 0, 1000000),
+      int_field("gp.population", &C::gp, &GpParams::population, 2, kMaxPopulation),
+      int_field("gp.generations", &C::gp, &GpParams::generations, 0, kMaxGenerations),
       int_field("gp.stagnation", &C::gp, &GpParams::stagnation, 1, 1000000),
       real_field("gp.target_fitness", &C::gp, &GpParams::target_fitness, 0, 1e9),
       int_field("gp.elite", &C::gp, &GpParams::elite, 0, 1000000),
@@ -183,7 +184,7 @@ const std::vector<Field>& fields() {
       int_field("gp.init_min_depth", &C::gp, &GpParams::init_min_depth, 1, 30),
       int_field("gp.init_max_depth", &C::gp, &GpParams::init_max_depth, 1, 30),
       int_field("gp.max_depth", &C::gp, &GpParams::max_depth, 1, 60),
-      int_field("gp.max_nodes", &C::gp, &GpParams::max_nodes, 1, 100000),
+      int_field("gp.max_nodes", &C::gp, &GpParams::max_nodes, 1, kMaxExpressionNodes),
       int_field("gp.seed", &C::gp, &GpParams::seed, 0, std::numeric_limits<int64_t>::max()),
   };
   return all;
@@ -232,6 +233,11 @@ void check_consistency(const Config& c, const std::string& where, const Sources&
   if (c.gp.elite >= c.gp.population)
     throw UserError(fmt::format("{}: gp.elite ({}) must be below gp.population ({})", where, c.gp.elite,
                                 c.gp.population));
+  const long long worst_nodes = 2LL * c.gp.population * c.gp.max_nodes;
+  if (worst_nodes > kMaxPopulationNodes)
+    throw UserError(fmt::format("{}: gp.population ({}) x gp.max_nodes ({}) x 2 expressions = {} nodes is above the "
+                                "limit of {} (docs/HARDENING.md)",
+                                where, c.gp.population, c.gp.max_nodes, worst_nodes, kMaxPopulationNodes));
   if (c.world.rugged_min_diameters > c.world.rugged_max_diameters)
     throw UserError(fmt::format("{}: world.rugged_min_diameters ({}) exceeds world.rugged_max_diameters ({})",
                                 where, c.world.rugged_min_diameters, c.world.rugged_max_diameters));
@@ -250,20 +256,20 @@ void check_consistency(const Config& c, const std::string& where, const Sources&
 
 Config load_config(const std::vector<std::string>& files, const std::vector<std::string>& overrides,
                    const std::vector<FlagValue>& flags) {
+  std::vector<ConfigText> texts;
+  for (const auto& file : files) texts.push_back({file, read_file(file)});
+  return load_config_texts(texts, overrides, flags);
+}
+
+Config load_config_texts(const std::vector<ConfigText>& texts, const std::vector<std::string>& overrides,
+                         const std::vector<FlagValue>& flags) {
   Config config;
   Sources sources;
   apply_table(config, parse_toml(embedded::default_config_toml, "default.toml"), "default.toml", sources);
   std::string last_source = "default.toml";
-  for (const auto& file : files) {
-    toml::table t;
-    try {
-      t = toml::parse_file(file);
-    } catch (const toml::parse_error& e) {
-      throw UserError(fmt::format("{}:{}:{}: {}", file, e.source().begin.line, e.source().begin.column,
-                                  e.description()));
-    }
-    apply_table(config, t, file, sources);
-    last_source = file;
+  for (const auto& [where, text] : texts) {
+    apply_table(config, parse_toml(text, where), where, sources);
+    last_source = where;
   }
   for (const auto& ov : overrides) {
     std::string where = fmt::format("--set {}", ov);
@@ -297,12 +303,7 @@ Config load_config(const std::vector<std::string>& files, const std::vector<std:
 }
 
 Config config_from_toml(const std::string& text, const std::string& where) {
-  Config config;
-  Sources sources;
-  apply_table(config, parse_toml(embedded::default_config_toml, "default.toml"), "default.toml", sources);
-  apply_table(config, parse_toml(text, where), where, sources);
-  check_consistency(config, where, sources);
-  return config;
+  return load_config_texts({{where, text}});
 }
 
 std::string to_toml(const Config& config) {

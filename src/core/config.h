@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "core/limits.h"
+
 namespace snakebot {
 
 struct BodyParams {       // seed Table 2: the Snakebot's morphology
@@ -144,6 +146,16 @@ struct FlagValue {
 // unknown keys, wrong types, out-of-range values and inconsistent combinations.
 Config load_config(const std::vector<std::string>& files = {}, const std::vector<std::string>& overrides = {},
                    const std::vector<FlagValue>& flags = {});
+
+// A configuration already in memory: its TOML text and the name errors give it (a file's path).
+struct ConfigText {
+  std::string where;
+  std::string text;
+};
+
+// load_config for texts in memory: the defaults, then `texts` in order, then `overrides` and `flags`.
+Config load_config_texts(const std::vector<ConfigText>& texts, const std::vector<std::string>& overrides = {},
+                         const std::vector<FlagValue>& flags = {});
 
 // The defaults overlaid with one TOML text (e.g. a run's saved config.toml), named `where` in errors. A text
 // written before a key existed reads that key's default, so older runs still compare equal to new ones.

@@ -1,6 +1,7 @@
 #include "core/files.h"
 
 #include <fmt/format.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -84,10 +85,22 @@ void replace_in_directory(const fs::path& dir, const std::vector<OutputFile>& fi
 std::optional<std::string> try_read_file(const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (f == nullptr) return std::nullopt;
+  const auto too_big = [&] {
+    std::fclose(f);
+    return UserError(fmt::format("{}: cannot read: larger than {} MiB, the limit for an input file", path,
+                                 kMaxInputBytes >> 20));
+  };
+  // A regular file says its size before anything is read; a pipe or device (/dev/zero) is stopped at the limit.
+  struct stat st {};
+  if (::fstat(::fileno(f), &st) == 0 && S_ISREG(st.st_mode) && static_cast<std::uintmax_t>(st.st_size) > kMaxInputBytes)
+    throw too_big();
   std::string text;
   char buf[1 << 16];
   std::size_t got = 0;
-  while ((got = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, got);
+  while ((got = std::fread(buf, 1, sizeof buf, f)) > 0) {
+    if (text.size() + got > kMaxInputBytes) throw too_big();
+    text.append(buf, got);
+  }
   const bool failed = std::ferror(f) != 0;
   const int read_errno = errno;  // e.g. EISDIR: fopen succeeds on a directory, fread does not
   std::fclose(f);

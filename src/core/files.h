@@ -10,10 +10,12 @@
 #include <utility>
 #include <vector>
 
+#include "core/limits.h"
+
 namespace snakebot {
 
 // The whole contents of `path`. Throws snakebot::UserError "PATH: cannot open: <reason>", or "PATH: cannot
-// read: <reason>" (e.g. a directory, which opens but does not read).
+// read: <reason>" (e.g. a directory, which opens but does not read, or a file above kMaxInputBytes).
 std::string read_file(const std::string& path);
 
 // The same, but nullopt when `path` cannot be opened, for callers that say themselves what a missing file

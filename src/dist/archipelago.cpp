@@ -64,8 +64,13 @@ std::vector<MigrationRecord> migrate(const World& w, const IslandSettings& s, co
   std::vector<MigrationRecord> records;
   std::vector<gp::Genome> arrivals;
   std::vector<std::size_t> accepted;  // index in records of each arrival
-  for (int from : sources(s.topology, w.rank, w.islands))
-    for (const std::string& xml : unpack(incoming[static_cast<std::size_t>(from)])) {
+  for (int from : sources(s.topology, w.rank, w.islands)) {
+    const Unpacked message = unpack(incoming[static_cast<std::size_t>(from)], static_cast<std::size_t>(s.migrants));
+    if (message.surplus > 0)
+      records.push_back({state.generation, from, w.rank, false,
+                         fmt::format("{} texts beyond --migrants {} in the message: not read", message.surplus,
+                                     s.migrants)});
+    for (const std::string& xml : message.texts) {
       MigrationRecord m{state.generation, from, w.rank, false, ""};
       if (std::optional<gp::Genome> g = receive_migrant(xml, gp, m.reason)) {
         m.accepted = true;
@@ -74,6 +79,7 @@ std::vector<MigrationRecord> migrate(const World& w, const IslandSettings& s, co
       }
       records.push_back(std::move(m));
     }
+  }
   const std::size_t placed = replace_worst(state.population, ranked, arrivals);
   for (std::size_t k = placed; k < accepted.size(); ++k) {
     records[accepted[k]].accepted = false;

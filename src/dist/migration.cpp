@@ -26,13 +26,22 @@ std::string pack(const std::vector<std::string>& texts) {
   return message;
 }
 
-std::vector<std::string> unpack(const std::string& message) {
-  std::vector<std::string> texts;
+Unpacked unpack(const std::string& message, std::size_t at_most) {
+  Unpacked u;
   std::size_t start = 0;
-  for (std::size_t end; (end = message.find('\0', start)) != std::string::npos; start = end + 1)
-    texts.push_back(message.substr(start, end - start));
-  if (start < message.size()) texts.push_back(message.substr(start));  // an unterminated tail is still checked
-  return texts;
+  for (std::size_t end; (end = message.find('\0', start)) != std::string::npos; start = end + 1) {
+    if (u.texts.size() < at_most)
+      u.texts.push_back(message.substr(start, end - start));
+    else
+      ++u.surplus;
+  }
+  if (start < message.size()) {  // an unterminated tail is still checked
+    if (u.texts.size() < at_most)
+      u.texts.push_back(message.substr(start));
+    else
+      ++u.surplus;
+  }
+  return u;
 }
 
 std::optional<gp::Genome> receive_migrant(const std::string& xml, const GpParams& gp, std::string& reason) {

@@ -27,7 +27,13 @@ std::vector<std::string> emigrants(std::span<const gp::Individual> pop, int coun
 
 // Several XML texts as one message. XML text cannot contain NUL, so NUL separates them unambiguously.
 std::string pack(const std::vector<std::string>& texts);
-std::vector<std::string> unpack(const std::string& message);
+// The texts of a message, at most `at_most` of them: an island sends --migrants texts, so a message that
+// holds more is corrupt or hostile, and the rest are only counted (`surplus`), never copied.
+struct Unpacked {
+  std::vector<std::string> texts;
+  std::size_t surplus = 0;
+};
+Unpacked unpack(const std::string& message, std::size_t at_most);
 
 // Checks an arriving text the way a genome file is checked: the XML Schema (gp/genome_xml.h), then the
 // run's size limits gp.max_depth and gp.max_nodes. Returns the genome, or nullopt with `reason` set.

@@ -7,6 +7,7 @@
 #include <set>
 #include <nlohmann/json.hpp>
 
+#include "core/limits.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "gp/genome_xml.h"
@@ -57,12 +58,15 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
     c.config_toml = j.at("config_toml").get<std::string>();
     RunState& s = c.state;
     s.generation = j.at("generation").get<int>();
+    if (s.generation < 0 || s.generation > kMaxGenerations)
+      throw unusable(fmt::format("generation {} is outside [0, {}]", s.generation, kMaxGenerations));
     if (!j.at("stopped").is_null()) {
       s.stopped = stop_reason_named(j.at("stopped").get<std::string>());
       if (!s.stopped) throw unusable("unknown \"stopped\" reason " + j.at("stopped").dump());
     }
     s.rng = Rng::from_state(j.at("rng").get<std::string>());
     s.stale = j.at("stale").get<int>();
+    if (s.stale < 0 || s.stale > s.generation + 1) throw unusable(fmt::format("\"stale\" {} is outside [0, generation + 1]", s.stale));
     if (!j.at("best").is_null()) {
       const Json& b = j.at("best");
       Individual best;
@@ -71,8 +75,12 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
       best.result = sim::trial_result_from_json(b.at("result"));
       s.best = std::move(best);
       s.best_generation = b.at("generation").get<int>();
+      if (s.best_generation < 0 || s.best_generation > s.generation)
+        throw unusable(fmt::format("best generation {} is outside [0, {}]", s.best_generation, s.generation));
     }
     const Json& pop = j.at("population");
+    if (!pop.is_array() || pop.size() > static_cast<std::size_t>(kMaxPopulation))
+      throw unusable(fmt::format("\"population\" must be an array of at most {} genomes", kMaxPopulation));
     for (std::size_t i = 0; i < pop.size(); ++i)
       s.population.push_back(parse_genome_xml(pop.at(i).get<std::string>(), fmt::format("{} (population[{}])", source, i)));
     for (const Json& row : j.at("history")) s.history.push_back(generation_stats_from_json(row));

@@ -17,6 +17,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "core/limits.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "genome_xsd.h"
@@ -46,7 +47,7 @@ struct FirstError {
   const xmlNode* node = nullptr;  // the offending element, for validation errors
 };
 
-std::string one_line(const char* text) {
+std::string libxml_message(const char* text) {
   std::string s = text ? text : "unknown XML error";
   for (char& c : s) {
     if (c == '\n' || c == '\r') c = ' ';
@@ -68,7 +69,7 @@ void collect_error(void* ctx, xmlErrorPtr err) {
         "be at most {} deep)",
         kMaxExprDepth);
   } else {
-    first->message = one_line(err->message);
+    first->message = libxml_message(err->message);
   }
 }
 
@@ -169,6 +170,10 @@ Expr read_expr(xmlNode* gene_element, Gene gene, const std::string& source) {
     }
     const std::optional<Op> op = op_from_tag(name_of(p.node));
     if (!op) fail(source, line_of(p.node), fmt::format("element '{}': not an operation", name_of(p.node)));
+    if (e.nodes.size() == static_cast<std::size_t>(kMaxExpressionNodes)) {
+      fail(source, line_of(p.node),
+           fmt::format("{} has more than {} nodes", name_of(gene_element), kMaxExpressionNodes));
+    }
     Node n{*op};
     if (*op == Op::Const) n.value = parse_const(p.node, source);
     e.nodes.push_back(n);
@@ -207,7 +212,8 @@ Genome parse_genome_xml(const std::string& text, const std::string& source_name)
   const xmlSchemaPtr schema = genome_schema();
   // libxml2 returns no document and no error for an empty buffer.
   if (text.empty()) fail(source_name, 0, "empty file, expected a <genome> document");
-  if (text.size() > static_cast<std::size_t>(INT_MAX)) fail(source_name, 0, "file too large for a genome");
+  if (text.size() > kMaxGenomeBytes)
+    fail(source_name, 0, fmt::format("{} bytes, above the limit of {} MiB for a genome", text.size(), kMaxGenomeBytes >> 20));
 
   FirstError err;
   CaptureErrors capture(err);

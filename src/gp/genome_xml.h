@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/limits.h"
 #include "gp/genome.h"
 
 namespace snakebot::gp {

@@ -1,7 +1,10 @@
 #include "report/recording.h"
 
+#include <fmt/format.h>
+
 #include <optional>
 
+#include "core/limits.h"
 #include "core/error.h"
 #include "core/files.h"
 
@@ -104,8 +107,8 @@ Recording recording_from_json(const ordered& j, const std::string& source) {
     r.radius = j.at("body").at("radius").get<double>();
     r.config_toml = j.at("config").get<std::string>();
     r.result = j.at("result");
-    if (r.segments < 2 || r.radius <= 0 || r.control_hz <= 0)
-      throw UserError("body.segments, body.radius and control_hz must be positive (segments at least 2)");
+    if (r.segments < 2 || r.segments > kMaxSegments || !(r.radius > 0) || !(r.control_hz > 0))
+      throw UserError(fmt::format("body.segments must be in [2, {}], body.radius and control_hz positive", kMaxSegments));
     std::size_t dynamic = 0;
     for (const ordered& o : j.at("world").at("obstacles")) {
       r.obstacles.push_back(read_obstacle(o));
@@ -125,12 +128,12 @@ Recording recording_from_json(const ordered& j, const std::string& source) {
 
 std::string recording_text(const Recording& recording) { return to_json(recording).dump() + "\n"; }
 
-Recording read_recording_file(const std::string& path) {
-  const std::optional<std::string> text = try_read_file(path);
-  if (!text) throw UserError(path + ": cannot read the recording");
-  ordered j = ordered::parse(*text, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) throw UserError(path + ": not valid JSON");
-  return recording_from_json(j, path);
+Recording parse_recording(const std::string& text, const std::string& source) {
+  const ordered j = ordered::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) throw UserError(source + ": not valid JSON");
+  return recording_from_json(j, source);
 }
+
+Recording read_recording_file(const std::string& path) { return parse_recording(read_file(path), path); }
 
 }  // namespace snakebot::report

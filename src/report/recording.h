@@ -48,8 +48,10 @@ nlohmann::ordered_json to_json(const Recording& recording);
 // Throws snakebot::UserError "SOURCE: problem" when `j` is not a recording of this format version.
 Recording recording_from_json(const nlohmann::ordered_json& j, const std::string& source);
 
-// recording.json in text; read_recording_file throws snakebot::UserError for unreadable or invalid files.
+// recording.json in text; parse_recording and read_recording_file throw snakebot::UserError "SOURCE: problem"
+// for text that is not JSON or not a recording, and for a file that cannot be read.
 std::string recording_text(const Recording& recording);
+Recording parse_recording(const std::string& text, const std::string& source);
 Recording read_recording_file(const std::string& path);
 
 }  // namespace snakebot::report

@@ -36,8 +36,17 @@ TEST(DistMigration, EmigrantsAreTheBestDistinctGenomesAsXml) {
 
 TEST(DistMigration, PackAndUnpackKeepEveryText) {
   const std::vector<std::string> texts = {"<a/>", "", "<b>x</b>"};
-  EXPECT_EQ(unpack(pack(texts)), texts);
-  EXPECT_TRUE(unpack("").empty());
+  EXPECT_EQ(unpack(pack(texts), texts.size()).texts, texts);
+  EXPECT_EQ(unpack(pack(texts), texts.size()).surplus, 0u);
+  EXPECT_TRUE(unpack("", 4).texts.empty());
+}
+
+TEST(DistMigration, AMessageOfMoreTextsThanMigrantsKeepsOnlyTheFirstAndCountsTheRest) {
+  // A million empty texts: counted, never copied (docs/HARDENING.md "Limits").
+  const std::string hostile = "<a/>" + std::string(1000000, '\0') + "tail";
+  const Unpacked u = unpack(hostile, 3);
+  EXPECT_EQ(u.texts, (std::vector<std::string>{"<a/>", "", ""}));
+  EXPECT_EQ(u.surplus, 1000000u - 2u);  // 1,000,000 separators end 1,000,000 texts; "tail" is one more
 }
 
 TEST(DistMigration, ValidMigrantIsAccepted) {

@@ -1,0 +1,34 @@
+#!/usr/bin/env python3
+"""The status table of a campaign's runs for docs/RESULTS.md, from the committed light files.
+
+    python3 scripts/campaign_status.py [DIR]      (default results/full)
+
+One row per run of every section that has run directories: best fitness (and its generation), heading,
+velocity, whether it finished (stopped.json) or how far it got, and the wall time of its generations.
+"""
+import csv
+import json
+import os
+import sys
+
+root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "results", "full")
+print("| section | run | best fitness | heading | velocity (units/s, whole trial) | state | wall time of its generations |")
+print("|---|---|---|---|---|---|---|")
+for section in sorted(os.listdir(root)):
+    runs = os.path.join(root, section, "runs")
+    if not os.path.isdir(runs):
+        continue
+    for run in sorted(os.listdir(runs)):
+        d = os.path.join(runs, run)
+        history = list(csv.DictReader(open(os.path.join(d, "history.csv"))))
+        if not history or not os.path.exists(os.path.join(d, "best.json")):
+            continue
+        seconds = sum(float(row["seconds"]) for row in history)
+        best = json.load(open(os.path.join(d, "best.json")))
+        stopped = os.path.join(d, "stopped.json")
+        if os.path.exists(stopped):
+            state = json.load(open(stopped))["stop"]
+        else:
+            state = f"unfinished: generations 0–{history[-1]['generation']} done (checkpoint committed)"
+        print(f"| {section} | {run} | {best['fitness']:.2f} (generation {best['generation']}) | "
+              f"{best['heading_deg']:.1f}° | {best['velocity']:.3f} | {state} | {seconds / 60:.0f} min |")

@@ -1,0 +1,1 @@
+../../../../genomes/evolved_sidewinding.xml

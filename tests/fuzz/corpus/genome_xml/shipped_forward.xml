@@ -1,0 +1,1 @@
+../../../../genomes/forward.xml

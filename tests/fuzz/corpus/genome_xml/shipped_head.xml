@@ -1,0 +1,1 @@
+../../../../genomes/head.xml

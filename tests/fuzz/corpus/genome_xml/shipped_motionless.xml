@@ -1,0 +1,1 @@
+../../../../genomes/motionless.xml

@@ -1,0 +1,1 @@
+../../../data/genomes/adf_in_genh.xml

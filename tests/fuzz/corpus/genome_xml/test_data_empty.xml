@@ -1,0 +1,1 @@
+../../../data/genomes/empty.xml

@@ -1,0 +1,1 @@
+../../../data/genomes/genh_two_children.xml

@@ -1,0 +1,1 @@
+../../../data/genomes/missing_genv.xml

@@ -1,0 +1,1 @@
+../../../data/genomes/nan_const.xml

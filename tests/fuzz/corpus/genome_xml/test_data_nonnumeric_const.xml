@@ -1,0 +1,1 @@
+../../../data/genomes/nonnumeric_const.xml

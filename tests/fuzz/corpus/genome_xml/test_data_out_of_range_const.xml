@@ -1,0 +1,1 @@
+../../../data/genomes/out_of_range_const.xml

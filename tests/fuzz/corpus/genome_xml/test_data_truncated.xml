@@ -1,0 +1,1 @@
+../../../data/genomes/truncated.xml

@@ -1,0 +1,1 @@
+../../../data/genomes/unknown_function.xml

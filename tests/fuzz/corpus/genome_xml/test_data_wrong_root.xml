@@ -1,0 +1,1 @@
+../../../data/genomes/wrong_root.xml
