@@ -19,6 +19,9 @@ find_package(fmt REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
+# NLopt (libnlopt-cxx-dev): the serpenoid baseline's optimizer, experiment/maximize.h. Its C++ header
+# wraps the C library, so pkg-config's `nlopt` (-lnlopt) is all it links.
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 
 # Text resources (default config, genome schema) are compiled into the binary so that it runs from anywhere.
 include(cmake/embed.cmake)
@@ -58,7 +61,8 @@ list(REMOVE_ITEM SNAKEBOT_SOURCES ${CMAKE_SOURCE_DIR}/src/cli/main.cpp)
 add_library(snakebot_lib STATIC ${SNAKEBOT_SOURCES} ${EMBEDDED_SOURCES})
 target_include_directories(snakebot_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/embedded)
 target_link_libraries(snakebot_lib PUBLIC PkgConfig::ODE LibXml2::LibXml2 tomlplusplus::tomlplusplus
-                      CLI11::CLI11 fmt::fmt TBB::tbb nlohmann_json::nlohmann_json Threads::Threads)
+                      CLI11::CLI11 fmt::fmt TBB::tbb nlohmann_json::nlohmann_json Threads::Threads
+                      PkgConfig::NLOPT)
 
 # Islands over MPI (src/dist/, docs/CLUSTER.md) are optional: without MPI everything else builds and
 # tests, and `evolve` simply has no --islands flag.
