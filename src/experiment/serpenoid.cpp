@@ -27,11 +27,6 @@ std::vector<double> levels_over(double lo, double hi, int levels) {
   return v;
 }
 
-std::string params_text(const sim::SerpenoidParams& p) {
-  return fmt::format("amp_h {:.3f}, amp_v {:.3f}, omega_t {:.3f}/step, omega_s {:.3f}/joint, phase {:.3f}", p.amp_h,
-                     p.amp_v, p.omega_t, p.omega_s, p.phase);
-}
-
 constexpr std::size_t kRechecked = 10;
 
 }  // namespace
@@ -85,16 +80,37 @@ std::string serpenoid_genome_xml(const sim::SerpenoidParams& p) {
       p.amp_h, wave, p.amp_v, wave, p.phase / std::numbers::pi);
 }
 
+gp::Genome serpenoid_genome(const sim::SerpenoidParams& p) {
+  return gp::parse_genome_xml(serpenoid_genome_xml(p), "serpenoid");
+}
+
+sim::TrialResult score_serpenoid(const Config& config, const gp::Genome& genome) {
+  return tasks::evaluate(config, genome);
+}
+
+std::string serpenoid_params_text(const sim::SerpenoidParams& p) {
+  return fmt::format("amp_h {:.3f}, amp_v {:.3f}, omega_t {:.3f}/step, omega_s {:.3f}/joint, phase {:.3f}", p.amp_h,
+                     p.amp_v, p.omega_t, p.omega_s, p.phase);
+}
+
+void write_serpenoid_genome(const std::string& path, const gp::Genome& genome, const SerpenoidPoint& point) {
+  gp::write_genome_file(path, genome,
+                        {{"name", "tuned-serpenoid"},
+                         {"note", serpenoid_params_text(point.params)},
+                         {"fitness", fmt::format("{}", point.fitness)},
+                         {"heading_deg", fmt::format("{}", point.heading_deg)}});
+}
+
 SerpenoidSearch tune_serpenoid(const Config& config, int levels, int threads, const std::string& dir) {
   SerpenoidSearch search;
   search.levels = levels;
   std::vector<gp::Genome> genomes;
   for (const auto& p : serpenoid_grid(levels)) {
     search.grid.push_back({p});
-    genomes.push_back(gp::parse_genome_xml(serpenoid_genome_xml(p), "serpenoid"));
+    genomes.push_back(serpenoid_genome(p));
   }
   std::vector<std::function<sim::TrialResult()>> jobs;
-  for (const auto& g : genomes) jobs.push_back([&config, &g] { return tasks::evaluate(config, g); });
+  for (const auto& g : genomes) jobs.push_back([&config, &g] { return score_serpenoid(config, g); });
   const auto results = run_trials(jobs, threads);
   for (std::size_t i = 0; i < results.size(); ++i) {
     search.grid[i].fitness = results[i].fitness;
@@ -128,12 +144,7 @@ SerpenoidSearch tune_serpenoid(const Config& config, int levels, int threads, co
   write_file_atomically(dir + "/grid.csv", csv_table({"amp_h", "amp_v", "omega_t", "omega_s", "phase", "fitness",
                                                           "heading_deg", "valid", "fitness_fine_step"},
                                                          rows));
-  const SerpenoidPoint& t = search.grid[search.tuned];
-  gp::write_genome_file(dir + "/best.xml", genomes[search.tuned],
-                        {{"name", "tuned-serpenoid"},
-                         {"note", params_text(t.params)},
-                         {"fitness", fmt::format("{}", t.fitness)},
-                         {"heading_deg", fmt::format("{}", t.heading_deg)}});
+  write_serpenoid_genome(dir + "/best.xml", genomes[search.tuned], search.grid[search.tuned]);
   return search;
 }
 
@@ -148,7 +159,7 @@ void add_serpenoid_figures(const SerpenoidSearch& search, Summary& summary) {
   summary.figure({"tuned serpenoid fitness at the fine step", fixed(t.fine_step_fitness), paper::kSerpenoid,
                   "40 physics sub-steps (or 4x the run's, if finer)"});
   summary.figure({"tuned serpenoid heading_deg", fixed(t.heading_deg, 1), paper::kSerpenoid, "90 = sidewinding"});
-  summary.figure({"tuned serpenoid parameters", params_text(t.params), paper::kSerpenoid, ""});
+  summary.figure({"tuned serpenoid parameters", serpenoid_params_text(t.params), paper::kSerpenoid, ""});
   const std::vector<std::string> edges = on_grid_edge(t.params, search.levels);
   summary.figure({"tuned serpenoid on the grid's edge in", edges.empty() ? "none" : fmt::format("{}", fmt::join(edges, ", ")),
                   paper::kSerpenoid, "an edge means a better gait may lie outside the grid (widen it)"});

@@ -10,7 +10,9 @@
 
 #include "core/config.h"
 #include "experiment/summary.h"
+#include "gp/genome.h"
 #include "sim/reference_gaits.h"
+#include "sim/trial.h"
 
 namespace snakebot::experiment {
 
@@ -40,8 +42,16 @@ std::vector<sim::SerpenoidParams> serpenoid_grid(int levels);
 // The parameters of `p` that sit on a bound of their range (none for a grid of one level).
 std::vector<std::string> on_grid_edge(const sim::SerpenoidParams& p, int levels);
 
-// The genome of one serpenoid gait.
+// The genome of one serpenoid gait, as XML and parsed (schema-checked).
 std::string serpenoid_genome_xml(const sim::SerpenoidParams& p);
+gp::Genome serpenoid_genome(const sim::SerpenoidParams& p);
+// How every serpenoid gait is scored, by the grid and by the optimizer (experiment/serpenoid_optimizer.h):
+// as the GP scores an evolved genome (tasks::evaluate under `config`, its confirming trial included).
+sim::TrialResult score_serpenoid(const Config& config, const gp::Genome& genome);
+// "amp_h 0.350, amp_v 0.600, omega_t 0.400/step, omega_s 1.200/joint, phase 1.571"
+std::string serpenoid_params_text(const sim::SerpenoidParams& p);
+// A tuned gait's genome file, its parameters, fitness and heading in the file's metadata.
+void write_serpenoid_genome(const std::string& path, const gp::Genome& genome, const SerpenoidPoint& point);
 
 // Evaluates the grid under `config` and writes into `dir`: grid.csv (every point), best.xml (the tuned gait)
 // and, for the serpenoid experiment, adds its figures to `summary` when given.
