@@ -222,6 +222,15 @@ TEST(ExperimentCliInput, BadInputIsOneLineAndStatusTwo) {
       {"experiment tunnel --world flat", "sets world.name itself"},
       {"experiment sidewinding --runs 0", "at least 1"},
       {"experiment sidewinding --set gp.population=x", "gp.population"},
+      {"experiment serpenoid --search optimizer --trials 0", "--trials 0: must be at least 1"},
+      {"experiment serpenoid --search optimizer --optimizer-seeds 0", "--optimizer-seeds 0: must be"},
+      {"experiment serpenoid --search optimizer --optimizer-seeds -1", "--optimizer-seeds -1: must be"},
+      {"experiment serpenoid --search optimizer --seed -1", "--seed"},
+      {"experiment serpenoid --search optimizer --algorithm bobyqa", "unknown algorithm"},
+      {"experiment serpenoid --search simplex", "--search simplex: unknown search"},
+      {"experiment serpenoid --trials 30", "--trials applies to --search optimizer or both"},
+      {"experiment sidewinding --search optimizer", "--search does not apply"},
+      {"experiment paper --search both", "--search does not apply"},
   };
   for (const auto& [args, message] : cases) {
     const auto r = run_snakebot(args + " --out '" + out.string() + "'");
@@ -245,6 +254,107 @@ TEST(ExperimentCliSerpenoid, TheGridHasEveryPointAndTheTunedGaitIsOneOfTheTenFit
   EXPECT_EQ(rechecked, 10);
   const auto fig = figures(out);
   EXPECT_EQ(fig.at("grid points (valid)").first.substr(0, 2), "32");
+}
+
+// The optimizer on a tiny budget (20-step trials, 2 seeds x 30 trials), run with 1 thread, again with 1
+// thread in the same directory, and with 2 threads in another.
+class ExperimentCliSerpenoidOptimizer : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scratch_ = std::make_unique<test::ScratchDir>("serpenoid_optimizer");
+    for (const char* threads : {"1", "2"}) {
+      const fs::path out = scratch_->path() / (std::string("threads") + threads);
+      runs_.push_back(run_snakebot(command(out, threads)));
+      files_.push_back(light_files(out));
+    }
+    runs_.push_back(run_snakebot(command(scratch_->path() / "threads1", "1")));  // the same command again
+    files_.push_back(light_files(scratch_->path() / "threads1"));
+  }
+  static void TearDownTestSuite() { scratch_.reset(); }
+  static std::string command(const fs::path& out, const char* threads) {
+    return fmt::format("experiment serpenoid --search optimizer --trials 30 --optimizer-seeds 2 --seed 5 --out '{}' "
+                       "--set trial.steps=20 --threads {} --quiet",
+                       out.string(), threads);
+  }
+  static std::map<std::string, std::string> light_files(const fs::path& dir) {
+    std::map<std::string, std::string> files;
+    for (const char* f : {"optimizer_curve.csv", "optimizer_seeds.csv", "optimizer_best.xml", "best.xml", "summary.csv",
+                          "summary.json"})
+      files[f] = slurp(dir / f);
+    return files;
+  }
+  static fs::path dir() { return scratch_->path() / "threads1"; }
+  static inline std::unique_ptr<test::ScratchDir> scratch_;
+  static inline std::vector<test::CliRun> runs_;
+  static inline std::vector<std::map<std::string, std::string>> files_;
+};
+
+TEST_F(ExperimentCliSerpenoidOptimizer, EverySeedSpendsItsBudgetAndItsBestSoFarNeverFalls) {
+  for (const auto& r : runs_) ASSERT_EQ(r.status, 0) << r.err;
+  const auto curve = read_csv(dir() / "optimizer_curve.csv");
+  ASSERT_EQ(curve.at(0), (std::vector<std::string>{"seed", "trial", "fitness", "best_so_far"}));
+  ASSERT_EQ(curve.size(), 1u + 2 * 30);
+  std::map<std::string, double> best_of;
+  for (std::size_t i = 1; i < curve.size(); ++i) {
+    const std::string seed = curve[i][0];
+    EXPECT_EQ(seed, i <= 30 ? "5" : "6");  // seeds --seed .. --seed + 1
+    EXPECT_EQ(curve[i][1], fmt::format("{}", (i - 1) % 30 + 1));
+    const double fitness = std::stod(curve[i][2]), best = std::stod(curve[i][3]);
+    const double before = best_of.count(seed) ? best_of[seed] : fitness;
+    EXPECT_EQ(best, std::max(before, fitness)) << "row " << i;  // the running maximum, never falling
+    best_of[seed] = best;
+  }
+  // Each seed's best in the table is its curve's maximum; the tuned gait the better of the two.
+  const auto seeds = read_csv(dir() / "optimizer_seeds.csv");
+  ASSERT_EQ(seeds.size(), 3u);
+  EXPECT_EQ(seeds[1][0], "5");
+  EXPECT_EQ(fmt::format("{:.4f}", std::stod(seeds[1][1])), fmt::format("{:.4f}", best_of["5"]));
+  EXPECT_EQ(fmt::format("{:.4f}", std::stod(seeds[2][1])), fmt::format("{:.4f}", best_of["6"]));
+  const auto fig = figures(dir());
+  EXPECT_EQ(fig.at("optimizer").first, "NLopt GN_CRS2_LM, 2 seeds (5 .. 6) x 30 trials");
+  for (const char* f : {"optimizer best fitness per seed", "optimizer best per seed at the fine step",
+                        "optimizer tuned serpenoid heading_deg", "optimizer tuned serpenoid parameters",
+                        "optimizer tuned serpenoid on a bound in"})
+    EXPECT_TRUE(fig.count(f)) << f;
+  EXPECT_FALSE(fs::exists(dir() / "grid.csv"));  // --search optimizer: no grid
+}
+
+TEST_F(ExperimentCliSerpenoidOptimizer, ItsTunedGaitIsScoredAsEvalScoresAGenome) {
+  ASSERT_EQ(runs_.at(0).status, 0) << runs_.at(0).err;
+  EXPECT_EQ(files_[0].at("best.xml"), files_[0].at("optimizer_best.xml"));
+  const auto fig = figures(dir());
+  for (const char* steps : {"20", "20 --set physics.substeps=40 --set fitness.confirm_finer=0"}) {
+    const auto tuned = run_snakebot("eval '" + (dir() / "best.xml").string() + "' --json --set trial.steps=" + steps);
+    ASSERT_EQ(tuned.status, 0) << tuned.err;
+    const std::string figure = std::string(steps) == "20" ? "optimizer tuned serpenoid fitness"
+                                                           : "optimizer tuned serpenoid fitness at the fine step";
+    EXPECT_EQ(fig.at(figure).first, two(nlohmann::json::parse(tuned.out).at("fitness").get<double>())) << figure;
+  }
+}
+
+TEST_F(ExperimentCliSerpenoidOptimizer, TheSameSeedsGiveTheSameBytesWhateverTheThreadsAndOnASecondRun) {
+  for (const auto& r : runs_) ASSERT_EQ(r.status, 0) << r.err;
+  for (const auto& [name, bytes] : files_[0]) {
+    EXPECT_FALSE(bytes.empty()) << name;
+    EXPECT_EQ(files_[1].at(name), bytes) << name << ": --threads 2";
+    EXPECT_EQ(files_[2].at(name), bytes) << name << ": the second run";
+  }
+}
+
+TEST(ExperimentCliSerpenoid, BothSearchesKeepTheGridsFilesAndCompareTheTwo) {
+  const test::ScratchDir scratch("serpenoid_both");
+  const fs::path out = scratch.path() / "both";
+  const auto r = run_snakebot("experiment serpenoid --search both --grid-levels 1 --trials 12 --optimizer-seeds 1 "
+                              "--out '" + out.string() + "' --set trial.steps=20 --threads 2 --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read_csv(out / "grid.csv").size(), 2u);
+  EXPECT_EQ(read_csv(out / "optimizer_curve.csv").size(), 1u + 12);
+  // best.xml stays the grid's tuned gait; the optimizer's is optimizer_best.xml.
+  EXPECT_NE(slurp(out / "best.xml"), slurp(out / "optimizer_best.xml"));
+  const auto fig = figures(out);
+  EXPECT_TRUE(fig.count("tuned serpenoid fitness"));
+  EXPECT_TRUE(fig.count("optimizer tuned / grid tuned (min of fitness and fine step)"));
+  EXPECT_NE(slurp(out / "summary.md").find("--search both --trials 12 --optimizer-seeds 1"), std::string::npos);
 }
 
 }  // namespace

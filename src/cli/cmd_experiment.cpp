@@ -20,6 +20,8 @@ namespace {
 struct Options {
   experiment::ExperimentOptions experiment;
   int runs = 0;
+  int trials = 0, optimizer_seeds = 0;
+  std::string algorithm;
   ConfigOptions config;
   ScenarioOptions scenario;
   CLI::App* command = nullptr;
@@ -41,11 +43,16 @@ std::string command_line(const Options& o) {
   const experiment::Experiment& kind = experiment::experiment_named(e.name);
   std::vector<std::string> words = {"snakebot", "experiment", e.name};
   if (e.runs) words.insert(words.end(), {"--runs", fmt::format("{}", *e.runs)});
-  if (kind.takes_runs) words.insert(words.end(), {"--seed", fmt::format("{}", e.seed)});
+  const bool optimizer = kind.takes_search && experiment::runs_optimizer(e);
+  if (kind.takes_runs || optimizer) words.insert(words.end(), {"--seed", fmt::format("{}", e.seed)});
   words.insert(words.end(), {"--out", e.out});
   if (!e.from.empty()) words.insert(words.end(), {"--from", e.from});
   if (kind.takes_world_seeds) words.insert(words.end(), {"--world-seeds", fmt::format("{}", e.world_seeds)});
   if (kind.takes_grid_levels) words.insert(words.end(), {"--grid-levels", fmt::format("{}", e.grid_levels)});
+  if (kind.takes_search && e.search != "grid") words.insert(words.end(), {"--search", e.search});
+  if (e.trials) words.insert(words.end(), {"--trials", fmt::format("{}", *e.trials)});
+  if (e.optimizer_seeds) words.insert(words.end(), {"--optimizer-seeds", fmt::format("{}", *e.optimizer_seeds)});
+  if (e.algorithm) words.insert(words.end(), {"--algorithm", *e.algorithm});
   for (const auto& f : o.config.files) words.insert(words.end(), {"--config", f});
   for (const auto& s : o.config.overrides) words.insert(words.end(), {"--set", s});
   for (const auto& f : o.scenario.values()) words.insert(words.end(), {f.flag, f.value});
@@ -57,6 +64,9 @@ std::string command_line(const Options& o) {
 void run(Options& o) {
   auto& e = o.experiment;
   if (o.command->count("--runs")) e.runs = o.runs;
+  if (o.command->count("--trials")) e.trials = o.trials;
+  if (o.command->count("--optimizer-seeds")) e.optimizer_seeds = o.optimizer_seeds;
+  if (o.command->count("--algorithm")) e.algorithm = o.algorithm;
   if (e.out.empty()) e.out = "runs/experiment-" + e.name;
   e.config_files = o.config.files;
   e.overrides = o.config.overrides;
@@ -84,7 +94,8 @@ void add_experiment_command(CLI::App& app) {
   e.threads = static_cast<int>(tbb::info::default_concurrency());
   cmd->add_option("name", e.name, fmt::format("{}", fmt::join(experiment::experiment_names(), " | ")))->required();
   cmd->add_option("--runs", o->runs, "Independent GP runs (default 10; adaptation: per damage level, default 4)");
-  cmd->add_option("--seed", e.seed, "gp.seed of the first run; run i uses seed + i (default 1)")
+  cmd->add_option("--seed", e.seed,
+                  "gp.seed of the first run; run i uses seed + i (default 1); serpenoid optimizer: its first seed")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", e.out, "Experiment directory (default runs/experiment-NAME)");
   cmd->add_option("--from", e.from, "robustness, adaptation (required), forward, tunnel (comparison): a sidewinding experiment's directory");
@@ -92,6 +103,11 @@ void add_experiment_command(CLI::App& app) {
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--grid-levels", e.grid_levels, "serpenoid, sidewinding: values per serpenoid parameter")
       ->check(CLI::Range(1, 12));
+  cmd->add_option("--search", e.search, "serpenoid: grid (default), optimizer (NLopt) or both");
+  cmd->add_option("--trials", o->trials,
+                  "serpenoid optimizer: trials per seed (default one GP run's: gp.population x (gp.generations + 1))");
+  cmd->add_option("--optimizer-seeds", o->optimizer_seeds, "serpenoid optimizer: seeds --seed .. --seed + K - 1 (default 4)");
+  cmd->add_option("--algorithm", o->algorithm, "serpenoid optimizer: crs2 (default), isres or esch (NLopt GN_*)");
   cmd->add_option("--threads", e.threads, "Parallel trials (default: all cores); results do not depend on it")
       ->check(CLI::Range(1, 4096));
   cmd->add_flag("--quiet", e.quiet, "No progress lines");

@@ -12,12 +12,34 @@
 #include "core/preset.h"
 #include "experiment/experiments.h"
 #include "experiment/gait_source.h"
+#include "experiment/maximize.h"
 #include "experiment/summary.h"
 
 namespace fs = std::filesystem;
 
 namespace snakebot::experiment {
 namespace {
+
+// --search and the optimizer's flags: only the serpenoid takes them, and the optimizer's only with an optimizer.
+void check_search(const Experiment& e, const ExperimentOptions& o) {
+  const auto& modes = search_modes();
+  if (std::find(modes.begin(), modes.end(), o.search) == modes.end())
+    throw UserError(fmt::format("--search {}: unknown search (known: {})", o.search, fmt::join(modes, ", ")));
+  if (!e.takes_search && o.search != "grid")
+    throw UserError(fmt::format("experiment {}: --search does not apply (serpenoid only)", o.name));
+  const bool optimizer = runs_optimizer(o);
+  const auto refuse_unless_optimizer = [&](bool given, const char* flag) {
+    if (given && !optimizer)
+      throw UserError(fmt::format("experiment {}: {} applies to --search optimizer or both", o.name, flag));
+  };
+  refuse_unless_optimizer(o.trials.has_value(), "--trials");
+  refuse_unless_optimizer(o.optimizer_seeds.has_value(), "--optimizer-seeds");
+  refuse_unless_optimizer(o.algorithm.has_value(), "--algorithm");
+  if (o.trials && *o.trials < 1) throw UserError(fmt::format("--trials {}: must be at least 1", *o.trials));
+  if (o.optimizer_seeds && (*o.optimizer_seeds < 1 || *o.optimizer_seeds > 1000))
+    throw UserError(fmt::format("--optimizer-seeds {}: must be 1 .. 1000", *o.optimizer_seeds));
+  if (o.algorithm) global_algorithm_named(*o.algorithm);
+}
 
 void check_options(const Experiment& e, const ExperimentOptions& o) {
   if (o.runs && !e.takes_runs)
@@ -30,6 +52,7 @@ void check_options(const Experiment& e, const ExperimentOptions& o) {
   if (!o.from.empty() && e.from == FromDir::Refused)
     throw UserError(fmt::format("experiment {}: --from does not apply", o.name));
   if (!o.from.empty()) gaits_from(o.from);  // a bad --from is refused before anything is written
+  check_search(e, o);
   for (const auto& flag : o.scenario) {
     if (std::find(e.owned_keys.begin(), e.owned_keys.end(), flag.path) != e.owned_keys.end())
       throw UserError(fmt::format("experiment {}: {} cannot be given, the experiment sets {} itself", o.name,
@@ -55,6 +78,15 @@ void claim_directory(const ExperimentOptions& o, const Config& config, const std
                                      {"world_seeds", o.world_seeds},
                                      {"grid_levels", o.grid_levels},
                                      {"config", to_toml(config)}};
+  // Only a directory of the optimizer has its settings, so that every other directory's experiment.json
+  // (the campaign's in results/full/ among them) reads as it did before the optimizer existed.
+  if (runs_optimizer(o)) {
+    const auto or_null = [](const auto& v) { return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(); };
+    settings["search"] = o.search;
+    settings["trials"] = or_null(o.trials);
+    settings["optimizer_seeds"] = or_null(o.optimizer_seeds);
+    settings["algorithm"] = or_null(o.algorithm);
+  }
   const std::string path = o.out + "/experiment.json";
   std::error_code ec;
   if (fs::exists(path)) {
@@ -95,16 +127,16 @@ const std::vector<Experiment>& experiments() {
   // The task, world and damage an experiment is about are its own (tunnel's world is its preset's).
   using enum FromDir;
   static const std::vector<Experiment> all = {
-      // name          evolves takes_runs from      owned_keys                       world_seeds grid_levels
-      {"sidewinding",  true,   true,      Refused,  {},                              false,      true,  sidewinding_experiment, {}},
-      {"forward",      true,   true,      Optional, {"fitness.task"},                false,      false, forward_experiment, {}},
-      {"tunnel",       true,   true,      Optional, {"fitness.task", "world.name"},  false,      false, tunnel_experiment, {}},
-      {"head",         true,   true,      Refused,  {"fitness.task"},                false,      false, head_experiment, {}},
-      {"robustness",   false,  false,     Required, {"fitness.task", "world.name"},  true,       false, robustness_experiment, {}},
-      {"adaptation",   false,  true,      Required, {"fitness.task", "damage.spec"}, false,      false, adaptation_experiment, {}},
-      {"serpenoid",    false,  false,     Refused,  {},                              false,      true,  serpenoid_experiment, {}},
+      // name          evolves takes_runs from      owned_keys                       world_seeds grid_levels search
+      {"sidewinding",  true,   true,      Refused,  {},                              false,      true,       false, sidewinding_experiment, {}},
+      {"forward",      true,   true,      Optional, {"fitness.task"},                false,      false,      false, forward_experiment, {}},
+      {"tunnel",       true,   true,      Optional, {"fitness.task", "world.name"},  false,      false,      false, tunnel_experiment, {}},
+      {"head",         true,   true,      Refused,  {"fitness.task"},                false,      false,      false, head_experiment, {}},
+      {"robustness",   false,  false,     Required, {"fitness.task", "world.name"},  true,       false,      false, robustness_experiment, {}},
+      {"adaptation",   false,  true,      Required, {"fitness.task", "damage.spec"}, false,      false,      false, adaptation_experiment, {}},
+      {"serpenoid",    false,  false,     Refused,  {},                              false,      true,       true,  serpenoid_experiment, {}},
       {"paper",        false,  false,     Refused,  {"fitness.task", "world.name", "damage.spec"},
-                                                                                      true,       true,  paper_experiment,
+                                                                                      true,       true,       false, paper_experiment,
        {"sidewinding", "robustness", "adaptation", "forward", "tunnel", "head", "serpenoid", "paper.html"}},
   };
   return all;
@@ -125,6 +157,13 @@ const Experiment& experiment_named(const std::string& name) {
   throw UserError(fmt::format("experiment {}: unknown experiment (known: {})", name,
                               fmt::join(experiment_names(), ", ")));
 }
+
+const std::vector<std::string>& search_modes() {
+  static const std::vector<std::string> modes = {"grid", "optimizer", "both"};
+  return modes;
+}
+
+bool runs_optimizer(const ExperimentOptions& o) { return o.search == "optimizer" || o.search == "both"; }
 
 void run_experiment(const ExperimentOptions& o) {
   const Experiment& e = experiment_named(o.name);

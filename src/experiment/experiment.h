@@ -23,6 +23,7 @@ struct Experiment {
   std::vector<std::string> owned_keys;  // config keys it sets itself: the flags that set them are refused
   bool takes_world_seeds = false;       // --world-seeds
   bool takes_grid_levels = false;       // --grid-levels
+  bool takes_search = false;            // --search, and with an optimizer --trials, --optimizer-seeds, --algorithm
   // Runs what it needs into options.out and fills the summary (experiments.h).
   void (*run)(const ExperimentOptions& options, const Config& config, Summary& summary) = nullptr;
   // Entries a directory may hold without DIR/experiment.json and still be taken as this experiment's:
@@ -34,6 +35,10 @@ const std::vector<Experiment>& experiments();
 const std::vector<std::string>& experiment_names();
 // Throws snakebot::UserError naming the known experiments for an unknown name.
 const Experiment& experiment_named(const std::string& name);
+// The serpenoid's searches (--search): "grid", "optimizer", "both".
+const std::vector<std::string>& search_modes();
+// Whether `options` runs the serpenoid optimizer (--search optimizer or both).
+bool runs_optimizer(const ExperimentOptions& options);
 
 // Throws snakebot::UserError for a bad name, options the experiment does not take, or a directory that
 // holds another experiment; Interrupted when a stop was requested (the same command continues).
