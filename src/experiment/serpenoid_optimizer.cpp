@@ -36,13 +36,11 @@ OptimizerSeedRun run_seed(const Config& config, const OptimizerSettings& setting
                           long long seed, bool quiet, const std::function<bool()>& stop_requested) {
   OptimizerSeedRun run;
   run.seed = seed;
-  sim::TrialResult best_result;
   const int every = std::max(1, settings.trials / 10);
   const auto objective = [&](const std::vector<double>& x) {
     if (stop_requested()) throw Interrupted{};
     const sim::TrialResult r = score_serpenoid(config, serpenoid_genome(params_of(x)));
     if (run.fitness.empty() || r.fitness > run.best.fitness) {
-      best_result = r;
       run.best = {params_of(x), r.fitness, r.heading_deg, r.valid, -1};
       run.best_trial = static_cast<int>(run.fitness.size()) + 1;
     }
