@@ -17,6 +17,7 @@ fi
 packages=(
   build-essential cmake pkg-config
   libode-dev libxml2-dev libxml2-utils libtomlplusplus-dev libcli11-dev libfmt-dev libtbb-dev nlohmann-json3-dev
+  libnlopt-dev libnlopt-cxx-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   openmpi-bin libopenmpi-dev
   gnuplot-nox chromium
