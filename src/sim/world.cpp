@@ -3,6 +3,8 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <mutex>
+#include <vector>
 
 #include "sim/ode_runtime.h"
 
@@ -41,8 +43,28 @@ World::World(const Config& config)
   ground_ = dCreatePlane(space_, 0, 0, 1, 0);
 }
 
+namespace {
+
+// ODE's destructors assert on a world whose step failed (a non-finite state inside ODE, rare), so such a
+// world is never destroyed. Its handles are kept here, reachable, for the rest of the process: memory
+// that is deliberately kept is not a leak, and LeakSanitizer (docs/HARDENING.md) reports only the others.
+struct PoisonedWorld {
+  dWorldID world;
+  dSpaceID spaces[3];
+  dJointGroupID contacts;
+  dThreadingImplementationID threading;
+};
+std::mutex g_poisoned_mutex;
+std::vector<PoisonedWorld>* g_poisoned = new std::vector<PoisonedWorld>;  // never freed, on purpose
+
+}  // namespace
+
 World::~World() {
-  if (poisoned_) return;
+  if (poisoned_) {
+    const std::lock_guard<std::mutex> lock(g_poisoned_mutex);
+    g_poisoned->push_back({world_, {space_, statics_, dynamics_}, contacts_, threading_});
+    return;
+  }
   dJointGroupDestroy(contacts_);
   dSpaceDestroy(space_);  // destroys the geoms in it
   dSpaceDestroy(statics_);
