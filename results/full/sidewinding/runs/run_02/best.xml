@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <genome>
-  <meta seed="2" generation="13" fitness="56.67175164739147" valid="true" heading_deg="87.91333103301787"/>
+  <meta seed="2" generation="27" fitness="68.517785712139" valid="true" heading_deg="89.88501931167801"/>
   <GenH>
     <cos>
       <time/>
@@ -8,12 +8,12 @@
   </GenH>
   <GenV>
     <sin>
-      <add>
-        <cos>
-          <const value="1.9352986566822932"/>
-        </cos>
-        <time/>
-      </add>
+      <mul>
+        <Pi/>
+        <sin>
+          <time/>
+        </sin>
+      </mul>
     </sin>
   </GenV>
 </genome>
