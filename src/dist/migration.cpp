@@ -28,19 +28,15 @@ std::string pack(const std::vector<std::string>& texts) {
 
 Unpacked unpack(const std::string& message, std::size_t at_most) {
   Unpacked u;
+  const auto take = [&](std::size_t begin, std::size_t end) {
+    if (u.texts.size() < at_most)
+      u.texts.push_back(message.substr(begin, end - begin));
+    else
+      ++u.surplus;
+  };
   std::size_t start = 0;
-  for (std::size_t end; (end = message.find('\0', start)) != std::string::npos; start = end + 1) {
-    if (u.texts.size() < at_most)
-      u.texts.push_back(message.substr(start, end - start));
-    else
-      ++u.surplus;
-  }
-  if (start < message.size()) {  // an unterminated tail is still checked
-    if (u.texts.size() < at_most)
-      u.texts.push_back(message.substr(start));
-    else
-      ++u.surplus;
-  }
+  for (std::size_t end; (end = message.find('\0', start)) != std::string::npos; start = end + 1) take(start, end);
+  if (start < message.size()) take(start, message.size());  // an unterminated tail is still checked
   return u;
 }
 
