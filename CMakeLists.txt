@@ -17,6 +17,8 @@ find_package(LibXml2 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+# The second physics engine (physics.engine = "mujoco"), Debian libmujoco-dev 2.2.
+find_package(mujoco REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
@@ -63,7 +65,7 @@ add_library(snakebot_lib STATIC ${SNAKEBOT_SOURCES} ${EMBEDDED_SOURCES})
 target_include_directories(snakebot_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/embedded)
 target_link_libraries(snakebot_lib PUBLIC PkgConfig::ODE LibXml2::LibXml2 tomlplusplus::tomlplusplus
                       CLI11::CLI11 fmt::fmt TBB::tbb nlohmann_json::nlohmann_json Threads::Threads
-                      PkgConfig::NLOPT)
+                      PkgConfig::NLOPT mujoco::mujoco)
 
 # Islands over MPI (src/dist/, docs/CLUSTER.md) are optional: without MPI everything else builds and
 # tests, and `evolve` simply has no --islands flag.

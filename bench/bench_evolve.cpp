@@ -12,7 +12,7 @@
 #include "gp/breed.h"
 #include "gp/engine.h"
 #include "gp/tree_gen.h"
-#include "sim/world.h"
+#include "sim/physics_time.h"
 #include "tasks/evaluate.h"
 
 namespace {
@@ -49,11 +49,11 @@ void BM_ScoreGeneration(benchmark::State& state) {
   for (auto _ : state) {
     gp::FitnessCache cache;
     int simulated = 0, confirmed = 0;
-    const long long ode0 = sim::ode_time_ns();
+    const long long ode0 = sim::physics_time_ns();
     const auto t0 = std::chrono::steady_clock::now();
     const auto pop = engine.evaluate(genomes, cache, simulated, &confirmed);
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    ode_ns += sim::ode_time_ns() - ode0;
+    ode_ns += sim::physics_time_ns() - ode0;
     trials += simulated + confirmed;
     benchmark::DoNotOptimize(pop.data());
   }

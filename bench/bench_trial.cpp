@@ -12,24 +12,23 @@
 #include "gp/genome_xml.h"
 #include "sim/reference_gaits.h"
 #include "sim/trial.h"
-#include "sim/world.h"
+#include "sim/physics_time.h"
 
 namespace {
 
 using namespace snakebot;
 
 template <class MakeController>
-void run(benchmark::State& state, MakeController make) {
-  Config config = load_config();
+void run(benchmark::State& state, MakeController make, const Config& config = load_config()) {
   double wall = 0;
   long long ode = 0;
   for (auto _ : state) {
     auto controller = make();
-    long long ode0 = sim::ode_time_ns();
+    long long ode0 = sim::physics_time_ns();
     auto t0 = std::chrono::steady_clock::now();
     auto r = sim::run_trial(config, *controller);
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    ode += sim::ode_time_ns() - ode0;
+    ode += sim::physics_time_ns() - ode0;
     benchmark::DoNotOptimize(r.fitness);
   }
   state.counters["ode_share"] = ode * 1e-9 / wall;
@@ -70,6 +69,19 @@ void BM_TrialConstantController(benchmark::State& state) {
   TableController table(source, config.trial.steps, config.body.segments - 1);
   run(state, [&] { return std::make_unique<TableController>(table); });
 }
+
+// The shipped sidewinding genome's trial in each engine at its step (docs/MODEL.md "MuJoCo", speed):
+// ODE at the default 10 ms; MuJoCo at mujoco.inner_steps MuJoCo steps per 10 ms sub-step. "ode_share" is
+// then the share inside the MuJoCo step.
+void BM_TrialEngine(benchmark::State& state, const char* engine, int inner_steps) {
+  std::vector<std::string> sets = {std::string("physics.engine=\"") + engine + "\""};
+  if (inner_steps > 0) sets.push_back("mujoco.inner_steps=" + std::to_string(inner_steps));
+  gp::Genome g = gp::read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/sidewinding.xml");
+  run(state, [&] { return std::make_unique<gp::GenomeController>(g); }, load_config({}, sets));
+}
+BENCHMARK_CAPTURE(BM_TrialEngine, ode, "ode", 0)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK_CAPTURE(BM_TrialEngine, mujoco_2ms, "mujoco", 5)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK_CAPTURE(BM_TrialEngine, mujoco_1ms, "mujoco", 10)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 BENCHMARK(BM_TrialShippedGenome)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(BM_TrialConstantController)->Unit(benchmark::kMillisecond)->MinTime(3.0);

@@ -18,10 +18,12 @@ packages=(
   build-essential cmake pkg-config
   libode-dev libxml2-dev libxml2-utils libtomlplusplus-dev libcli11-dev libfmt-dev libtbb-dev nlohmann-json3-dev
   libnlopt-dev libnlopt-cxx-dev
+  libmujoco-dev libqhull-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   openmpi-bin libopenmpi-dev
   gnuplot-nox chromium
 )
+# libqhull-dev: libmujoco-dev 2.2.2-3's CMake config names /usr/include/libqhull_r but does not depend on it.
 # The sanitized builds and the fuzz targets need clang and its runtime libraries (libFuzzer, the sanitizers).
 [[ -n $sanitize ]] && packages+=(clang libclang-rt-dev)
 # Node.js and npm build the replay page; machines that already have them (from any source) keep theirs.

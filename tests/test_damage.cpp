@@ -6,7 +6,8 @@
 #include "core/error.h"
 #include "gp/genome_xml.h"
 #include "sim/reference_gaits.h"
-#include "sim/scene.h"
+#include "sim/ode/ode_scene.h"
+#include "sim/settle.h"
 #include "tasks/evaluate.h"
 
 namespace snakebot {
@@ -38,7 +39,7 @@ TEST(Damage, BadSpecsAreUserErrors) {
 
 TEST(Damage, DamagedJointsHaveTheirMotorsOff) {
   Config c = load_config({}, {"damage.spec=\"2,9\""});
-  sim::Scene scene(c);
+  sim::ode::OdeScene scene(c, sim::start_obstacles(c));
   for (int j = 0; j < scene.body().joints(); ++j) EXPECT_EQ(scene.body().joint_powered(j), j != 2 && j != 9) << j;
 }
 
@@ -71,7 +72,7 @@ TEST(Damage, AFrozenJointHoldsStraightWhateverIsCommanded) {
   LiftHead lift;
   HeadHeight frozen;
   const Config c = load_config({}, {"trial.steps=40", "damage.spec=13", "damage.mode=frozen"});
-  sim::Scene scene(c);
+  sim::ode::OdeScene scene(c, sim::start_obstacles(c));
   EXPECT_FALSE(scene.body().joint_powered(13));
   EXPECT_TRUE(scene.body().joint_powered(12));
   tasks::evaluate(c, lift, &frozen);

@@ -4,11 +4,12 @@
 #include <limits>
 
 #include "core/config.h"
-#include "sim/ode_runtime.h"
-#include "sim/snake_body.h"
-#include "sim/world.h"
+#include "sim/ode/ode_runtime.h"
+#include "sim/ode/snake_body.h"
+#include "sim/ode/world.h"
 
 namespace snakebot::sim {
+using namespace ode;
 namespace {
 
 TEST(World, ContactSpringGivesOdeErpCfm) {

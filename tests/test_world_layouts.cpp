@@ -6,10 +6,12 @@
 #include <cmath>
 
 #include "core/config.h"
-#include "sim/scene.h"
+#include "sim/ode/ode_scene.h"
+#include "sim/settle.h"
 #include "sim/worlds/layout.h"
 
 namespace snakebot::sim {
+using namespace ode;
 namespace {
 
 constexpr double kR = 0.2, kD = 0.4;  // default segment radius and diameter
@@ -17,7 +19,7 @@ constexpr double kEps = 1e-9;
 
 std::vector<Obstacle> built(const std::vector<std::string>& sets) {
   Config c = load_config({}, sets);
-  Scene scene(c);
+  OdeScene scene(c, start_obstacles(c));
   return scene.world().obstacles();
 }
 
@@ -131,7 +133,7 @@ TEST(WorldLayout, BoxesAreTwoPilesOfDynamicBoxesBesideTheBody) {
 
 TEST(WorldLayout, BuriedBodyStartsUnderBoxesAndWhereItLay) {
   Config c = load_config({}, {"world.name=burial"});
-  Scene scene(c);
+  OdeScene scene(c, start_obstacles(c));
   auto boxes = scene.world().obstacles();
   ASSERT_EQ(boxes.size(), 80u);
   int over_body = 0;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -131,11 +132,27 @@ const std::vector<Field>& fields() {
       real_field("contact.stiffness", &C::contact, &ContactParams::stiffness, 1, 1e9),
       real_field("contact.damping", &C::contact, &ContactParams::damping, 0, 1e9),
       int_field("contact.max_contacts", &C::contact, &ContactParams::max_contacts, 1, 16),
+      choice_field("physics.engine", &C::physics, &PhysicsParams::engine, {"ode", "mujoco"}),
       real_field("physics.gravity", &C::physics, &PhysicsParams::gravity, 0, 100),
       real_field("physics.erp", &C::physics, &PhysicsParams::erp, 0, 1),
       real_field("physics.cfm", &C::physics, &PhysicsParams::cfm, 0, 1),
       int_field("physics.substeps", &C::physics, &PhysicsParams::substeps, 1, 1000),
       choice_field("physics.solver", &C::physics, &PhysicsParams::solver, {"exact", "quick"}),
+      int_field("mujoco.inner_steps", &C::mujoco, &MujocoParams::inner_steps, 1, 1000),
+      real_field("mujoco.servo_gain", &C::mujoco, &MujocoParams::servo_gain, 0, 1e6),
+      choice_field("mujoco.servo", &C::mujoco, &MujocoParams::servo, {"explicit", "actuator"}),
+      choice_field("mujoco.integrator", &C::mujoco, &MujocoParams::integrator, {"euler", "implicit", "rk4"}),
+      choice_field("mujoco.solver", &C::mujoco, &MujocoParams::solver, {"newton", "cg", "pgs"}),
+      int_field("mujoco.iterations", &C::mujoco, &MujocoParams::iterations, 1, 10000),
+      real_field("mujoco.tolerance", &C::mujoco, &MujocoParams::tolerance, 0, 1),
+      choice_field("mujoco.cone", &C::mujoco, &MujocoParams::cone, {"pyramidal", "elliptic"}),
+      real_field("mujoco.impratio", &C::mujoco, &MujocoParams::impratio, 1e-3, 1e6),
+      real_field("mujoco.contact_timeconst", &C::mujoco, &MujocoParams::contact_timeconst, 1e-5, 10),
+      real_field("mujoco.contact_dampratio", &C::mujoco, &MujocoParams::contact_dampratio, 1e-3, 100),
+      real_field("mujoco.solimp_dmin", &C::mujoco, &MujocoParams::solimp_dmin, 1e-4, 0.9999),
+      real_field("mujoco.solimp_dmax", &C::mujoco, &MujocoParams::solimp_dmax, 1e-4, 0.9999),
+      real_field("mujoco.solimp_width", &C::mujoco, &MujocoParams::solimp_width, 0, 10),
+      real_field("mujoco.limit_timeconst", &C::mujoco, &MujocoParams::limit_timeconst, 1e-5, 10),
       int_field("trial.steps", &C::trial, &TrialParams::steps, 1, 100000),
       real_field("trial.control_hz", &C::trial, &TrialParams::control_hz, 0.1, 1e4),
       real_field("validity.max_airborne_s", &C::validity, &ValidityParams::max_airborne_s, 0, 1e6),
@@ -223,7 +240,57 @@ toml::table parse_toml(const std::string& text, const std::string& where) {
   }
 }
 
+// Keys that only one engine reads (docs/MODEL.md "MuJoCo"): a value other than the default under the other
+// engine would be silently ignored, so it is an error instead.
+const std::vector<std::string>& ode_only_keys() {
+  static const std::vector<std::string> keys = {"physics.erp",       "physics.cfm",      "physics.solver",
+                                                "contact.stiffness", "contact.damping", "contact.max_contacts"};
+  return keys;
+}
+
+void check_engine_keys(const Config& c, const Sources& sources) {
+  static const Config defaults = [] {
+    Config d;
+    Sources ignored;
+    apply_table(d, parse_toml(embedded::default_config_toml, "default.toml"), "default.toml", ignored);
+    return d;
+  }();
+  const auto differs = [&](const std::string& key) {
+    const Field* f = find_field(key);
+    return f->get(c) != f->get(defaults);
+  };
+  for (const Field& f : fields()) {
+    const bool ode_only = std::find(ode_only_keys().begin(), ode_only_keys().end(), f.path) != ode_only_keys().end();
+    const bool mujoco_only = f.path.rfind("mujoco.", 0) == 0;
+    if (c.physics.engine == "mujoco" && ode_only && differs(f.path))
+      throw UserError(fmt::format("{}: {}: {} is an ODE setting; physics.engine \"mujoco\" cannot honour it "
+                                  "(its contacts are set by mujoco.*)",
+                                  sources.at(f.path), f.path, f.get(c)));
+    if (c.physics.engine == "ode" && mujoco_only && differs(f.path))
+      throw UserError(fmt::format("{}: {}: {} is a MuJoCo setting; physics.engine \"ode\" cannot honour it "
+                                  "(set physics.engine = \"mujoco\")",
+                                  sources.at(f.path), f.path, f.get(c)));
+  }
+}
+
 void check_consistency(const Config& c, const std::string& where, const Sources& sources) {
+  check_engine_keys(c, sources);
+  // MuJoCo silently stiffens no constraint beyond a time constant of two steps (its "refsafe"): a shorter
+  // one would not be the contact asked for.
+  if (c.physics.engine == "mujoco") {
+    const double step = 1.0 / c.trial.control_hz / c.physics.substeps / c.mujoco.inner_steps;
+    const std::pair<const char*, double> constants[] = {{"mujoco.contact_timeconst", c.mujoco.contact_timeconst},
+                                                        {"mujoco.limit_timeconst", c.mujoco.limit_timeconst}};
+    for (const auto& [key, tc] : constants) {
+      if (tc < 2 * step)
+        throw UserError(fmt::format("{}: {}: {} s is below two MuJoCo steps ({} s); MuJoCo cannot honour it "
+                                    "(raise mujoco.inner_steps or physics.substeps)",
+                                    sources.at(key), key, tc, 2 * step));
+    }
+  }
+  if (c.mujoco.solimp_dmin > c.mujoco.solimp_dmax)
+    throw UserError(fmt::format("{}: mujoco.solimp_dmin ({}) exceeds mujoco.solimp_dmax ({})", where,
+                                c.mujoco.solimp_dmin, c.mujoco.solimp_dmax));
   if (c.gp.init_min_depth > c.gp.init_max_depth)
     throw UserError(fmt::format("{}: gp.init_min_depth ({}) exceeds gp.init_max_depth ({})", where,
                                 c.gp.init_min_depth, c.gp.init_max_depth));

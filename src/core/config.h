@@ -30,11 +30,32 @@ struct ContactParams {
 };
 
 struct PhysicsParams {
+  std::string engine;  // "ode" (the reference, sim/ode/) | "mujoco" (sim/mujoco/, docs/MODEL.md "MuJoCo")
   double gravity{};
-  double erp{};
-  double cfm{};
-  int substeps{};
-  std::string solver;
+  double erp{};        // ODE: world (joint) error reduction
+  double cfm{};        // ODE: world (joint) constraint force mixing
+  int substeps{};      // physics steps per control step, in either engine: where the servo command is refreshed
+  std::string solver;  // ODE: "exact" | "quick"
+};
+
+// The MuJoCo engine's own settings (physics.engine = "mujoco"; docs/MODEL.md "MuJoCo"). Chosen by the
+// physical criteria of that section, never by how gaits score.
+struct MujocoParams {
+  int inner_steps{};          // MuJoCo steps per physics sub-step (its step = sub-step / inner_steps)
+  double servo_gain{};        // N*m*s/rad: the velocity servo's torque per rad/s of error, before the max_force clamp
+  std::string servo;          // "explicit": torque computed before each step | "actuator": MuJoCo velocity actuators
+  std::string integrator;     // "euler" | "implicit" | "rk4"
+  std::string solver;         // "newton" | "cg" | "pgs"
+  int iterations{};
+  double tolerance{};
+  std::string cone;           // "pyramidal" | "elliptic"
+  double impratio{};          // friction-to-normal impedance ratio
+  double contact_timeconst{}; // s: solref of contacts (at least two MuJoCo steps: MuJoCo's safety bound)
+  double contact_dampratio{};
+  double solimp_dmin{};       // solimp of contacts and joint limits
+  double solimp_dmax{};
+  double solimp_width{};      // units
+  double limit_timeconst{};   // s: solref of the joint stops (at least two MuJoCo steps)
 };
 
 struct TrialParams {      // seed Table 1 / Fig. 2
@@ -124,6 +145,7 @@ struct Config {
   ActuatorParams actuator;
   ContactParams contact;
   PhysicsParams physics;
+  MujocoParams mujoco;
   TrialParams trial;
   ValidityParams validity;
   WorldParams world;

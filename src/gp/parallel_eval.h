@@ -1,6 +1,6 @@
 #pragma once
 // Runs many independent jobs at once on a fixed number of threads (TBB). Each trial builds its own ODE
-// world (sim/world.h), so trials are independent; every job writes only its own slot, indexed like the
+// world (sim/scene.h), so trials are independent; every job writes only its own slot, indexed like the
 // input, so results never depend on scheduling or on the number of threads. The one runner of the
 // project: the GP engine and the experiments' batches of trials both use it.
 #include <tbb/task_arena.h>

@@ -1,18 +1,15 @@
 #include "sim/scene.h"
 
-#include "core/damage_spec.h"
+#include "sim/mujoco/mujoco_scene.h"
+#include "sim/ode/ode_scene.h"
 #include "sim/settle.h"
 
 namespace snakebot::sim {
 
-Scene::Scene(const Config& config) : world_(config), body_(world_, config) {
-  for (int j : damaged_joints(config.damage.spec, body_.joints())) {
-    if (config.damage.mode == "frozen")
-      body_.freeze_joint(j);
-    else
-      body_.disable_joint(j);
-  }
-  for (const Obstacle& o : start_obstacles(config)) world_.add_obstacle(o);
+std::unique_ptr<Scene> make_scene(const Config& config) {
+  const std::vector<Obstacle> obstacles = start_obstacles(config);
+  if (config.physics.engine == "mujoco") return std::make_unique<mujoco::MujocoScene>(config, obstacles);
+  return std::make_unique<ode::OdeScene>(config, obstacles);
 }
 
 }  // namespace snakebot::sim

@@ -5,8 +5,8 @@
 #include <mutex>
 #include <string>
 
-#include "sim/snake_body.h"
-#include "sim/world.h"
+#include "sim/mujoco/mujoco_scene.h"
+#include "sim/ode/ode_scene.h"
 #include "sim/worlds/layout.h"
 
 namespace snakebot::sim {
@@ -14,13 +14,9 @@ namespace {
 
 std::vector<Obstacle> settle(const Config& config, const WorldLayout& layout) {
   if (layout.settle_s <= 0) return layout.obstacles;
-  World world(config);
-  SnakeBody body(world, config);
-  body.hold(true);
-  for (const Obstacle& o : layout.obstacles) world.add_obstacle(o);
-  const double dt = config.trial.control_dt() / config.physics.substeps;
-  for (long i = 0, n = std::lround(layout.settle_s / dt); i < n; ++i) world.step(dt);
-  return world.obstacles();
+  // Each engine settles its own boxes: where a pile comes to rest is part of the engine's physics.
+  if (config.physics.engine == "mujoco") return mujoco::settle_obstacles(config, layout.obstacles, layout.settle_s);
+  return ode::settle_obstacles(config, layout.obstacles, layout.settle_s);
 }
 
 // The configuration with what settling does not read (trial length, validity, damage: the body is held,

@@ -6,17 +6,16 @@
 #include <numbers>
 #include <optional>
 
-#include "sim/ode_runtime.h"
 #include "sim/scene.h"
 
 namespace snakebot::sim {
 namespace {
 
-Vec3 centre_of_mass(const SnakeBody& body) {
+Vec3 centre_of_mass(const Scene& body) {
   // All segments have the same mass, so the centre of mass is the mean of their centres.
   Vec3 c{0, 0, 0};
   for (int i = 0; i < body.segments(); ++i) {
-    const dReal* p = dBodyGetPosition(body.sphere(i));
+    const Vec3 p = body.position(i);
     for (int k = 0; k < 3; ++k) c[k] += p[k];
   }
   for (auto& x : c) x /= body.segments();
@@ -24,11 +23,9 @@ Vec3 centre_of_mass(const SnakeBody& body) {
 }
 
 // Whole-body checks after a physics step; returns a flag name or nullptr.
-const char* check_state(const SnakeBody& body, double max_speed) {
+const char* check_state(const Scene& body, double max_speed) {
   for (int i = 0; i < body.segments(); ++i) {
-    const dReal* p = dBodyGetPosition(body.sphere(i));
-    const dReal* v = dBodyGetLinearVel(body.sphere(i));
-    const dReal* w = dBodyGetAngularVel(body.sphere(i));
+    const Vec3 p = body.position(i), v = body.linear_velocity(i), w = body.angular_velocity(i);
     for (int k = 0; k < 3; ++k)
       if (!std::isfinite(p[k]) || !std::isfinite(v[k]) || !std::isfinite(w[k])) return "nonfinite";
     if (std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) > max_speed) return "explosion";
@@ -38,18 +35,15 @@ const char* check_state(const SnakeBody& body, double max_speed) {
 
 void emit_frame(FrameSink* sink, int step, const Scene& scene, const std::vector<char>& touched) {
   if (!sink) return;
-  const SnakeBody& body = scene.body();
   Frame f;
   f.step = step;
-  for (int i = 0; i < body.segments(); ++i) {
-    const dReal* p = dBodyGetPosition(body.sphere(i));
-    const dReal* q = dBodyGetQuaternion(body.sphere(i));
-    f.position.push_back({p[0], p[1], p[2]});
-    f.orientation.push_back({q[0], q[1], q[2], q[3]});
+  for (int i = 0; i < scene.segments(); ++i) {
+    f.position.push_back(scene.position(i));
+    f.orientation.push_back(scene.orientation(i));
     f.ground_contact.push_back(touched[i] != 0);
   }
-  f.com = centre_of_mass(body);
-  f.obstacles = scene.world().dynamic_poses();
+  f.com = centre_of_mass(scene);
+  f.obstacles = scene.dynamic_poses();
   sink->frame(f);
 }
 
@@ -61,18 +55,17 @@ void add_flag(TrialResult& r, const std::string& flag) {
 
 TrialResult run_trial(const Config& config, Controller& controller, FrameSink* sink, TrialOptions options) {
   TrialResult result;
-  std::unique_ptr<Scene> scene;
+  std::unique_ptr<Scene> built;
   try {
-    scene = std::make_unique<Scene>(config);  // settling boxes steps the physics too
-  } catch (const OdeFailure&) {
+    built = make_scene(config);  // settling boxes steps the physics too
+  } catch (const PhysicsFailure&) {
     add_flag(result, "nonfinite");
     result.valid = false;
     return result;
   }
-  World& world = scene->world();
-  SnakeBody& body = scene->body();
+  Scene& scene = *built;
 
-  const int joints = body.joints();
+  const int joints = scene.joints();
   const double stop = config.actuator.stop_deg * std::numbers::pi / 180.0;
   const double gain = config.actuator.gain, max_speed = config.actuator.max_speed;
   const int substeps = config.physics.substeps;
@@ -80,10 +73,10 @@ TrialResult run_trial(const Config& config, Controller& controller, FrameSink* s
   const double diameter = 2 * config.body.radius;
 
   std::vector<double> want_h(joints), want_v(joints);
-  std::vector<char> touched(body.segments(), 1);
-  result.com_start = centre_of_mass(body);
-  if (sink) sink->obstacles(world.obstacles());
-  emit_frame(sink, 0, *scene, touched);
+  std::vector<char> touched(scene.segments(), 1);
+  result.com_start = centre_of_mass(scene);
+  if (sink) sink->obstacles(scene.obstacles());
+  emit_frame(sink, 0, scene, touched);
 
   // Launch (docs/MODEL.md "Validity"): no segment supported for longer than max_airborne_s, or the centre
   // of mass risen above its start by more than max_com_rise.
@@ -122,31 +115,31 @@ TrialResult run_trial(const Config& config, Controller& controller, FrameSink* s
         // The servo (velocity proportional to the angle error, Fig. 2 lines 21-24) runs at the physics
         // rate, as a real servo's inner loop would; its torque is bounded by max_force.
         for (int j = 0; j < joints; ++j) {
-          double vh = std::clamp(gain * (want_h[j] - body.angle_h(j)), -max_speed, max_speed);
-          double vv = std::clamp(gain * (want_v[j] - body.angle_v(j)), -max_speed, max_speed);
-          body.set_velocity(j, vh, vv);
+          double vh = std::clamp(gain * (want_h[j] - scene.angle_h(j)), -max_speed, max_speed);
+          double vv = std::clamp(gain * (want_v[j] - scene.angle_v(j)), -max_speed, max_speed);
+          scene.set_velocity(j, vh, vv);
         }
-        world.step(dt);  // Fig. 2 lines 28-32: dSpaceCollide + dWorldStep
-        if (const char* flag = check_state(body, config.validity.max_segment_speed)) {
+        scene.step(dt);  // Fig. 2 lines 28-32: collide and step (in ODE dSpaceCollide + dWorldStep)
+        if (const char* flag = check_state(scene, config.validity.max_segment_speed)) {
           fail(flag);
           break;
         }
-        for (int i = 0; i < body.segments(); ++i) touched[i] |= world.supported(i);
+        for (int i = 0; i < scene.segments(); ++i) touched[i] |= scene.supported(i);
         if (failure) continue;  // launched, running on for the record: the figures stay frozen
-        airborne = world.any_supported() ? 0 : airborne + dt;
+        airborne = scene.any_supported() ? 0 : airborne + dt;
         result.max_airborne_s = std::max(result.max_airborne_s, airborne);
-        result.max_com_rise = std::max(result.max_com_rise, centre_of_mass(body)[2] - result.com_start[2]);
+        result.max_com_rise = std::max(result.max_com_rise, centre_of_mass(scene)[2] - result.com_start[2]);
         if (options.judge_launch &&
             (result.max_airborne_s > config.validity.max_airborne_s || result.max_com_rise > max_rise)) {
           failure = "launch";
-          at_launch = Snapshot{centre_of_mass(body), dBodyGetPosition(body.sphere(body.segments() - 1))[2]};
+          at_launch = Snapshot{centre_of_mass(scene), scene.position(scene.segments() - 1)[2]};
         }
       }
       if (broken) break;
       if (!failure) ++steps_run;
-      emit_frame(sink, t + 1, *scene, touched);
+      emit_frame(sink, t + 1, scene, touched);
     }
-  } catch (const OdeFailure&) {
+  } catch (const PhysicsFailure&) {
     fail("nonfinite");
   }
 
@@ -160,8 +153,8 @@ TrialResult run_trial(const Config& config, Controller& controller, FrameSink* s
   } else if (failure) {
     return result;  // distances of a broken simulation mean nothing: they stay 0
   } else {
-    result.com_end = centre_of_mass(body);
-    result.head_height_final = dBodyGetPosition(body.sphere(body.segments() - 1))[2];
+    result.com_end = centre_of_mass(scene);
+    result.head_height_final = scene.position(scene.segments() - 1)[2];
   }
   const double dx = result.com_end[0] - result.com_start[0], dy = result.com_end[1] - result.com_start[1];
   result.distance = std::hypot(dx, dy);

@@ -1,7 +1,7 @@
 // boxes (seed Fig. 8): a pile of 80 boxes in the gait's path. A sidewinding gait may leave to either side
 // (it goes along +-X), so the boxes form two piles, one on each side, half of them each: ridges along the
 // whole body, a clear gap away from its axis, which the body meets within its first body widths of travel.
-#include "sim/snake_body.h"
+#include "sim/rest_pose.h"
 #include "sim/worlds/builders.h"
 #include "sim/worlds/pile.h"
 

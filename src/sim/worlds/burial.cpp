@@ -1,7 +1,7 @@
 // burial (seed Fig. 9): the body starts under 80 boxes. They are stacked over the body's whole length,
 // the bottom layer resting on top of the spheres (its outer columns overhang and drop to the ground beside
 // the body), and settle into a heap on and around the held body before the trial starts.
-#include "sim/snake_body.h"
+#include "sim/rest_pose.h"
 #include "sim/worlds/builders.h"
 #include "sim/worlds/pile.h"
 

@@ -2,7 +2,7 @@
 // body's rest footprint grown by a margin on every side (a rectangle hugging the body, so a gait meets a
 // wall within its first second or two whichever way it goes), walls outside that clear area; the long
 // walls run past the corners so the pen has no gaps.
-#include "sim/snake_body.h"
+#include "sim/rest_pose.h"
 #include "sim/worlds/builders.h"
 #include "sim/worlds/walls.h"
 

@@ -10,7 +10,7 @@
 #include <numbers>
 
 #include "core/error.h"
-#include "sim/snake_body.h"
+#include "sim/rest_pose.h"
 #include "sim/worlds/builders.h"
 #include "sim/worlds/walls.h"
 #include "sim/worlds/world_rng.h"

@@ -1,6 +1,6 @@
 #include "sim/worlds/tunnel.h"
 
-#include "sim/snake_body.h"
+#include "sim/rest_pose.h"
 #include "sim/worlds/builders.h"
 #include "sim/worlds/walls.h"
 

@@ -1,14 +1,9 @@
-#include "sim/snake_body.h"
+#include "sim/ode/snake_body.h"
 
 #include <cmath>
 #include <numbers>
 
-namespace snakebot::sim {
-
-RestFootprint rest_footprint(const BodyParams& b) {
-  const double r = b.radius;
-  return {-r, r, -r, (2 * b.segments - 1) * r, 2 * r, {0, (b.segments - 1) * r, r}};
-}
+namespace snakebot::sim::ode {
 
 SnakeBody::SnakeBody(World& world, const Config& config) {
   const auto& b = config.body;
@@ -96,4 +91,4 @@ void SnakeBody::hold(bool held) {
   }
 }
 
-}  // namespace snakebot::sim
+}  // namespace snakebot::sim::ode

@@ -15,12 +15,9 @@
 
 #include "core/config.h"
 #include "sim/obstacle.h"
+#include "sim/physics_time.h"
 
-namespace snakebot::sim {
-
-// Nanoseconds spent inside ODE's collision detection and stepping, summed over all worlds and threads
-// since the start of the process. The benchmarks use it to show the share of time spent outside ODE.
-long long ode_time_ns();
+namespace snakebot::sim::ode {
 
 class World {
  public:
@@ -76,4 +73,4 @@ class World {
   double contact_erp_ = 0, contact_cfm_ = 0;  // for the current step size
 };
 
-}  // namespace snakebot::sim
+}  // namespace snakebot::sim::ode

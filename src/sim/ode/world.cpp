@@ -1,20 +1,16 @@
-#include "sim/world.h"
+#include "sim/ode/world.h"
 
-#include <atomic>
-#include <chrono>
 #include <cstdint>
 #include <mutex>
 #include <vector>
 
-#include "sim/ode_runtime.h"
+#include "sim/ode/ode_runtime.h"
 
-namespace snakebot::sim {
+namespace snakebot::sim::ode {
 namespace {
 
 // Geom user data: segment index + 1 for segments, 0 (the default) for ground and obstacles.
 int segment_of(dGeomID g) { return static_cast<int>(reinterpret_cast<std::intptr_t>(dGeomGetData(g))) - 1; }
-
-std::atomic<long long> g_ode_ns{0};
 
 // A dynamic box slower than this for kSleepSteps physics steps goes to sleep.
 constexpr double kSleepSpeed = 0.05;  // units/s
@@ -22,8 +18,6 @@ constexpr double kSleepSpin = 0.2;    // rad/s
 constexpr int kSleepSteps = 20;
 
 }  // namespace
-
-long long ode_time_ns() { return g_ode_ns.load(std::memory_order_relaxed); }
 
 World::World(const Config& config)
     : contact_(config.contact), quick_(config.physics.solver == "quick"), scratch_(config.contact.max_contacts) {
@@ -188,7 +182,7 @@ void World::step(double dt) {
   std::fill(supported_.begin(), supported_.end(), 0);
   contact_erp_ = spring_erp(dt, contact_.stiffness, contact_.damping);
   contact_cfm_ = spring_cfm(dt, contact_.stiffness, contact_.damping);
-  auto start = std::chrono::steady_clock::now();
+  const PhysicsTimer timer;
   try {
     collide_all();
     if (quick_)
@@ -200,8 +194,6 @@ void World::step(double dt) {
     throw;
   }
   dJointGroupEmpty(contacts_);
-  g_ode_ns.fetch_add(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start).count(),
-                     std::memory_order_relaxed);
 }
 
-}  // namespace snakebot::sim
+}  // namespace snakebot::sim::ode

@@ -10,17 +10,10 @@
 #include <vector>
 
 #include "sim/obstacle.h"
-#include "sim/world.h"
+#include "sim/rest_pose.h"
+#include "sim/ode/world.h"
 
-namespace snakebot::sim {
-
-// Where the body lies before the trial, straight along +Y from the origin: segment i centred at
-// (0, 2 R i, R). The worlds are built around this box.
-struct RestFootprint {
-  double x_min, x_max, y_min, y_max, top;  // the bounding box of the spheres (bottom: the ground)
-  Vec3 com;
-};
-RestFootprint rest_footprint(const BodyParams& body);
+namespace snakebot::sim::ode {
 
 class SnakeBody {
  public:
@@ -56,4 +49,4 @@ class SnakeBody {
   double total_mass_ = 0;
 };
 
-}  // namespace snakebot::sim
+}  // namespace snakebot::sim::ode

@@ -1,4 +1,4 @@
-#include "sim/ode_runtime.h"
+#include "sim/ode/ode_runtime.h"
 
 #include <ode/ode.h>
 
@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <mutex>
 
-namespace snakebot::sim {
+namespace snakebot::sim::ode {
 namespace {
 
 [[noreturn]] void throw_failure(int num, const char* msg, va_list ap) {
@@ -40,4 +40,4 @@ void ensure_ode_ready() {
   }
 }
 
-}  // namespace snakebot::sim
+}  // namespace snakebot::sim::ode
