@@ -51,7 +51,7 @@ void BM_ScoreGeneration(benchmark::State& state) {
     int simulated = 0, confirmed = 0;
     const long long ode0 = sim::ode_time_ns();
     const auto t0 = std::chrono::steady_clock::now();
-    const auto pop = engine.evaluate(genomes, cache, simulated, &confirmed);
+    const auto pop = engine.evaluate_population(genomes, cache, simulated, &confirmed);
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ode_ns += sim::ode_time_ns() - ode0;
     trials += simulated + confirmed;

@@ -59,8 +59,8 @@ struct HeadHeight : sim::FrameSink {
 TEST(Damage, ADamagedJointExertsNoTorqueAndHangsUnderGravity) {
   LiftHead lift;
   HeadHeight healthy, damaged;
-  tasks::evaluate(load_config({}, {"trial.steps=40"}), lift, &healthy);
-  tasks::evaluate(load_config({}, {"trial.steps=40", "damage.spec=13"}), lift, &damaged);
+  tasks::scored_trial(load_config({}, {"trial.steps=40"}), lift, &healthy);
+  tasks::scored_trial(load_config({}, {"trial.steps=40", "damage.spec=13"}), lift, &damaged);
   EXPECT_GT(healthy.last, 0.2 + 0.1);         // the motor lifts the head
   EXPECT_NEAR(damaged.last, 0.2, 1e-3);       // the limp joint lets it lie on the ground
 }
@@ -74,12 +74,12 @@ TEST(Damage, AFrozenJointHoldsStraightWhateverIsCommanded) {
   sim::Scene scene(c);
   EXPECT_FALSE(scene.body().joint_powered(13));
   EXPECT_TRUE(scene.body().joint_powered(12));
-  tasks::evaluate(c, lift, &frozen);
+  tasks::scored_trial(c, lift, &frozen);
   EXPECT_NEAR(frozen.last, 0.2, 1e-3);
   // Frozen and limp differ on a moving gait: the frozen joint carries its neighbours' torque.
   const gp::Genome g = gp::read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/sidewinding.xml");
-  const auto limp = tasks::evaluate(load_config({}, {"damage.spec=k:4", "trial.steps=60"}), g);
-  const auto locked = tasks::evaluate(load_config({}, {"damage.spec=k:4", "damage.mode=frozen", "trial.steps=60"}), g);
+  const auto limp = tasks::scored_trial(load_config({}, {"damage.spec=k:4", "trial.steps=60"}), g);
+  const auto locked = tasks::scored_trial(load_config({}, {"damage.spec=k:4", "damage.mode=frozen", "trial.steps=60"}), g);
   EXPECT_TRUE(limp.valid);
   EXPECT_TRUE(locked.valid);
   EXPECT_NE(limp.distance, locked.distance);
@@ -87,7 +87,7 @@ TEST(Damage, AFrozenJointHoldsStraightWhateverIsCommanded) {
 
 TEST(Damage, ABodyWithEveryJointDamagedCannotMove) {
   const gp::Genome g = gp::read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/sidewinding.xml");
-  auto r = tasks::evaluate(load_config({}, {"damage.spec=k:14", "trial.steps=60"}), g);
+  auto r = tasks::scored_trial(load_config({}, {"damage.spec=k:14", "trial.steps=60"}), g);
   EXPECT_TRUE(r.valid);
   EXPECT_LT(r.distance, 1e-3);
   EXPECT_LT(r.max_com_rise, 1e-3);

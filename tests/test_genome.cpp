@@ -31,21 +31,21 @@ Expr repeated_square(int times) {
 }
 
 TEST(GenomeEval, Terminals) {
-  EXPECT_EQ(evaluate(ex({n(Op::Time)}), 7.0, 3.0), 7.0);
-  EXPECT_EQ(evaluate(ex({n(Op::SegmentId)}), 7.0, 3.0), 3.0);
-  EXPECT_EQ(evaluate(ex({n(Op::Pi)}), 7.0, 3.0), kPi);
-  EXPECT_EQ(evaluate(ex({c(1.25)}), 7.0, 3.0), 1.25);
-  EXPECT_EQ(evaluate(ex({n(Op::Adf)}), 7.0, 3.0, -0.75), -0.75);
+  EXPECT_EQ(evaluate_expression(ex({n(Op::Time)}), 7.0, 3.0), 7.0);
+  EXPECT_EQ(evaluate_expression(ex({n(Op::SegmentId)}), 7.0, 3.0), 3.0);
+  EXPECT_EQ(evaluate_expression(ex({n(Op::Pi)}), 7.0, 3.0), kPi);
+  EXPECT_EQ(evaluate_expression(ex({c(1.25)}), 7.0, 3.0), 1.25);
+  EXPECT_EQ(evaluate_expression(ex({n(Op::Adf)}), 7.0, 3.0, -0.75), -0.75);
 }
 
 TEST(GenomeEval, EachFunctionWithOperandOrder) {
   // time = 6, segment_ID = 4: the first child is the left operand.
-  EXPECT_DOUBLE_EQ(evaluate(ex({n(Op::Sin), n(Op::Time)}), 6, 4), std::sin(6.0));
-  EXPECT_DOUBLE_EQ(evaluate(ex({n(Op::Cos), n(Op::SegmentId)}), 6, 4), std::cos(4.0));
-  EXPECT_EQ(evaluate(ex({n(Op::Add), n(Op::Time), n(Op::SegmentId)}), 6, 4), 10.0);
-  EXPECT_EQ(evaluate(ex({n(Op::Sub), n(Op::Time), n(Op::SegmentId)}), 6, 4), 2.0);
-  EXPECT_EQ(evaluate(ex({n(Op::Mul), n(Op::Time), n(Op::SegmentId)}), 6, 4), 24.0);
-  EXPECT_EQ(evaluate(ex({n(Op::Div), n(Op::Time), n(Op::SegmentId)}), 6, 4), 1.5);
+  EXPECT_DOUBLE_EQ(evaluate_expression(ex({n(Op::Sin), n(Op::Time)}), 6, 4), std::sin(6.0));
+  EXPECT_DOUBLE_EQ(evaluate_expression(ex({n(Op::Cos), n(Op::SegmentId)}), 6, 4), std::cos(4.0));
+  EXPECT_EQ(evaluate_expression(ex({n(Op::Add), n(Op::Time), n(Op::SegmentId)}), 6, 4), 10.0);
+  EXPECT_EQ(evaluate_expression(ex({n(Op::Sub), n(Op::Time), n(Op::SegmentId)}), 6, 4), 2.0);
+  EXPECT_EQ(evaluate_expression(ex({n(Op::Mul), n(Op::Time), n(Op::SegmentId)}), 6, 4), 24.0);
+  EXPECT_EQ(evaluate_expression(ex({n(Op::Div), n(Op::Time), n(Op::SegmentId)}), 6, 4), 1.5);
 }
 
 TEST(GenomeEval, ProtectedDivision) {
@@ -55,17 +55,17 @@ TEST(GenomeEval, ProtectedDivision) {
   EXPECT_EQ(protected_div(5.0, 1e-9), 5.0 / 1e-9);  // the threshold itself divides
   EXPECT_EQ(protected_div(5.0, 2.0), 2.5);
   // time / segment_ID at segment 0: the divisor is exactly 0.
-  EXPECT_EQ(evaluate(ex({n(Op::Div), n(Op::Time), n(Op::SegmentId)}), 6, 0), 1.0);
+  EXPECT_EQ(evaluate_expression(ex({n(Op::Div), n(Op::Time), n(Op::SegmentId)}), 6, 0), 1.0);
 }
 
 TEST(GenomeEval, NestedExample) {
   // sin(time * Pi / segment_ID) at time = 3, segment 4 = sin(3 pi / 4).
   const Expr e = ex({n(Op::Sin), n(Op::Div), n(Op::Mul), n(Op::Time), n(Op::Pi), n(Op::SegmentId)});
-  EXPECT_DOUBLE_EQ(evaluate(e, 3, 4), std::sin(3 * kPi / 4));
+  EXPECT_DOUBLE_EQ(evaluate_expression(e, 3, 4), std::sin(3 * kPi / 4));
   // (add (sin time) 0.5) - (mul ADF (cos segment_ID)) at time 1, segment 2, ADF 0.5.
   const Expr f = ex({n(Op::Sub), n(Op::Add), n(Op::Sin), n(Op::Time), c(0.5), n(Op::Mul), n(Op::Adf),
                      n(Op::Cos), n(Op::SegmentId)});
-  EXPECT_DOUBLE_EQ(evaluate(f, 1, 2, 0.5), std::sin(1.0) + 0.5 - 0.5 * std::cos(2.0));
+  EXPECT_DOUBLE_EQ(evaluate_expression(f, 1, 2, 0.5), std::sin(1.0) + 0.5 - 0.5 * std::cos(2.0));
 }
 
 TEST(GenomeEval, DeepAndWideTreesNeedNoRecursion) {
@@ -74,27 +74,27 @@ TEST(GenomeEval, DeepAndWideTreesNeedNoRecursion) {
   chain.nodes.push_back(n(Op::Time));
   double expected = 0.5;
   for (int k = 0; k < 100000; ++k) expected = std::sin(expected);
-  EXPECT_DOUBLE_EQ(evaluate(chain, 0.5, 0), expected);
+  EXPECT_DOUBLE_EQ(evaluate_expression(chain, 0.5, 0), expected);
 
   Expr comb;  // (add (add ... 1 1) 1): evaluated backwards, the value stack holds every leaf at once
   const int adds = 5000;
   comb.nodes.assign(adds, n(Op::Add));
   comb.nodes.insert(comb.nodes.end(), adds + 1, c(1.0));
-  EXPECT_EQ(evaluate(comb, 0, 0), adds + 1.0);
+  EXPECT_EQ(evaluate_expression(comb, 0, 0), adds + 1.0);
 }
 
 TEST(GenomeEval, MalformedTreeIsAnErrorNotUndefinedBehaviour) {
-  EXPECT_THROW(evaluate(ex({n(Op::Add), n(Op::Time)}), 0, 0), std::invalid_argument);
-  EXPECT_THROW(evaluate(ex({n(Op::Time), n(Op::Time)}), 0, 0), std::invalid_argument);
-  EXPECT_THROW(evaluate(Expr{}, 0, 0), std::invalid_argument);
+  EXPECT_THROW(evaluate_expression(ex({n(Op::Add), n(Op::Time)}), 0, 0), std::invalid_argument);
+  EXPECT_THROW(evaluate_expression(ex({n(Op::Time), n(Op::Time)}), 0, 0), std::invalid_argument);
+  EXPECT_THROW(evaluate_expression(Expr{}, 0, 0), std::invalid_argument);
 }
 
 TEST(GenomeEval, NonFiniteValuesAreReturnedAsTheyAre) {
-  EXPECT_TRUE(std::isinf(evaluate(repeated_square(11), 0, 0)));
+  EXPECT_TRUE(std::isinf(evaluate_expression(repeated_square(11), 0, 0)));
   Expr cos_inf = ex({n(Op::Cos)});
   const Expr inf = repeated_square(11);
   cos_inf.nodes.insert(cos_inf.nodes.end(), inf.nodes.begin(), inf.nodes.end());
-  EXPECT_TRUE(std::isnan(evaluate(cos_inf, 0, 0)));
+  EXPECT_TRUE(std::isnan(evaluate_expression(cos_inf, 0, 0)));
 }
 
 TEST(GenomeController, EvaluatesFig2AtStepAndJointWithAdfFromGenH) {

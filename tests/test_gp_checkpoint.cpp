@@ -18,7 +18,7 @@ namespace {
 // A short real trial, so that every field of TrialResult carries a realistic value.
 sim::TrialResult real_trial(const Genome& g) {
   const Config config = load_config({}, {"trial.steps=40"});
-  return tasks::evaluate(config, g);
+  return tasks::scored_trial(config, g);
 }
 
 RunState sample_state() {

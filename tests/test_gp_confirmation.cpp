@@ -76,7 +76,7 @@ TEST(GpConfirmation, ConfirmingEveryGenomeIsTheWholeScore) {
   FitnessCache cache;
   int simulated = 0, confirmed = 0;
   const auto genomes = population(60, 5);
-  const auto pop = engine.evaluate(genomes, cache, simulated, &confirmed);
+  const auto pop = engine.evaluate_population(genomes, cache, simulated, &confirmed);
   EXPECT_EQ(confirmed, simulated);  // every fake first trial is valid and above 0
   for (const Individual& ind : pop) EXPECT_TRUE(ind.result.extra.contains("fitness_confirm"));
 }
@@ -89,8 +89,8 @@ TEST(GpConfirmation, TheBestShareIsExactlyWhatConfirmingEveryGenomeGives) {
     Engine all(gp, all_fake.evaluator(1.0), 1), top(gp, top_fake.evaluator(0.25), 1);
     FitnessCache all_cache, top_cache;
     int s1 = 0, s2 = 0, c1 = 0, c2 = 0;
-    const auto exact = all.evaluate(genomes, all_cache, s1, &c1);
-    const auto lazy = top.evaluate(genomes, top_cache, s2, &c2);
+    const auto exact = all.evaluate_population(genomes, all_cache, s1, &c1);
+    const auto lazy = top.evaluate_population(genomes, top_cache, s2, &c2);
     EXPECT_LT(c2, c1) << "seed " << seed;
     const std::size_t share = static_cast<std::size_t>(std::ceil(0.25 * static_cast<double>(all_cache.size())));
     const auto a = best_first(exact, share), b = best_first(lazy, share);
@@ -111,8 +111,8 @@ TEST(GpConfirmation, ThreadsDoNotChangeWhatIsConfirmed) {
   Engine one(gp, f1.evaluator(0.1), 1), two(gp, f2.evaluator(0.1), 2);
   FitnessCache c1, c2;
   int s = 0, n1 = 0, n2 = 0;
-  const auto a = one.evaluate(genomes, c1, s, &n1);
-  const auto b = two.evaluate(genomes, c2, s, &n2);
+  const auto a = one.evaluate_population(genomes, c1, s, &n1);
+  const auto b = two.evaluate_population(genomes, c2, s, &n2);
   EXPECT_EQ(n1, n2);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(same(a[i].result, b[i].result)) << i;
@@ -125,9 +125,9 @@ TEST(GpConfirmation, AConfirmedGenomeIsNeverConfirmedAgain) {
   Engine engine(gp, fake.evaluator(0.25), 1);
   FitnessCache cache;
   int s = 0, first = 0, again = 0;
-  engine.evaluate(genomes, cache, s, &first);
+  engine.evaluate_population(genomes, cache, s, &first);
   EXPECT_GT(first, 0);
-  engine.evaluate(genomes, cache, s, &again);  // the same generation again: all known
+  engine.evaluate_population(genomes, cache, s, &again);  // the same generation again: all known
   EXPECT_EQ(s, 0);
   EXPECT_EQ(again, 0);
   EXPECT_EQ(fake.confirms->load(), first);

@@ -40,9 +40,9 @@ struct SizeFitness {
   }
 };
 
-RunState run_to_end(const GpParams& gp, Evaluator evaluate, int threads = 1) {
+RunState run_to_end(const GpParams& gp, Evaluator evaluator, int threads = 1) {
   RunState state = new_run(gp);
-  Engine engine(gp, std::move(evaluate), threads);
+  Engine engine(gp, std::move(evaluator), threads);
   EXPECT_TRUE(engine.run(state, [](const RunState&, std::span<const Individual>) {}, [] { return false; }));
   return state;
 }
@@ -135,11 +135,11 @@ TEST(GpEngine, DuplicatesWithinAGenerationAreSimulatedOnce) {
   Engine engine(gp, fake, 2);
   FitnessCache cache;
   int simulated = -1;
-  const std::vector<Individual> pop = engine.evaluate(std::vector<Genome>(7, g), cache, simulated);
+  const std::vector<Individual> pop = engine.evaluate_population(std::vector<Genome>(7, g), cache, simulated);
   EXPECT_EQ(simulated, 1);
   EXPECT_EQ(fake.calls->load(), 1);
   for (const Individual& ind : pop) EXPECT_EQ(ind.result.fitness, 3.0);
-  engine.evaluate(std::vector<Genome>(3, g), cache, simulated);
+  engine.evaluate_population(std::vector<Genome>(3, g), cache, simulated);
   EXPECT_EQ(simulated, 0);  // known from the cache across generations
 }
 

@@ -42,7 +42,7 @@ std::vector<gp::Individual> score(const gp::Evaluator& e, const Config& config, 
   gp::Engine engine(config.gp, e, 2);
   gp::FitnessCache cache;
   int simulated = 0;
-  return engine.evaluate(genomes, cache, simulated);
+  return engine.evaluate_population(genomes, cache, simulated);
 }
 
 TEST(ScoringSavings, RandomGenomesScoreTheSameWithAndWithoutThem) {

@@ -149,7 +149,7 @@ TEST(Tasks, InvalidTrialsScoreZeroInEveryTask) {
   for (const std::vector<std::string>& sets : std::vector<std::vector<std::string>>{
            {}, {"fitness.task=forward"}, {"fitness.task=head"}, {"fitness.task=tunnel", "world.name=tunnel"}}) {
     NanAfter10 nan;
-    auto r = evaluate(load_config({}, sets), nan);
+    auto r = scored_trial(load_config({}, sets), nan);
     EXPECT_FALSE(r.valid);
     EXPECT_EQ(r.fitness, 0.0);
     EXPECT_TRUE(r.extra.empty());
@@ -157,7 +157,7 @@ TEST(Tasks, InvalidTrialsScoreZeroInEveryTask) {
 }
 
 sim::TrialResult eval_file(const std::string& genome, const std::vector<std::string>& sets) {
-  return evaluate(load_config({}, sets), gp::read_genome_file(kGenomes + genome));
+  return scored_trial(load_config({}, sets), gp::read_genome_file(kGenomes + genome));
 }
 
 TEST(Tasks, TheConfirmingTrialKeepsTheLowerFitnessAndBothFigures) {
@@ -175,8 +175,8 @@ TEST(Tasks, TheConfirmingTrialKeepsTheLowerFitnessAndBothFigures) {
 TEST(Tasks, TheCoilThatWonUnderTheWholeTrialMeasureIsWorthLittleUnderTheDefaults) {
   const auto coil = gp::read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/tests/data/coil_posture.xml");
   // The physics of that run: 10 sub-steps, the default then.
-  const auto seed_measure = evaluate(load_config({}, {kWholeTrial, "fitness.confirm_finer=0", "physics.substeps=10"}), coil);
-  const auto defaults = evaluate(load_config(), coil);
+  const auto seed_measure = scored_trial(load_config({}, {kWholeTrial, "fitness.confirm_finer=0", "physics.substeps=10"}), coil);
+  const auto defaults = scored_trial(load_config(), coil);
   const auto sidewinder = eval_file("sidewinding.xml", {});
   EXPECT_GT(seed_measure.fitness, 20.0);  // what the first full run's best scored: 26.1
   EXPECT_LT(defaults.fitness, 5.0);

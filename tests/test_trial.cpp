@@ -20,7 +20,7 @@ namespace {
 const std::string kGenomes = std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/";
 
 sim::TrialResult eval_file(const std::string& name, const std::vector<std::string>& sets = {}) {
-  return tasks::evaluate(load_config({}, sets), gp::read_genome_file(kGenomes + name));
+  return tasks::scored_trial(load_config({}, sets), gp::read_genome_file(kGenomes + name));
 }
 
 bool same(const sim::TrialResult& a, const sim::TrialResult& b) {
@@ -113,7 +113,7 @@ TEST_P(WhippingControllers, CannotFly) {
   const auto [vertical, scale] = GetParam();
   const Config config = load_config({}, {"fitness.confirm_finer=0"});
   for (double c = 0.0; c <= 2.0; c += 0.25) {
-    auto r = tasks::evaluate(config, whip(c, scale, vertical));
+    auto r = tasks::scored_trial(config, whip(c, scale, vertical));
     EXPECT_FALSE(r.valid && r.fitness > 10.0) << "c=" << c << " fitness " << r.fitness;
     EXPECT_LT(r.max_com_rise, 0.6) << "c=" << c;
   }
@@ -128,7 +128,7 @@ TEST(Trial, LaunchesOfLightBodiesAreFlaggedAndScoreZero) {
   Config light = load_config({}, {"body.segment_mass=0.034"});
   int launches = 0;
   for (double c = 0.0; c <= 2.0; c += 0.25) {
-    auto r = tasks::evaluate(light, whip(c, 1.0, true));
+    auto r = tasks::scored_trial(light, whip(c, 1.0, true));
     if (!r.valid) {
       ++launches;
       EXPECT_EQ(r.fitness, 0.0);

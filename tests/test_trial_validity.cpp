@@ -30,7 +30,7 @@ struct Frames : sim::FrameSink {
 
 TEST(TrialValidity, TheBoundingWaveIsALaunchOnFlatGround) {
   auto wave = bounding_wave();
-  const auto r = tasks::evaluate(load_config(), wave);
+  const auto r = tasks::scored_trial(load_config(), wave);
   EXPECT_FALSE(r.valid);
   EXPECT_EQ(r.flags, std::vector<std::string>{"launch"});
   EXPECT_EQ(r.fitness, 0.0);
@@ -81,8 +81,8 @@ TEST(TrialValidity, ALaunchedTrialEndsWhereItWasDecidedWithItsFullLengthResult) 
 TEST(TrialValidity, InObstacleWorldsTheLaunchRuleIsJudgedOnFlatGround) {
   const gp::Genome g = gp::read_genome_file(kGenomes + "evolved_sidewinding.xml");
   for (const char* world : {"world.name=boxes", "world.name=pen"}) {
-    const auto flat = tasks::evaluate(load_config({}, {world, "physics.substeps=10"}), g);
-    const auto in_trial = tasks::evaluate(load_config({}, {world, "physics.substeps=10", "validity.launch_world=trial"}), g);
+    const auto flat = tasks::scored_trial(load_config({}, {world, "physics.substeps=10"}), g);
+    const auto in_trial = tasks::scored_trial(load_config({}, {world, "physics.substeps=10", "validity.launch_world=trial"}), g);
     EXPECT_TRUE(flat.valid) << world;
     EXPECT_GT(flat.fitness, 0.0) << world;
     EXPECT_FALSE(in_trial.valid) << world;
@@ -93,7 +93,7 @@ TEST(TrialValidity, InObstacleWorldsTheLaunchRuleIsJudgedOnFlatGround) {
 TEST(TrialValidity, AGaitThatLaunchesOnFlatGroundIsInvalidInEveryObstacleWorld) {
   for (const char* world : {"world.name=burial", "world.name=rugged"}) {
     auto wave = bounding_wave();
-    const auto r = tasks::evaluate(load_config({}, {world}), wave);
+    const auto r = tasks::scored_trial(load_config({}, {world}), wave);
     EXPECT_FALSE(r.valid) << world;
     EXPECT_EQ(r.fitness, 0.0) << world;
     EXPECT_EQ(r.flags, std::vector<std::string>{"flat:launch"}) << world;
@@ -103,7 +103,7 @@ TEST(TrialValidity, AGaitThatLaunchesOnFlatGroundIsInvalidInEveryObstacleWorld) 
 TEST(TrialValidity, AnInvalidConfirmingTrialIsFlaggedConfirmFlag) {
   // Rugged world 2 with the launch rule in the trial, at 10 sub-steps: the evolved sidewinder's first
   // trial is valid, its confirming trial at 2x sub-steps launches.
-  const auto r = tasks::evaluate(load_config({}, {"world.name=rugged", "world.seed=2", "physics.substeps=10",
+  const auto r = tasks::scored_trial(load_config({}, {"world.name=rugged", "world.seed=2", "physics.substeps=10",
                                                   "validity.launch_world=trial"}),
                                  gp::read_genome_file(kGenomes + "evolved_sidewinding.xml"));
   EXPECT_FALSE(r.valid);

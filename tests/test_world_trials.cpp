@@ -19,7 +19,7 @@ const gp::Genome& sidewinder() {
 }
 
 sim::TrialResult run(const std::vector<std::string>& sets, sim::FrameSink* sink = nullptr) {
-  return tasks::evaluate(load_config({}, sets), sidewinder(), sink);
+  return tasks::scored_trial(load_config({}, sets), sidewinder(), sink);
 }
 
 bool same(const sim::TrialResult& a, const sim::TrialResult& b) {

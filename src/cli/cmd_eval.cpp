@@ -36,7 +36,7 @@ void run_eval(const EvalOptions& o) {
   Config config = load_config(o.config.files, o.config.overrides, o.scenario.values());
   gp::Genome genome = gp::read_genome_file(o.genome);
   report::Recorder recorder;  // with --loop: the trial's frames (a sink observes; it changes nothing)
-  const sim::TrialResult r = tasks::evaluate(config, genome, o.loop ? &recorder : nullptr);
+  const sim::TrialResult r = tasks::scored_trial(config, genome, o.loop ? &recorder : nullptr);
   std::optional<report::LoopShape> loop;
   if (o.loop) {
     report::Recording recording;

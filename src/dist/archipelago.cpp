@@ -53,7 +53,7 @@ std::vector<MigrationRecord> migrate(const World& w, const IslandSettings& s, co
   const auto start = std::chrono::steady_clock::now();
   std::set<std::string> known;
   for (const auto& [key, result] : state.cache) known.insert(key);
-  const std::vector<gp::Individual> ranked = engine.evaluate(state.population, state.cache, cost.trials);
+  const std::vector<gp::Individual> ranked = engine.evaluate_population(state.population, state.cache, cost.trials);
 
   std::vector<std::string> texts = emigrants(ranked, s.migrants);
   if (w.rank == 0 && !texts.empty() && corrupt_migrant_requested()) texts.front() = corrupted(texts.front());

@@ -51,7 +51,7 @@ void adaptation_experiment(const ExperimentOptions& o, const Config& config, Sum
                           {{"source", gaits[i].genome_path}});
   }
   std::vector<std::function<sim::TrialResult()>> jobs;
-  for (const auto& g : genomes) jobs.push_back([&config, &g] { return tasks::evaluate(config, g); });
+  for (const auto& g : genomes) jobs.push_back([&config, &g] { return tasks::scored_trial(config, g); });
   const auto healthy_results = run_trials(jobs, o.threads);
   double healthy = 0, healthy_velocity = 0;  // of the fittest healthy gait
   for (const auto& r : healthy_results)

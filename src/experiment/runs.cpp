@@ -64,7 +64,7 @@ Config fine_step_config(const Config& config) {
 }
 
 double fine_step_fitness(const Config& config, const std::string& genome_path) {
-  return tasks::evaluate(fine_step_config(config), gp::read_genome_file(genome_path)).fitness;
+  return tasks::scored_trial(fine_step_config(config), gp::read_genome_file(genome_path)).fitness;
 }
 
 double joint_spread(const Config& config, const std::string& genome_path) {

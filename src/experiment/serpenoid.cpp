@@ -87,7 +87,7 @@ gp::Genome serpenoid_genome(const sim::SerpenoidParams& p) {
 }
 
 sim::TrialResult score_serpenoid(const Config& config, const gp::Genome& genome) {
-  return tasks::evaluate(config, genome);
+  return tasks::scored_trial(config, genome);
 }
 
 std::string serpenoid_params_text(const sim::SerpenoidParams& p) {
@@ -127,7 +127,7 @@ SerpenoidSearch tune_serpenoid(const Config& config, int levels, int threads, co
   order.resize(std::min(order.size(), kRechecked));
   const Config fine = fine_step_config(config);
   jobs.clear();
-  for (std::size_t i : order) jobs.push_back([&fine, &genomes, i] { return tasks::evaluate(fine, genomes[i]); });
+  for (std::size_t i : order) jobs.push_back([&fine, &genomes, i] { return tasks::scored_trial(fine, genomes[i]); });
   const auto fine_results = run_trials(jobs, threads);
   for (std::size_t k = 0; k < order.size(); ++k) search.grid[order[k]].fine_step_fitness = fine_results[k].fitness;
   search.tuned = order.front();

@@ -46,7 +46,7 @@ std::vector<std::string> on_grid_edge(const sim::SerpenoidParams& p, int levels)
 std::string serpenoid_genome_xml(const sim::SerpenoidParams& p);
 gp::Genome serpenoid_genome(const sim::SerpenoidParams& p);
 // How every serpenoid gait is scored, by the grid and by the optimizer (experiment/serpenoid_optimizer.h):
-// as the GP scores an evolved genome (tasks::evaluate under `config`, its confirming trial included).
+// as the GP scores an evolved genome (tasks::scored_trial under `config`, its confirming trial included).
 sim::TrialResult score_serpenoid(const Config& config, const gp::Genome& genome);
 // "amp_h 0.350, amp_v 0.600, omega_t 0.400/step, omega_s 1.200/joint, phase 1.571"
 std::string serpenoid_params_text(const sim::SerpenoidParams& p);

@@ -54,7 +54,7 @@ OptimizerSeedRun run_seed(const Config& config, const OptimizerSettings& setting
       maximize(objective, box, settings.trials, static_cast<unsigned long>(seed), settings.algorithm);
   if (static_cast<int>(m.best) + 1 != run.best_trial) throw std::logic_error("serpenoid optimizer: best trial mismatch");
   run.best.fine_step_fitness =
-      tasks::evaluate(fine_step_config(config), serpenoid_genome(run.best.params)).fitness;
+      tasks::scored_trial(fine_step_config(config), serpenoid_genome(run.best.params)).fitness;
   return run;
 }
 

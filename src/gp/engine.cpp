@@ -19,11 +19,11 @@ RunState new_run(const GpParams& gp, std::vector<Genome> seeds) {
   return state;
 }
 
-Engine::Engine(const GpParams& gp, Evaluator evaluate, int threads)
-    : gp_(gp), evaluate_(std::move(evaluate)), parallel_(threads) {}
+Engine::Engine(const GpParams& gp, Evaluator evaluator, int threads)
+    : gp_(gp), evaluator_(std::move(evaluator)), parallel_(threads) {}
 
-std::vector<Individual> Engine::evaluate(const std::vector<Genome>& population, FitnessCache& cache, int& simulated,
-                                         int* confirmed) {
+std::vector<Individual> Engine::evaluate_population(const std::vector<Genome>& population, FitnessCache& cache,
+                                                    int& simulated, int* confirmed) {
   std::vector<Individual> pop(population.size());
   std::vector<const Genome*> todo;  // distinct genomes not in the cache, first occurrence first
   std::vector<std::pair<std::string, const Genome*>> distinct;  // every distinct genome, first occurrence first
@@ -39,12 +39,12 @@ std::vector<Individual> Engine::evaluate(const std::vector<Genome>& population, 
   // Confirming every genome (confirm_top = 1): each genome's confirming trial follows its first in the same
   // job, so the two threads share one batch with one tail instead of two (docs/PERFORMANCE.md "Parallel
   // efficiency"); the results are the same as confirming in rounds.
-  const bool confirm_all = evaluate_.pending && evaluate_.confirm_top >= 1.0;
+  const bool confirm_all = evaluator_.pending && evaluator_.confirm_top >= 1.0;
   std::vector<char> confirmed_now(todo.size(), 0);
   const auto results = parallel_.map<sim::TrialResult>(todo.size(), [&](std::size_t k) {
-    sim::TrialResult r = evaluate_.first(*todo[k]);
-    if (confirm_all && evaluate_.pending(r)) {
-      r = evaluate_.confirm(*todo[k], r);
+    sim::TrialResult r = evaluator_.first(*todo[k]);
+    if (confirm_all && evaluator_.pending(r)) {
+      r = evaluator_.confirm(*todo[k], r);
       confirmed_now[k] = 1;
     }
     return r;
@@ -59,10 +59,10 @@ std::vector<Individual> Engine::evaluate(const std::vector<Genome>& population, 
 }
 
 int Engine::confirm(const std::vector<std::pair<std::string, const Genome*>>& keys, FitnessCache& cache) {
-  if (!evaluate_.pending || keys.empty()) return 0;
+  if (!evaluator_.pending || keys.empty()) return 0;
   // At least one place; 1.0 gives every place whatever the rounding.
   const std::size_t best = std::clamp<std::size_t>(
-      static_cast<std::size_t>(std::ceil(evaluate_.confirm_top * static_cast<double>(keys.size()) - 1e-9)), 1, keys.size());
+      static_cast<std::size_t>(std::ceil(evaluator_.confirm_top * static_cast<double>(keys.size()) - 1e-9)), 1, keys.size());
   int confirmations = 0;
   // Rounds: rank the distinct genomes by their current scores (a pending score is an upper bound: the
   // confirming trial can only lower it); confirm, in one parallel batch, the pending ones among the best
@@ -77,11 +77,11 @@ int Engine::confirm(const std::vector<std::pair<std::string, const Genome*>>& ke
     });
     std::vector<std::size_t> batch;
     for (std::size_t place = 0; place < std::min(best, order.size()); ++place)
-      if (evaluate_.pending(cache.at(keys[order[place]].first))) batch.push_back(order[place]);
+      if (evaluator_.pending(cache.at(keys[order[place]].first))) batch.push_back(order[place]);
     if (batch.empty()) return confirmations;
     const auto results = parallel_.map<sim::TrialResult>(batch.size(), [&](std::size_t k) {
       const auto& [key, genome] = keys[batch[k]];
-      return evaluate_.confirm(*genome, cache.at(key));
+      return evaluator_.confirm(*genome, cache.at(key));
     });
     for (std::size_t k = 0; k < batch.size(); ++k) cache[keys[batch[k]].first] = results[k];
     confirmations += static_cast<int>(batch.size());
@@ -92,7 +92,7 @@ bool Engine::run(RunState& state, const Observer& observer, const std::function<
   while (!state.stopped) {
     const auto start = std::chrono::steady_clock::now();
     int simulated = 0;
-    const std::vector<Individual> pop = evaluate(state.population, state.cache, simulated);
+    const std::vector<Individual> pop = evaluate_population(state.population, state.cache, simulated);
     const std::size_t best = ranking(pop).front();
     if (!state.best || better(pop[best].result, state.best->result)) {
       state.best = pop[best];

@@ -12,6 +12,7 @@
 #include "core/config.h"
 #include "gp/generation_stats.h"
 #include "gp/individual.h"
+#include "gp/evaluator.h"
 #include "gp/parallel_eval.h"
 #include "gp/rng.h"
 #include "gp/termination.h"
@@ -44,7 +45,7 @@ class Engine {
   // the generation just evaluated; history.back() is its row.
   using Observer = std::function<void(const RunState&, std::span<const Individual> evaluated)>;
 
-  Engine(const GpParams& gp, Evaluator evaluate, int threads);
+  Engine(const GpParams& gp, Evaluator evaluator, int threads);
 
   // Runs generations until a termination rule fires (returns true) or, checked after each generation,
   // stop_requested() is true (returns false; `state` then continues exactly where it stopped).
@@ -54,15 +55,15 @@ class Engine {
   // (each distinct genome once) and added to the cache, then the confirming trials the ranking needs
   // (Evaluator::confirm_top) run and their results replace the cached first trials. `simulated`
   // receives how many genomes had their first trial; `confirmed`, if given, how many confirming trials ran.
-  std::vector<Individual> evaluate(const std::vector<Genome>& population, FitnessCache& cache, int& simulated,
-                                   int* confirmed = nullptr);
+  std::vector<Individual> evaluate_population(const std::vector<Genome>& population, FitnessCache& cache,
+                                              int& simulated, int* confirmed = nullptr);
 
  private:
-  // Runs the confirming trials of evaluate() over the distinct genomes `keys` (first occurrence first).
+  // Runs the confirming trials of evaluate_population() over the distinct genomes `keys` (first occurrence first).
   int confirm(const std::vector<std::pair<std::string, const Genome*>>& keys, FitnessCache& cache);
 
   GpParams gp_;
-  Evaluator evaluate_;
+  Evaluator evaluator_;
   ParallelRunner parallel_;
 };
 

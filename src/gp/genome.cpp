@@ -111,7 +111,7 @@ bool well_formed(const Expr& e, Gene g) {
 
 double protected_div(double x, double y) { return std::abs(y) < 1e-9 ? 1.0 : x / y; }
 
-double evaluate(const Expr& e, double time, double segment_id, double adf) {
+double evaluate_expression(const Expr& e, double time, double segment_id, double adf) {
   // Walking the prefix array backwards visits every node after its children, so a plain value stack
   // suffices; the first child's value ends up on top. Small trees use a stack buffer (no allocation in
   // the trial's inner loop), larger ones a vector.
@@ -126,7 +126,7 @@ double evaluate(const Expr& e, double time, double segment_id, double adf) {
   std::size_t sp = 0;
   for (auto it = e.nodes.rbegin(); it != e.nodes.rend(); ++it) {
     const auto k = static_cast<std::size_t>(arity(it->op));
-    if (sp < k) throw std::invalid_argument("gp::evaluate: malformed tree");
+    if (sp < k) throw std::invalid_argument("gp::evaluate_expression: malformed tree");
     const double a = k >= 1 ? stack[sp - 1] : 0.0;  // first child
     const double b = k == 2 ? stack[sp - 2] : 0.0;  // second child
     sp -= k;
@@ -146,7 +146,7 @@ double evaluate(const Expr& e, double time, double segment_id, double adf) {
     }
     stack[sp++] = r;
   }
-  if (sp != 1) throw std::invalid_argument("gp::evaluate: malformed tree");
+  if (sp != 1) throw std::invalid_argument("gp::evaluate_expression: malformed tree");
   return stack[0];
 }
 

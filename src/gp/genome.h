@@ -52,7 +52,7 @@ bool well_formed(const Expr& e, Gene g);
 double protected_div(double x, double y);
 
 // Evaluates e at (time, segment_ID); `adf` is the value an ADF terminal takes (GenH at the same point).
-double evaluate(const Expr& e, double time, double segment_id, double adf = 0.0);
+double evaluate_expression(const Expr& e, double time, double segment_id, double adf = 0.0);
 
 // A canonical text of the genome (S-expression with exact constants), used as a cache key and in logs.
 std::string canonical(const Genome& g);

@@ -24,9 +24,9 @@ void GenomeController::desired_angles(int t, std::span<double> h, std::span<doub
   for (std::size_t j = 0; j < h.size(); ++j) {
     const double segment = static_cast<double>(j) + binding_.segment_id_offset;
     // ADF is GenH's raw value, before the non-finite guard: the seed equates ADF with GenH itself.
-    const double raw_h = evaluate(genome_.h, time, segment);
+    const double raw_h = evaluate_expression(genome_.h, time, segment);
     h[j] = finite_or_zero(raw_h);
-    v[j] = finite_or_zero(evaluate(genome_.v, time, segment, raw_h));
+    v[j] = finite_or_zero(evaluate_expression(genome_.v, time, segment, raw_h));
   }
 }
 

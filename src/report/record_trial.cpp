@@ -7,7 +7,7 @@ namespace snakebot::report {
 
 Recording record_trial(const Config& config, const gp::Genome& genome, const std::string& genome_name) {
   Recorder recorder;
-  const sim::TrialResult result = tasks::evaluate(config, genome, &recorder);
+  const sim::TrialResult result = tasks::scored_trial(config, genome, &recorder);
   Recording r;
   r.genome = genome_name;
   r.control_hz = config.trial.control_hz;

@@ -1,5 +1,5 @@
 #pragma once
-// Recording one trial of a genome: the trial of seed Fig. 2 (tasks::evaluate) with a Recorder attached.
+// Recording one trial of a genome: the trial of seed Fig. 2 (tasks::scored_trial) with a Recorder attached.
 #include <string>
 
 #include "core/config.h"

@@ -105,13 +105,13 @@ gp::TerminalBinding terminal_binding(const Config& config) {
           .time_per_step = config.genome.time == "seconds" ? 1.0 / config.trial.control_hz : 1.0};
 }
 
-sim::TrialResult evaluate(const Config& config, sim::Controller& controller, sim::FrameSink* sink,
-                          sim::TrialOptions options) {
+sim::TrialResult scored_trial(const Config& config, sim::Controller& controller, sim::FrameSink* sink,
+                              sim::TrialOptions options) {
   return confirmed(config, controller, run_and_score(config, controller, sink, options));
 }
 
-sim::TrialResult evaluate(const Config& config, const gp::Genome& genome, sim::FrameSink* sink,
-                          sim::TrialOptions options) {
+sim::TrialResult scored_trial(const Config& config, const gp::Genome& genome, sim::FrameSink* sink,
+                              sim::TrialOptions options) {
   gp::GenomeController controller(genome, terminal_binding(config));
   sim::TrialResult first = first_genome_trial(config, controller, sink, options);
   return confirmed(config, controller, std::move(first));

@@ -1,6 +1,7 @@
 #pragma once
-// The fitness evaluation of seed Fig. 2: run the trial in the config's world with its damage
-// (sim::Scene), score it by the config's task (tasks::make_task, docs/TASKS.md).
+// The fitness evaluation of seed Fig. 2: scored_trial runs the trial in the config's world with its damage
+// (sim::Scene) and scores it by the config's task (tasks::make_task, docs/TASKS.md). The engine's
+// gp::Engine::evaluate_population scores a whole population through it (genome_evaluator).
 //
 // Launch in obstacle worlds: with validity.launch_world = "flat", a trial in boxes, burial, rugged or pen
 // is run without the launch rule, and the gait is judged by it in a trial of its own on flat ground (same
@@ -18,32 +19,32 @@
 #include "core/config.h"
 #include "gp/genome.h"
 #include "gp/genome_controller.h"
-#include "gp/parallel_eval.h"
+#include "gp/evaluator.h"
 #include "sim/controller.h"
 #include "sim/trial.h"
 
 namespace snakebot::tasks {
 
-// Any controller (hand-designed gaits and postures, tests). Its desired angles must depend on (t, j) only:
-// the confirming trial asks it again.
 // The binding of the genome's terminals the config's [genome] section names.
 gp::TerminalBinding terminal_binding(const Config& config);
 
-sim::TrialResult evaluate(const Config& config, sim::Controller& controller, sim::FrameSink* sink = nullptr,
-                          sim::TrialOptions options = {});
+// Any controller (hand-designed gaits and postures, tests). Its desired angles must depend on (t, j) only:
+// the confirming trial asks it again.
+sim::TrialResult scored_trial(const Config& config, sim::Controller& controller, sim::FrameSink* sink = nullptr,
+                              sim::TrialOptions options = {});
 // A genome: its controller, and the count of its non-finite outputs (in the first trial) in the result.
-sim::TrialResult evaluate(const Config& config, const gp::Genome& genome, sim::FrameSink* sink = nullptr,
-                          sim::TrialOptions options = {});
+sim::TrialResult scored_trial(const Config& config, const gp::Genome& genome, sim::FrameSink* sink = nullptr,
+                              sim::TrialOptions options = {});
 
-// The two halves of evaluate(genome), for evolution's lazy confirmation (gp::Evaluator):
+// The two halves of scored_trial(genome), for evolution's lazy confirmation (gp::Evaluator):
 // the first trial, scored;
 sim::TrialResult first_trial(const Config& config, const gp::Genome& genome, sim::TrialOptions options = {});
 // whether `first` still waits for its confirming trial (a valid trial scoring above 0, not yet confirmed);
 bool confirmation_pending(const Config& config, const sim::TrialResult& first);
-// the result of evaluate(genome) given the first trial's result.
+// the result of scored_trial(genome) given the first trial's result.
 sim::TrialResult confirm(const Config& config, const gp::Genome& genome, const sim::TrialResult& first);
 
-// gp::Engine's scoring of genomes by the config: evaluate(), confirmed down to fitness.confirm_top.
+// gp::Engine's scoring of genomes by the config: scored_trial(), confirmed down to fitness.confirm_top.
 gp::Evaluator genome_evaluator(const Config& config);
 
 }  // namespace snakebot::tasks

@@ -1,0 +1,36 @@
+#pragma once
+// How gp::Engine scores a genome: the trial function(s) it is given, kept apart from the engine and the
+// runner so that the tasks layer (tasks::genome_evaluator) can build one without either.
+#include <functional>
+#include <type_traits>
+#include <utility>
+
+#include "gp/genome.h"
+#include "sim/trial.h"
+
+namespace snakebot::gp {
+
+// One trial of one genome; must be safe to call from several threads at once (tasks::scored_trial is).
+using TrialFunction = std::function<sim::TrialResult(const Genome&)>;
+
+// How the engine scores a genome (docs/TASKS.md "Confirming trial", docs/PERFORMANCE.md). A genome's
+// score is its first trial, lowered by a confirming trial when `pending` says the first one still needs
+// it; the confirming trial can only lower the fitness or make it invalid. The engine runs confirming
+// trials lazily: in the order of the generation's ranking, only until its best confirm_top share of
+// distinct genomes (at least one) are all confirmed — whoever is still pending then ranks below them
+// whatever its confirming trial would give. confirm_top = 1 confirms every pending genome (every result
+// exact).
+struct Evaluator {
+  TrialFunction first;
+  std::function<bool(const sim::TrialResult&)> pending;  // empty: nothing ever needs confirming
+  std::function<sim::TrialResult(const Genome&, const sim::TrialResult& first)> confirm;
+  double confirm_top = 1.0;
+
+  Evaluator() = default;
+  // A single trial that is the whole score (tests, fakes).
+  template <class F>
+    requires std::is_invocable_r_v<sim::TrialResult, F, const Genome&>
+  Evaluator(F whole) : first(std::move(whole)) {}  // NOLINT(google-explicit-constructor)
+};
+
+}  // namespace snakebot::gp
