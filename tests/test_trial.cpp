@@ -12,6 +12,7 @@
 #include "gp/genome_xml.h"
 #include "sim/reference_gaits.h"
 #include "sim/trial.h"
+#include "support/fixtures.h"
 #include "tasks/evaluate.h"
 
 namespace snakebot {
@@ -192,13 +193,7 @@ TEST(Trial, DesiredAnglesBeyondTheStopsAreClamped) {
 }
 
 TEST(Trial, SinkSeesEveryControlStep) {
-  struct Count : sim::FrameSink {
-    int frames = 0, segments = 0;
-    void frame(const sim::Frame& f) override {
-      ++frames;
-      segments = static_cast<int>(f.position.size());
-    }
-  } count;
+  test::FrameCounter count;
   sim::ConstantController still(0, 0);
   sim::run_trial(load_config({}, {"trial.steps=30"}), still, &count);
   EXPECT_EQ(count.frames, 31);

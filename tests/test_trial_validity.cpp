@@ -10,6 +10,7 @@
 #include "gp/genome_xml.h"
 #include "sim/reference_gaits.h"
 #include "sim/trial.h"
+#include "support/fixtures.h"
 #include "tasks/evaluate.h"
 
 namespace snakebot {
@@ -22,11 +23,6 @@ const std::string kGenomes = std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/";
 sim::SerpenoidController bounding_wave() {
   return sim::SerpenoidController({0.8, 0.0, 2 * std::numbers::pi * 1.6 * 0.05, 0.8, 0.0});
 }
-
-struct Frames : sim::FrameSink {
-  int count = 0;
-  void frame(const sim::Frame&) override { ++count; }
-};
 
 TEST(TrialValidity, TheBoundingWaveIsALaunchOnFlatGround) {
   auto wave = bounding_wave();
@@ -61,7 +57,7 @@ TEST(TrialValidity, TheRiseRuleAloneFlagsALaunch) {
 TEST(TrialValidity, ALaunchedTrialEndsWhereItWasDecidedWithItsFullLengthResult) {
   const Config config = load_config();
   auto early = bounding_wave(), whole = bounding_wave();
-  Frames seen_early, seen_whole;
+  test::FrameCounter seen_early, seen_whole;
   const auto a = sim::run_trial(config, early, &seen_early);
   const auto b = sim::run_trial(config, whole, &seen_whole, {.to_full_length = true});
   EXPECT_EQ(a.flags, std::vector<std::string>{"launch"});
@@ -71,8 +67,8 @@ TEST(TrialValidity, ALaunchedTrialEndsWhereItWasDecidedWithItsFullLengthResult) 
   EXPECT_EQ(a.heading_deg, b.heading_deg);
   EXPECT_EQ(a.velocity, b.velocity);
   EXPECT_EQ(a.max_airborne_s, b.max_airborne_s);
-  EXPECT_EQ(seen_whole.count, config.trial.steps + 1);  // a replay still sees the whole trial
-  EXPECT_LT(seen_early.count, seen_whole.count / 2);     // the launch comes early: most of the trial is saved
+  EXPECT_EQ(seen_whole.frames, config.trial.steps + 1);  // a replay still sees the whole trial
+  EXPECT_LT(seen_early.frames, seen_whole.frames / 2);     // the launch comes early: most of the trial is saved
 }
 
 // The evolved sidewinder (valid on flat ground) falls off the piles of boxes world 1 and hops off the
