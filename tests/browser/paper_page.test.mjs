@@ -3,58 +3,29 @@
 // Runs a tiny `snakebot experiment paper` into OUT_DIR/paper, opens its paper.html from file:// in headless
 // Debian Chromium and checks that every section of the seed's Section 3 is there with its verdicts, figures
 // and plots, that the best gaits' replay links lead to files that exist, that the page fetches nothing and
-// logs no errors. Keeps a screenshot in OUT_DIR.
+// logs no errors. Keeps a screenshot in OUT_DIR. Set-up: support.mjs.
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { existsSync, rmSync } from 'node:fs';
-import { createRequire } from 'node:module';
-import { dirname, join, resolve } from 'node:path';
-import { fileURLToPath, pathToFileURL } from 'node:url';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
 
-const [binary, sourceDir, outArg] = process.argv.slice(2);
-if (!outArg) {
-  console.error('usage: node paper_page.test.mjs SNAKEBOT_BINARY SOURCE_DIR OUT_DIR');
-  process.exit(2);
-}
-const outDir = resolve(outArg);
-const CHROMIUM = '/usr/bin/chromium';
-if (!existsSync(CHROMIUM)) {
-  console.error(`${CHROMIUM} is missing: apt-get install chromium (README, set-up)`);
-  process.exit(1);
-}
-const { chromium } = createRequire(join(sourceDir, 'web', 'package.json'))('playwright-core');
-const CHROMIUM_ARGS = ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+import { checks, launchBrowser, openPage, parseArgs } from './support.mjs';
+
+const { binary, sourceDir, outDir } = parseArgs('paper_page.test.mjs');
 
 const paperDir = join(outDir, 'paper');
 rmSync(paperDir, { recursive: true, force: true });
-execFileSync(resolve(binary), ['experiment', 'paper', '--out', paperDir, '--grid-levels', '1', '--threads', '2',
+execFileSync(binary, ['experiment', 'paper', '--out', paperDir, '--grid-levels', '1', '--threads', '2',
   '--quiet', '--set', 'gp.population=12', '--set', 'gp.generations=1', '--set', 'trial.steps=20',
   '--set', 'world.box_count=8', '--set', 'world.rugged_count=10'], { stdio: 'inherit' });
 
 const SECTIONS = ['sidewinding', 'forward', 'tunnel', 'head', 'robustness', 'adaptation', 'serpenoid'];
-const browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS });
-let failed = false;
-async function check(name, body) {
-  try {
-    await body();
-    console.log(`ok    ${name}`);
-  } catch (e) {
-    failed = true;
-    console.log(`FAIL  ${name}\n${e.stack || e}`);
-  }
-}
+const browser = await launchBrowser(sourceDir);
+const { check, failed } = checks();
 
-const page = await browser.newPage({ viewport: { width: 1300, height: 1000 } });
-const problems = [];
-page.on('console', (m) => { if (m.type() === 'error') problems.push(`console error: ${m.text()}`); });
-page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
-page.on('request', (r) => {
-  if (!/^(file|data|blob):/.test(r.url())) problems.push(`network request: ${r.url()}`);
-});
 const pagePath = join(paperDir, 'paper.html');
-await page.goto(pathToFileURL(pagePath).href);
-await page.waitForLoadState('load');
+const { page, problems } = await openPage(browser, pagePath, { viewport: { width: 1300, height: 1000 } });
 
 await check('every section of the seed\'s Section 3 is on the page, in the paper\'s order', async () => {
   const ids = await page.$$eval('section.paper-section', (s) => s.map((e) => e.id));
@@ -97,5 +68,5 @@ await check('no network, no console errors', async () => {
 
 await page.screenshot({ path: join(outDir, 'paper.png'), fullPage: false });
 await browser.close();
-if (failed) process.exit(1);
+if (failed()) process.exit(1);
 console.log(`paper page: ${pagePath}`);

@@ -3,37 +3,19 @@
 // Writes a replay of genomes/sidewinding.xml into OUT_DIR, opens its report.html from file:// in headless
 // Debian Chromium (software WebGL) and checks that the 3D view draws, that the scrub bar moves the body,
 // that play/pause and the orbit camera work, that the page fetches nothing and logs no errors, and that
-// obstacles in the recording's world are drawn. Keeps screenshots in OUT_DIR.
+// obstacles in the recording's world are drawn. Keeps screenshots in OUT_DIR. Set-up: support.mjs.
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { existsSync, readFileSync, writeFileSync } from 'node:fs';
-import { createRequire } from 'node:module';
-import { join, resolve } from 'node:path';
-import { pathToFileURL } from 'node:url';
+import { readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
 
-const [binary, sourceDir, outArg] = process.argv.slice(2);
-if (!outArg) {
-  console.error('usage: node report_page.test.mjs SNAKEBOT_BINARY SOURCE_DIR OUT_DIR');
-  process.exit(2);
-}
-const outDir = resolve(outArg);
-const CHROMIUM = '/usr/bin/chromium';
-if (!existsSync(CHROMIUM)) {
-  console.error(`${CHROMIUM} is missing: apt-get install chromium (README, set-up)`);
-  process.exit(1);
-}
-// playwright-core comes from web/node_modules (npm ci --prefix web), like three.js.
-const { chromium } = createRequire(join(sourceDir, 'web', 'package.json'))('playwright-core');
+import { WEBGL_ARGS, checks, launchBrowser, openPage, parseArgs } from './support.mjs';
 
-// As cpp.md says for this machine: no sandbox as root, no background traffic on a closed network, and
-// SwiftShader for WebGL without a GPU.
-const CHROMIUM_ARGS = ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync',
-  '--use-angle=swiftshader', '--enable-unsafe-swiftshader'];
+const { binary, sourceDir, outDir } = parseArgs('report_page.test.mjs');
 
 const replayDir = join(outDir, 'replay');
 // From the source directory, so that the page is titled with the repository path of the genome.
-execFileSync(resolve(binary), ['replay', 'genomes/sidewinding.xml', '--out', replayDir],
+execFileSync(binary, ['replay', 'genomes/sidewinding.xml', '--out', replayDir],
              { cwd: sourceDir, stdio: 'inherit' });
 const pagePath = join(replayDir, 'report.html');
 const recording = JSON.parse(readFileSync(join(replayDir, 'recording.json'), 'utf8'));
@@ -55,32 +37,14 @@ function withObstacles(html) {
 const obstaclesPath = join(outDir, 'obstacles.html');
 writeFileSync(obstaclesPath, withObstacles(readFileSync(pagePath, 'utf8')));
 
-const browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS });
-let failed = false;
-async function check(name, body) {
-  try {
-    await body();
-    console.log(`ok    ${name}`);
-  } catch (e) {
-    failed = true;
-    console.log(`FAIL  ${name}\n${e.stack || e}`);
-  }
-}
+const browser = await launchBrowser(sourceDir, WEBGL_ARGS);
+const { check, failed } = checks();
 
-// Opens `path` and records console errors, uncaught exceptions and any request that leaves the file.
-async function open(path) {
-  const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
-  const problems = [];
-  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console error: ${m.text()}`); });
-  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
-  page.on('request', (r) => {
-    if (!/^(file|data|blob):/.test(r.url())) problems.push(`network request: ${r.url()}`);
-  });
-  await page.goto(pathToFileURL(path).href);
-  await page.waitForFunction(() => window.snakebotDebug && window.snakebotDebug.renders() > 2, null,
-                             { timeout: 60000 });
-  return { page, problems };
-}
+// Opens `path` once the 3D view has drawn a few frames.
+const open = (path) => openPage(browser, path, {
+  viewport: { width: 1280, height: 900 },
+  ready: () => window.snakebotDebug && window.snakebotDebug.renders() > 2,
+});
 
 // Luminance statistics of a PNG, decoded by the browser itself.
 async function pixelStats(page, png) {
@@ -213,5 +177,5 @@ await check('obstacles in the recording\'s world are drawn', async () => {
 });
 
 await browser.close();
-console.log(failed ? 'browser_report: FAILED' : `browser_report: passed (screenshots in ${outDir})`);
-process.exit(failed ? 1 : 0);
+console.log(failed() ? 'browser_report: FAILED' : `browser_report: passed (screenshots in ${outDir})`);
+process.exit(failed() ? 1 : 0);
