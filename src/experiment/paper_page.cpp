@@ -8,6 +8,7 @@
 #include "core/config.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "core/parse_number.h"
 #include "experiment/verdicts.h"
 #include "gp/genome_xml.h"
 #include "paper_page_html.h"
@@ -118,7 +119,8 @@ std::string figure(const std::string& id, const std::string& svg, const std::str
   return fmt::format("<figure id=\"{}\">\n{}<figcaption>{}</figcaption>\n</figure>\n", id, svg, html::escape(caption));
 }
 
-// The run of the section's runs table with the highest best fitness: DIR/NAME/<its run column>.
+// The run of the section's runs table with the highest best fitness: DIR/NAME/<its run column>. A best
+// fitness that is not a number is a UserError naming the file, the row and the text.
 std::optional<std::string> best_run(const std::string& dir, const SectionText& s, const nlohmann::json& summary) {
   const auto& tables = summary.at("tables");
   if (!tables.contains("runs")) return std::nullopt;
@@ -131,9 +133,15 @@ std::optional<std::string> best_run(const std::string& dir, const SectionText& s
   if (run_col == columns.size() || best_col == columns.size()) return std::nullopt;
   std::optional<std::string> run;
   double best = -1;
+  std::size_t number = 0;
   for (const auto& row : tables["runs"].at("rows")) {
-    const double f = std::stod(row.at(best_col).get<std::string>());
-    if (f > best) best = f, run = fmt::format("{}/{}/{}", dir, s.name, row.at(run_col).get<std::string>());
+    ++number;
+    const std::string text = row.at(best_col).get<std::string>();
+    const std::optional<double> f = parse_double(text);
+    if (!f)
+      throw UserError(fmt::format("{}/{}/summary.json: table runs, row {}, column best_fitness: not a number: {}", dir,
+                                  s.name, number, text));
+    if (*f > best) best = *f, run = fmt::format("{}/{}/{}", dir, s.name, row.at(run_col).get<std::string>());
   }
   return run;
 }
@@ -169,7 +177,11 @@ std::string section_html(const std::string& dir, const SectionText& s, const std
             "continues) it.</p>\n</section>\n";
     return body;
   }
-  body += figures_table(*summary);
+  try {
+    body += figures_table(*summary);
+  } catch (const nlohmann::json::exception& e) {
+    throw UserError(fmt::format("{}/{}/summary.json: not a summary: {}", dir, s.name, e.what()));
+  }
   if (*s.plot) {
     const std::optional<std::string> svg = try_read_file(fmt::format("{}/{}/{}", dir, s.name, s.plot));
     if (svg)
@@ -179,7 +191,11 @@ std::string section_html(const std::string& dir, const SectionText& s, const std
                                  std::string(s.name) == "adaptation" ? "12a" : "3a, 5a, 6a"))
               + "</div>\n";
   }
-  body += best_gait_block(dir, s, *summary);
+  try {
+    body += best_gait_block(dir, s, *summary);
+  } catch (const nlohmann::json::exception& e) {
+    throw UserError(fmt::format("{}/{}/summary.json: not a summary with a runs table: {}", dir, s.name, e.what()));
+  }
   body += fmt::format("<p class=\"hint\">All of this section: <a href=\"{0}/summary.md\">{0}/summary.md</a>.</p>\n</section>\n",
                       s.name);
   return body;

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/files.h"
+#include "core/parse_number.h"
 #include "experiment/paper_figures.h"
 #include "experiment/runs.h"
 #include "experiment/summary.h"
@@ -35,11 +36,9 @@ class SummaryTable {
   std::optional<double> number(std::size_t row, const std::string& column) const {
     const std::string& t = text(row, column);
     if (t.empty() || t == "n/a") return std::nullopt;
-    try {
-      return std::stod(t);
-    } catch (const std::exception&) {
-      throw UserError(fmt::format("{}: row {}, column {}: not a number: {}", where_, row + 1, column, t));
-    }
+    const std::optional<double> value = parse_double(t);
+    if (!value) throw UserError(fmt::format("{}: row {}, column {}: not a number: {}", where_, row + 1, column, t));
+    return value;
   }
 
  private:

@@ -1,13 +1,13 @@
 #include "report/history_csv.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <optional>
 #include <sstream>
 
 #include "core/error.h"
 #include "core/files.h"
+#include "core/parse_number.h"
 
 namespace snakebot::report {
 namespace {
@@ -40,11 +40,10 @@ std::vector<double> History::numbers(const std::string& column) const {
   std::vector<double> out;
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const std::string& field = rows[r][c];
-    double value = 0;
-    const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), value);
-    if (ec != std::errc() || end != field.data() + field.size() || !std::isfinite(value))
+    const std::optional<double> value = parse_double(field);
+    if (!value || !std::isfinite(*value))
       throw UserError(path + ":" + std::to_string(lines[r]) + ": " + column + " is not a number: '" + field + "'");
-    out.push_back(value);
+    out.push_back(*value);
   }
   return out;
 }
