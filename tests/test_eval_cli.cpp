@@ -4,6 +4,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/config.h"
+#include "gp/genome_xml.h"
+#include "report/gait_measures.h"
+#include "report/record_trial.h"
 #include "support/run_cli.h"
 
 namespace snakebot {
@@ -41,6 +45,14 @@ TEST(EvalCli, LoopMeasuresTheCentralSegmentsLoopOfTheSameTrial) {
   EXPECT_GT(loop.at("along_diameters").get<double>(), loop.at("up_diameters").get<double>());
   EXPECT_NEAR(loop.at("ratio").get<double>(),
               loop.at("up_diameters").get<double>() / loop.at("along_diameters").get<double>(), 1e-12);
+  // The loop of the recording `replay` makes (one recorder, report::Recorder), to the last bit.
+  const std::string path = kRoot + "/genomes/evolved_sidewinding.xml";
+  const Config config = load_config();
+  const report::LoopShape recorded = report::central_segment_loop(
+      report::record_trial(config, gp::read_genome_file(path), path), config.fitness.measure_from);
+  EXPECT_EQ(loop.at("up_diameters").get<double>(), recorded.up_diameters);
+  EXPECT_EQ(loop.at("along_diameters").get<double>(), recorded.along_diameters);
+  EXPECT_EQ(loop.at("ratio").get<double>(), recorded.ratio);
 }
 
 TEST(EvalCli, PlainOutputIsOneLine) {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <memory>
+#include <optional>
 
 #include "cli/commands.h"
 #include "cli/config_options.h"
@@ -35,16 +36,11 @@ std::string extras(const sim::TrialResult& r) {
 void run_eval(const EvalOptions& o) {
   Config config = load_config(o.config.files, o.config.overrides, o.scenario.values());
   gp::Genome genome = gp::read_genome_file(o.genome);
-  report::Recorder recorder;  // with --loop: the trial's frames (a sink observes; it changes nothing)
-  const sim::TrialResult r = tasks::scored_trial(config, genome, o.loop ? &recorder : nullptr);
+  std::optional<report::Recorder> recorder;  // with --loop: the trial recorded, as `replay` records it
+  if (o.loop) recorder.emplace(config, o.genome);
+  const sim::TrialResult r = tasks::scored_trial(config, genome, recorder ? &*recorder : nullptr);
   std::optional<report::LoopShape> loop;
-  if (o.loop) {
-    report::Recording recording;
-    recording.segments = config.body.segments;
-    recording.radius = config.body.radius;
-    recording.frames = recorder.take_frames();
-    loop = report::central_segment_loop(recording, config.fitness.measure_from);
-  }
+  if (recorder) loop = report::central_segment_loop(recorder->finish(r), config.fitness.measure_from);
   if (o.json) {
     nlohmann::ordered_json j = to_json(r);
     j["genome"] = o.genome;

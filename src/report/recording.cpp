@@ -7,6 +7,7 @@
 #include "core/limits.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "sim/trial_json.h"
 
 namespace snakebot::report {
 namespace {
@@ -70,6 +71,19 @@ sim::Obstacle read_obstacle(const ordered& j) {
 }
 
 }  // namespace
+
+Recorder::Recorder(const Config& config, std::string genome_name) {
+  recording_.genome = std::move(genome_name);
+  recording_.control_hz = config.trial.control_hz;
+  recording_.segments = config.body.segments;
+  recording_.radius = config.body.radius;
+  recording_.config_toml = to_toml(config);
+}
+
+Recording Recorder::finish(const sim::TrialResult& result) {
+  recording_.result = sim::to_json(result);  // the same object `eval --json` prints
+  return std::move(recording_);
+}
 
 sim::ObstaclePose Recording::obstacle_pose(std::size_t i, std::size_t k) const {
   if (!obstacles[i].dynamic) return {obstacles[i].position, obstacles[i].orientation};

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/config.h"
 #include "sim/obstacle.h"
 #include "sim/trial.h"
 
@@ -31,17 +32,20 @@ struct Recording {
   double diameter() const { return 2 * radius; }
 };
 
-// Keeps the obstacles and every frame of a trial.
+// The one recorder: attached to a trial run under `config` (the sink sees the trial; it changes nothing), it
+// keeps the obstacles and every frame, and finish() makes them, with the config and the trial's result, the
+// Recording. `snakebot replay`, the reports and `eval --loop` all record through it.
 class Recorder : public sim::FrameSink {
  public:
-  void obstacles(const std::vector<sim::Obstacle>& all) override { obstacles_ = all; }
-  void frame(const sim::Frame& f) override { frames_.push_back(f); }
-  std::vector<sim::Obstacle> take_obstacles() { return std::move(obstacles_); }
-  std::vector<sim::Frame> take_frames() { return std::move(frames_); }
+  // `genome_name` (usually the file's path) titles the figures and the page.
+  Recorder(const Config& config, std::string genome_name);
+  void obstacles(const std::vector<sim::Obstacle>& all) override { recording_.obstacles = all; }
+  void frame(const sim::Frame& f) override { recording_.frames.push_back(f); }
+  // The recording of the trial whose result is `result`; the frames move into it, so call it once.
+  Recording finish(const sim::TrialResult& result);
 
  private:
-  std::vector<sim::Obstacle> obstacles_;
-  std::vector<sim::Frame> frames_;
+  Recording recording_;
 };
 
 nlohmann::ordered_json to_json(const Recording& recording);
