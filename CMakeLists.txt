@@ -82,8 +82,15 @@ option(SNAKEBOT_TESTS "Build the tests" ON)
 if(SNAKEBOT_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
+  # tests/MODULE/FILE_test.cpp tests src/MODULE/FILE.* (its first line says which); tests/dist/ has its own
+  # binary below. tests/test_*.cpp: the trial, world and damage tests not yet moved.
   file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
+  foreach(module core sim gp tasks report experiment cli)
+    file(GLOB MODULE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${module}/*_test.cpp)
+    list(APPEND TEST_SOURCES ${MODULE_TEST_SOURCES})
+  endforeach()
   add_executable(snakebot_tests ${TEST_SOURCES})
+  target_include_directories(snakebot_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)  # "support/..." from any subdirectory
   target_link_libraries(snakebot_tests PRIVATE snakebot_lib GTest::gtest_main)
   target_compile_definitions(snakebot_tests PRIVATE SNAKEBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                              SNAKEBOT_BINARY="$<TARGET_FILE:snakebot>")
