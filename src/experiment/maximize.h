@@ -6,7 +6,7 @@
 //
 // Determinism: the points NLopt asks for depend only on `seed` (and on the values returned). NLopt's
 // generator (nlopt_srand) is thread-local in Debian's build (its state sits in the library's TLS
-// segment; tests/test_maximize.cpp runs one seed alone and beside others and compares bit for bit), so
+// segment; tests/experiment/maximize_test.cpp runs one seed alone and beside others and compares bit for bit), so
 // maximize() may run in several threads at once, each with its own seed, as long as each call stays on
 // one thread from start to end: the objective must not wait on tasks of the same thread pool (a TBB
 // worker waiting in a nested parallel loop could start another maximize() and reseed the generator).

@@ -1,5 +1,8 @@
 #pragma once
 // Fixtures that several test files share, each defined once.
+#include "core/config.h"
+#include "gp/genome_xml.h"
+#include "report/record_trial.h"
 #include "sim/trial.h"
 
 namespace snakebot::test {
@@ -14,5 +17,30 @@ struct FrameCounter : sim::FrameSink {
     segments = static_cast<int>(f.position.size());
   }
 };
+
+// A run's history.csv (the report and report-command tests).
+// The columns `evolve` writes (and one the report does not know), three generations, and a blank line,
+// which the reader skips.
+inline constexpr const char* kHistory =
+    "generation,best,mean,median,worst,evaluations,seconds,best_canonical\n"
+    "0,12.5,3.1,2.0,0,200,1.5,(H 0) (V 0)\n"
+    "1,20.25,6.0,4.0,0,200,3.0,(H 1) (V 0)\n"
+    "\n"
+    "2,31,9.5,7.0,0,200,4.5,(H 2) (V 0)\n";
+
+// The moving genome of the report tests, and its recorded trial.
+// A travelling-wave gait (horizontal sine, vertical cosine): valid, moves ~5 units at a heading of ~70°.
+inline const char* const kMovingGenomeXml = R"(<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <GenH><mul><const value="0.3"/><sin><add><mul><const value="0.6"/><time/></mul>
+    <mul><const value="0.6"/><segment_ID/></mul></add></sin></mul></GenH>
+  <GenV><mul><const value="0.2"/><cos><add><mul><const value="0.6"/><time/></mul>
+    <mul><const value="0.6"/><segment_ID/></mul></add></cos></mul></GenV>
+</genome>
+)";
+
+inline report::Recording record_moving(const Config& config = load_config()) {
+  return report::record_trial(config, gp::parse_genome_xml(kMovingGenomeXml, "moving.xml"), "moving.xml");
+}
 
 }  // namespace snakebot::test

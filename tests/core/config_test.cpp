@@ -1,0 +1,142 @@
+// Tests for core/config.cpp.
+// Config: embedded seed defaults, file and --set overrides, and one clear error for every bad value.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "core/config.h"
+#include "core/error.h"
+#include "support/scratch_dir.h"
+
+namespace snakebot {
+namespace {
+
+namespace fs = std::filesystem;
+
+// `name` in this test binary's scratch directory.
+fs::path write_temp(const std::string& name, const std::string& text) {
+  static const test::ScratchDir scratch("config");
+  fs::path p = scratch.path() / name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+std::string error_of(const std::vector<std::string>& files, const std::vector<std::string>& sets) {
+  try {
+    load_config(files, sets);
+  } catch (const UserError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Config, DefaultsAreTheSeedTables) {
+  Config c = load_config();
+  EXPECT_EQ(c.body.segments, 15);             // Table 2
+  EXPECT_DOUBLE_EQ(c.body.radius, 0.2);       // Table 2
+  EXPECT_DOUBLE_EQ(c.actuator.max_force, 12);  // Table 2
+  EXPECT_DOUBLE_EQ(c.actuator.stop_deg, 50);  // Table 2
+  EXPECT_DOUBLE_EQ(c.contact.mu, 5);          // Table 2
+  EXPECT_DOUBLE_EQ(c.trial.control_hz, 20);   // Table 2
+  EXPECT_EQ(c.trial.steps, 180);              // Table 1
+  EXPECT_EQ(c.gp.population, 200);            // Table 1
+  EXPECT_EQ(c.gp.elite, 4);
+  EXPECT_EQ(c.gp.tournament_size, 2);
+  EXPECT_DOUBLE_EQ(c.gp.mutation_ratio, 0.01);
+  EXPECT_EQ(c.gp.generations, 30);
+  EXPECT_EQ(c.gp.stagnation, 16);
+  EXPECT_DOUBLE_EQ(c.gp.target_fitness, 100);
+  EXPECT_EQ(c.physics.solver, "exact");
+  EXPECT_DOUBLE_EQ(c.body.length(), 6.0);
+}
+
+TEST(Config, SetOverridesAndFileOverrides) {
+  auto f = write_temp("snakebot_cfg_ok.toml", "[gp]\npopulation = 20\n[physics]\nsubsteps = 4\n");
+  Config c = load_config({f.string()}, {"gp.population=30", "body.segment_mass=2", "physics.solver=quick"});
+  EXPECT_EQ(c.gp.population, 30);  // --set comes after the file
+  EXPECT_EQ(c.physics.substeps, 4);
+  EXPECT_DOUBLE_EQ(c.body.segment_mass, 2.0);  // an integer is accepted for a real value
+  EXPECT_EQ(c.physics.solver, "quick");
+}
+
+TEST(Config, UnknownKeysAreErrors) {
+  EXPECT_EQ(error_of({}, {"gp.populaton=3"}), "--set gp.populaton=3: gp.populaton: unknown key");
+  auto f = write_temp("snakebot_cfg_unknown.toml", "[body]\nsegments = 15\nlegs = 4\n");
+  EXPECT_EQ(error_of({f.string()}, {}), f.string() + ": body.legs: unknown key");
+  auto g = write_temp("snakebot_cfg_nosection.toml", "segments = 15\n");
+  EXPECT_NE(error_of({g.string()}, {}).find("segments: unknown key"), std::string::npos);
+}
+
+TEST(Config, OutOfRangeAndWrongTypesAreErrors) {
+  EXPECT_NE(error_of({}, {"body.segments=1"}).find("out of range"), std::string::npos);
+  EXPECT_NE(error_of({}, {"actuator.stop_deg=90"}).find("out of range"), std::string::npos);
+  EXPECT_NE(error_of({}, {"gp.population=abc"}).find("expected an integer"), std::string::npos);
+  EXPECT_NE(error_of({}, {"gp.population=2.5"}).find("expected an integer"), std::string::npos);
+  EXPECT_NE(error_of({}, {"contact.mu=nan"}).find("out of range"), std::string::npos);
+  EXPECT_NE(error_of({}, {"physics.solver=fast"}).find("not one of"), std::string::npos);
+  EXPECT_NE(error_of({}, {"gp.population"}).find("expected section.key=value"), std::string::npos);
+  EXPECT_NE(error_of({}, {"gp.elite=500"}).find("must be below gp.population"), std::string::npos);
+}
+
+TEST(Config, BadTomlNamesFileAndLine) {
+  auto f = write_temp("snakebot_cfg_bad.toml", "[gp]\npopulation = 20\nelite = = 3\n");
+  std::string e = error_of({f.string()}, {});
+  EXPECT_EQ(e.rfind(f.string() + ":3:", 0), 0u) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos);
+  EXPECT_NE(error_of({"/nonexistent/x.toml"}, {}).find("/nonexistent/x.toml"), std::string::npos);
+}
+
+TEST(Config, DumpReadsBackToTheSameConfig) {
+  Config c = load_config({}, {"gp.seed=77", "contact.damping=1234.5", "physics.cfm=1e-7"});
+  auto f = write_temp("snakebot_cfg_dump.toml", to_toml(c));
+  Config d = load_config({f.string()}, {});
+  EXPECT_EQ(to_toml(c), to_toml(d));
+  EXPECT_EQ(d.gp.seed, 77);
+  EXPECT_DOUBLE_EQ(d.physics.cfm, 1e-7);
+}
+
+// A run directory written before a key existed still reads as the same configuration: the missing key
+// takes its default (this is what lets a campaign continue across versions that only add options).
+TEST(Config, TextWithoutANewerKeyReadsThatKeysDefault) {
+  const Config c = load_config({}, {"gp.seed=5"});
+  std::string text = to_toml(c);
+  const std::string line = "confirm_top = 1.0\n";
+  ASSERT_NE(text.find(line), std::string::npos) << text;
+  text.erase(text.find(line), line.size());
+  EXPECT_EQ(to_toml(config_from_toml(text, "saved.toml")), to_toml(c));
+  try {
+    config_from_toml("[gp]\npopulation = -3\n", "saved.toml");
+    FAIL() << "a bad value is refused";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("saved.toml"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace snakebot
+
+#include <toml++/toml.h>
+
+#include "default_config_toml.h"
+
+namespace snakebot {
+namespace {
+
+std::set<std::string> keys_of(const toml::table& t) {
+  std::set<std::string> keys;
+  for (const auto& [section, node] : t)
+    for (const auto& [key, value] : *node.as_table()) keys.insert(std::string(section.str()) + "." + std::string(key.str()));
+  return keys;
+}
+
+// Every key of the shipped defaults is a config field and every field has a shipped default.
+TEST(Config, EmbeddedDefaultsDefineExactlyTheFields) {
+  auto shipped = keys_of(toml::parse(embedded::default_config_toml));
+  auto dumped = keys_of(toml::parse(to_toml(load_config())));
+  EXPECT_EQ(shipped, dumped);
+}
+
+}  // namespace
+}  // namespace snakebot

@@ -1,0 +1,268 @@
+// Tests for experiment/paper.cpp, experiment/paper_page.cpp, experiment/verdicts.cpp.
+// `snakebot experiment paper` (docs/EXPERIMENTS.md "paper"): every section at a tiny budget, the verdicts
+// recomputed from the runs' files, and a campaign that is killed, or carried over as light files only,
+// continuing to the summary of one uninterrupted.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "experiment/paper_page.h"
+#include "experiment/summary.h"
+#include "experiment/verdicts.h"
+#include "support/run_cli.h"
+#include "support/scratch_dir.h"
+
+namespace snakebot {
+namespace {
+
+namespace fs = std::filesystem;
+using experiment::Outcome;
+using test::run_snakebot;
+using test::slurp;
+
+// Population 12: adaptation seeds it with the 10 sidewinding gaits and needs room for random genomes.
+const std::string kBudget =
+    "--grid-levels 1 --set gp.population=12 --set gp.generations=1 --set trial.steps=20 --set world.box_count=8 "
+    "--set world.rugged_count=10";
+
+std::string paper_command(const fs::path& dir) {
+  return "experiment paper --out '" + dir.string() + "' " + kBudget + " --threads 2 --quiet";
+}
+
+nlohmann::json json_of(const fs::path& p) { return nlohmann::json::parse(slurp(p)); }
+
+// Everything a summary says, without the wall-time row (it sums the runs' own times, which a continued run
+// measures anew for the generations it redoes) and without the "Reproduce" command (it names the directory).
+nlohmann::json figures_without_time(const fs::path& summary_json) {
+  nlohmann::json figures = nlohmann::json::array();
+  for (const auto& f : json_of(summary_json).at("figures"))
+    if (f.at("name") != "wall time of the runs") figures.push_back(f);
+  return figures;
+}
+
+void expect_same_campaign(const fs::path& a, const fs::path& b) {
+  EXPECT_EQ(figures_without_time(a / "summary.json"), figures_without_time(b / "summary.json"));
+  for (const auto& section : experiment::paper_sections())
+    EXPECT_EQ(figures_without_time(a / section / "summary.json"), figures_without_time(b / section / "summary.json"))
+        << section;
+  for (int i = 1; i <= 10; ++i) {
+    const fs::path run = fs::path("sidewinding/runs") / fmt::format("run_{:02d}", i);
+    EXPECT_EQ(slurp(a / run / "best.xml"), slurp(b / run / "best.xml")) << run;
+  }
+}
+
+class PaperCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scratch_ = std::make_unique<test::ScratchDir>("paper");
+    whole_ = scratch_->path() / "whole";
+    first_ = run_snakebot(paper_command(whole_));
+  }
+  static void TearDownTestSuite() { scratch_.reset(); }
+  static inline std::unique_ptr<test::ScratchDir> scratch_;
+  static inline fs::path whole_;
+  static inline test::CliRun first_;
+};
+
+TEST_F(PaperCli, RunsEverySectionAndWritesThePageWithVerdictsRecomputedFromTheRunsFiles) {
+  ASSERT_EQ(first_.status, 0) << first_.err;
+  for (const auto& section : experiment::paper_sections())
+    EXPECT_TRUE(fs::exists(whole_ / section / "summary.json")) << section;
+  const std::string page = slurp(whole_ / "paper.html");
+  for (const auto& section : experiment::paper_sections())
+    EXPECT_NE(page.find("id=\"section-" + section + "\""), std::string::npos) << section;
+  EXPECT_EQ(page.find("Not run yet"), std::string::npos);
+  // The paper's own summary: one row per verdict, each graded.
+  const auto verdicts = experiment::paper_verdicts(whole_.string());
+  const auto figures = json_of(whole_ / "summary.json").at("figures");
+  ASSERT_EQ(figures.size(), verdicts.size());
+  for (std::size_t i = 0; i < verdicts.size(); ++i) {
+    EXPECT_NE(verdicts[i].outcome, Outcome::NotRun) << verdicts[i].claim;
+    EXPECT_EQ(figures[i].at("ours"), verdicts[i].ours);
+    EXPECT_EQ(figures[i].at("note").get<std::string>().rfind(experiment::outcome_name(verdicts[i].outcome), 0), 0u);
+  }
+  // The sections' runs counts: 10 sidewinding runs, 4 of each secondary task, 4 per damage level.
+  EXPECT_EQ(json_of(whole_ / "sidewinding/summary.json").at("tables").at("runs").at("rows").size(), 10u);
+  for (const char* s : {"forward", "tunnel", "head"})
+    EXPECT_EQ(json_of(whole_ / s / "summary.json").at("tables").at("runs").at("rows").size(), 4u) << s;
+  EXPECT_TRUE(fs::exists(whole_ / "adaptation/k8/run_04/best.json"));
+
+  // The verdicts' figures, recomputed here from the runs' own files (best.json, robustness.csv) rather than
+  // from the summaries the verdicts read.
+  const auto mean_best = [](const fs::path& runs, int count) {
+    double sum = 0;
+    for (int i = 1; i <= count; ++i) sum += json_of(runs / fmt::format("run_{:02d}", i) / "best.json").at("fitness").get<double>();
+    return sum / count;
+  };
+  const double side = mean_best(whole_ / "sidewinding/runs", 10), forward = mean_best(whole_ / "forward/runs", 4);
+  double head = 0;
+  for (int i = 1; i <= 4; ++i)
+    head = std::max(head, json_of(whole_ / fmt::format("head/runs/run_{:02d}/best.json", i))
+                              .at("extra").at("head_elevation_diameters").get<double>());
+  const auto find = [&](const std::string& section) -> const experiment::Verdict& {
+    for (const auto& v : verdicts)
+      if (v.section == section) return v;
+    throw std::runtime_error("no verdict " + section);
+  };
+  EXPECT_EQ(find("3.1 forward").ours,
+            fmt::format("{} / {} = {}", experiment::fixed(forward), experiment::fixed(side), experiment::fixed(forward / side, 2)));
+  EXPECT_EQ(find("3.1 forward").outcome, forward / side <= 0.5 ? Outcome::Reproduced
+                                         : forward / side < 1  ? Outcome::Partly
+                                                               : Outcome::Not);
+  EXPECT_EQ(find("3.1 head").ours, fmt::format("{} diameters", experiment::fixed(head)));
+  // Robustness: the mean over the gaits of robustness.csv's mean_pct.
+  std::istringstream csv(slurp(whole_ / "robustness/robustness.csv"));
+  std::string line, header;
+  std::getline(csv, header);
+  std::vector<std::string> columns;
+  for (std::istringstream h(header); std::getline(h, line, ',');) columns.push_back(line);
+  const auto mean_col = std::find(columns.begin(), columns.end(), "mean_pct") - columns.begin();
+  double kept = 0;
+  int gaits = 0;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> cells;
+    for (std::istringstream r(line); std::getline(r, header, ',');) cells.push_back(header);
+    if (cells.at(mean_col) == "n/a") continue;
+    kept += std::stod(cells.at(mean_col)), ++gaits;
+  }
+  ASSERT_GT(gaits, 0);
+  EXPECT_EQ(find("3.2 robustness").ours, fmt::format("{} %", experiment::fixed(kept / gaits, 1)));
+}
+
+// Killed in the middle of its first sidewinding run (generation 1's outputs written, its checkpoint not),
+// the same command continues the campaign to the summary of the uninterrupted one; so does a campaign
+// carried over as its light files only.
+TEST_F(PaperCli, AKilledCampaignAndItsLightFilesContinueToTheUninterruptedSummary) {
+  ASSERT_EQ(first_.status, 0) << first_.err;
+  const fs::path killed = scratch_->path() / "killed";
+  ::setenv("SNAKEBOT_TEST_KILL_BEFORE_CHECKPOINT", "1", 1);
+  const auto k = run_snakebot(paper_command(killed));
+  ::unsetenv("SNAKEBOT_TEST_KILL_BEFORE_CHECKPOINT");
+  EXPECT_NE(k.status, 0);
+  ASSERT_TRUE(fs::exists(killed / "paper.html"));  // the page of what there was: nothing yet
+  EXPECT_NE(slurp(killed / "paper.html").find("Not run yet"), std::string::npos);
+  const auto again = run_snakebot(paper_command(killed));
+  ASSERT_EQ(again.status, 0) << again.err;
+  expect_same_campaign(whole_, killed);
+
+  // What a campaign keeps in git (no replays, no run report pages, no checkpoints of finished runs), plus a
+  // section started by hand before the paper command existed: the paper command adopts it and gives the
+  // same summary.
+  const fs::path light = scratch_->path() / "light";
+  fs::create_directories(light);
+  fs::copy(whole_ / "sidewinding", light / "sidewinding", fs::copy_options::recursive);
+  for (auto it = fs::recursive_directory_iterator(light); it != fs::recursive_directory_iterator(); ++it) {
+    const fs::path p = it->path();
+    if (p.filename() == "replay" || p.filename() == "report.html") {
+      fs::remove_all(p);
+      it.disable_recursion_pending();
+    }
+  }
+  // A finished run keeps its stopped record instead of its checkpoint (megabytes of population and cache).
+  for (int i = 1; i <= 10; ++i) {
+    const fs::path run = light / "sidewinding/runs" / fmt::format("run_{:02d}", i);
+    ASSERT_TRUE(fs::exists(run / "stopped.json")) << run;
+    fs::remove(run / "checkpoint.json");
+  }
+  ASSERT_FALSE(fs::exists(light / "sidewinding/runs/run_01/replay"));
+  ASSERT_FALSE(fs::exists(light / "experiment.json"));  // as if `experiment sidewinding --out DIR/sidewinding` alone ran
+  const auto r = run_snakebot(paper_command(light));
+  ASSERT_EQ(r.status, 0) << r.err;
+  expect_same_campaign(whole_, light);
+  EXPECT_TRUE(fs::exists(light / "sidewinding/runs/run_01/replay/report.html"));  // rebuilt for the page's links
+}
+
+TEST(PaperVerdicts, GradesAndAnEmptyDirectory) {
+  EXPECT_EQ(experiment::grade_at_least(60, 60, 30), Outcome::Reproduced);
+  EXPECT_EQ(experiment::grade_at_least(59.9, 60, 30), Outcome::Partly);
+  EXPECT_EQ(experiment::grade_at_least(29.9, 60, 30), Outcome::Not);
+  EXPECT_EQ(experiment::grade_at_most(0.5, 0.5, 1), Outcome::Reproduced);
+  EXPECT_EQ(experiment::grade_at_most(0.7, 0.5, 1), Outcome::Partly);
+  EXPECT_EQ(experiment::grade_at_most(1.1, 0.5, 1), Outcome::Not);
+  const test::ScratchDir empty("paper_empty");
+  const auto verdicts = experiment::paper_verdicts(empty.path().string());
+  ASSERT_EQ(verdicts.size(), 11u);  // 2 sidewinding, forward, 2 tunnel, head, robustness, 4 adaptation
+  for (const auto& v : verdicts) EXPECT_EQ(v.outcome, Outcome::NotRun) << v.claim;
+}
+
+// Each rule on summaries written for it: the thresholds as docs/RESULTS.md states them.
+TEST(PaperVerdicts, EachRuleOnSummariesWrittenForIt) {
+  const test::ScratchDir dir("paper_rules");
+  const auto write = [&](const std::string& section, experiment::Table t) {
+    experiment::Summary s(section);
+    s.table(std::move(t));
+    fs::create_directories(dir.path() / section);
+    s.write((dir.path() / section).string());
+  };
+  const std::vector<std::string> run_columns = {"run", "best_fitness", "sidewinding", "joint_spread_rad",
+                                                "fitness_fine_step", "cs_loop_ratio"};
+  // 9 of 10 sidewind with a wave and hold at the fine step; the 10th is a rolling arc.
+  experiment::Table side{"runs", "", run_columns, {}};
+  for (int i = 0; i < 10; ++i)
+    side.rows.push_back({fmt::format("runs/run_{:02d}", i + 1), "80", "yes", i == 9 ? "0.01" : "0.4", "70", "0.7"});
+  write("sidewinding", side);
+  experiment::Table fwd{"runs", "", {"run", "best_fitness"}, {{"runs/run_01", "30"}, {"runs/run_02", "50"}}};
+  write("forward", fwd);  // 40 / 80 = 0.5: much inferior
+  experiment::Table tun{"runs", "", {"run", "best_fitness", "tunnel_inside_velocity", "tunnel_after_velocity"},
+                        {{"runs/run_01", "50", "0.4", "0.1"}, {"runs/run_02", "50", "0.6", ""}}};
+  write("tunnel", tun);  // above forward, 50/80 >= 0.5; the one that left: 0.1 / 0.4
+  write("head", {"runs", "", {"run", "best_fitness", "head_elevation_diameters"}, {{"runs/run_01", "70", "2.0"}}});
+  write("robustness", {"robustness", "", {"gait", "mean_pct"}, {{"run_01", "50"}, {"run_02", "n/a"}, {"run_03", "80"}}});
+  write("adaptation", {"adaptation", "", {"damaged_joints", "recovery_final_pct", "generation_reaching_100"},
+                       {{"1", "95", "12"}, {"2", "40", "not reached"}, {"4", "77", "not reached"}, {"8", "10", "not reached"}}});
+  const auto v = experiment::paper_verdicts(dir.path().string());
+  ASSERT_EQ(v.size(), 11u);
+  EXPECT_EQ(v[0].ours, "9/10");
+  EXPECT_EQ(v[0].outcome, Outcome::Reproduced);
+  EXPECT_EQ(v[1].outcome, Outcome::Reproduced);  // loop 0.7
+  EXPECT_EQ(v[2].outcome, Outcome::Reproduced);  // forward / sidewinding 0.5
+  EXPECT_EQ(v[3].outcome, Outcome::Reproduced);  // tunnel 50 > 40 and 50 / 80 >= 0.5
+  EXPECT_EQ(v[4].ours, "1 of 2 left; after / inside = 0.25");
+  EXPECT_EQ(v[4].outcome, Outcome::Reproduced);
+  EXPECT_EQ(v[5].outcome, Outcome::Partly);  // 2.0 diameters
+  EXPECT_EQ(v[6].ours, "65.0 %");  // n/a skipped
+  EXPECT_EQ(v[6].outcome, Outcome::Reproduced);
+  EXPECT_EQ(v[7].outcome, Outcome::Reproduced);
+  EXPECT_EQ(v[7].ours, "95.0 %; the mean reaches 100 %: generation 12");
+  EXPECT_EQ(v[8].outcome, Outcome::Not);   // 40 < 47
+  EXPECT_EQ(v[9].outcome, Outcome::Reproduced);
+  EXPECT_EQ(v[10].outcome, Outcome::Not);
+}
+
+// A summary's number that is not one (here "12abc", which std::stod read as 12) is one line naming the file,
+// the row, the column and the text, in the verdicts and on the page alike.
+TEST(PaperPage, ANumberThatIsNotOneIsOneLineNamingItsCell) {
+  const test::ScratchDir dir("paper_bad_number");
+  const auto write = [&](const std::string& section, experiment::Table t) {
+    experiment::Summary s(section);
+    s.table(std::move(t));
+    fs::create_directories(dir.path() / section);
+    s.write((dir.path() / section).string());
+  };
+  const auto message = [&] {
+    try {
+      experiment::paper_page_html(dir.path().string());
+    } catch (const UserError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // The head's best fitness is read by the page only (its verdict reads the elevation).
+  write("head", {"runs", "", {"run", "best_fitness", "head_elevation_diameters"}, {{"runs/run_01", "12abc", "2.0"}}});
+  EXPECT_EQ(message(), (dir.path() / "head").string() +
+                           "/summary.json: table runs, row 1, column best_fitness: not a number: 12abc");
+  // A magnitude beyond double (std::stod throws std::out_of_range for it).
+  write("sidewinding", {"runs", "", {"run", "best_fitness", "sidewinding", "joint_spread_rad", "fitness_fine_step"},
+                        {{"runs/run_01", "1e999", "yes", "0.4", "70"}}});
+  EXPECT_EQ(message(), (dir.path() / "sidewinding").string() +
+                           "/summary.json: row 1, column best_fitness: not a number: 1e999");
+}
+
+}  // namespace
+}  // namespace snakebot

@@ -1,0 +1,249 @@
+// Tests for gp/engine.cpp, gp/termination.cpp, gp/seed_genomes.cpp.
+// The generational loop with a fake trial (no physics): each termination rule fires exactly when it
+// should, the fitness cache simulates every distinct genome once and counts the rest as hits, a stop
+// request leaves a state that continues to the same end, and seeding fills the first slots.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "core/config.h"
+#include "core/error.h"
+#include "gp/engine.h"
+#include "gp/genome_xml.h"
+#include "gp/seed_genomes.h"
+
+namespace snakebot::gp {
+namespace {
+
+namespace fs = std::filesystem;
+
+GpParams small_gp() {
+  GpParams gp = load_config().gp;
+  gp.population = 20;
+  gp.generations = 1000;
+  gp.stagnation = 1000;
+  gp.target_fitness = 1e9;
+  return gp;
+}
+
+// Fitness = total node count, capped: the best climbs while crossover grows trees, then stalls at the cap.
+struct SizeFitness {
+  double cap = 1e9;
+  std::shared_ptr<std::atomic<int>> calls = std::make_shared<std::atomic<int>>(0);
+  sim::TrialResult operator()(const Genome& g) const {
+    ++*calls;
+    sim::TrialResult r;
+    r.fitness = std::min(cap, static_cast<double>(g.h.nodes.size() + g.v.nodes.size()));
+    return r;
+  }
+};
+
+RunState run_to_end(const GpParams& gp, Evaluator evaluator, int threads = 1) {
+  RunState state = new_run(gp);
+  Engine engine(gp, std::move(evaluator), threads);
+  EXPECT_TRUE(engine.run(state, [](const RunState&, std::span<const Individual>) {}, [] { return false; }));
+  return state;
+}
+
+TEST(GpEngine, TargetStopsOnlyWhenExceeded) {
+  GpParams gp = small_gp();
+  const auto constant = [](double f) {
+    return [f](const Genome&) {
+      sim::TrialResult r;
+      r.fitness = f;
+      return r;
+    };
+  };
+  gp.target_fitness = 100;
+  RunState above = run_to_end(gp, constant(100.5));
+  EXPECT_EQ(above.stopped, StopReason::Target);
+  EXPECT_EQ(above.history.size(), 1u);  // generation 0 already exceeds it
+
+  gp.stagnation = 3;
+  RunState equal = run_to_end(gp, constant(100.0));  // 100 is not > 100
+  EXPECT_EQ(equal.stopped, StopReason::Stagnation);
+
+  // An invalid trial never reaches the target, whatever its fitness.
+  RunState invalid = run_to_end(gp, [](const Genome&) {
+    sim::TrialResult r;
+    r.fitness = 500;
+    r.valid = false;
+    return r;
+  });
+  EXPECT_EQ(invalid.stopped, StopReason::Stagnation);
+}
+
+TEST(GpEngine, GenerationLimitCountsGenerationZero) {
+  GpParams gp = small_gp();
+  gp.generations = 4;
+  RunState state = run_to_end(gp, SizeFitness{});
+  EXPECT_EQ(state.stopped, StopReason::Generations);
+  ASSERT_EQ(state.history.size(), 5u);  // generations 0..4: the 5th would exceed the limit
+  for (int g = 0; g < 5; ++g) EXPECT_EQ(state.history[g].generation, g);
+  EXPECT_EQ(state.generation, 4);
+
+  gp.generations = 0;
+  EXPECT_EQ(run_to_end(gp, SizeFitness{}).history.size(), 1u);
+}
+
+TEST(GpEngine, StagnationFiresAfterExactlyThatManyGenerationsWithoutImprovement) {
+  GpParams gp = small_gp();
+  gp.stagnation = 4;
+  RunState state = run_to_end(gp, SizeFitness{200});  // generation 0 has at most 2 * 63 nodes
+  ASSERT_EQ(state.stopped, StopReason::Stagnation);
+  // Replay the rule on the history: with elitism, a row's best is the best so far.
+  double best = -1;
+  int stale = 0;
+  for (std::size_t i = 0; i < state.history.size(); ++i) {
+    if (state.history[i].best > best) {
+      best = state.history[i].best;
+      stale = 0;
+    } else {
+      ++stale;
+    }
+    EXPECT_EQ(stale >= 4, i + 1 == state.history.size()) << "generation " << i;
+  }
+  EXPECT_GT(state.history.size(), 5u);  // it improved at least once before stalling
+  EXPECT_EQ(state.stale, 4);
+}
+
+TEST(GpEngine, CacheSimulatesEachDistinctGenomeOnce) {
+  GpParams gp = small_gp();
+  gp.generations = 6;
+  SizeFitness fake;
+  RunState state = run_to_end(gp, fake);
+  int evaluations = 0;
+  for (const GenerationStats& row : state.history) {
+    EXPECT_EQ(row.evaluations + row.cache_hits, gp.population);
+    if (row.generation > 0) {
+      EXPECT_GE(row.cache_hits, gp.elite);  // the elites at least are known
+    }
+    evaluations += row.evaluations;
+  }
+  EXPECT_EQ(evaluations, fake.calls->load());
+  EXPECT_EQ(static_cast<std::size_t>(evaluations), state.cache.size());
+}
+
+TEST(GpEngine, DuplicatesWithinAGenerationAreSimulatedOnce) {
+  GpParams gp = small_gp();
+  Genome g;
+  g.h.nodes = {Node{Op::Sin}, Node{Op::Time}};
+  g.v.nodes = {Node{Op::Adf}};
+  SizeFitness fake;
+  Engine engine(gp, fake, 2);
+  FitnessCache cache;
+  int simulated = -1;
+  const std::vector<Individual> pop = engine.evaluate_population(std::vector<Genome>(7, g), cache, simulated);
+  EXPECT_EQ(simulated, 1);
+  EXPECT_EQ(fake.calls->load(), 1);
+  for (const Individual& ind : pop) EXPECT_EQ(ind.result.fitness, 3.0);
+  engine.evaluate_population(std::vector<Genome>(3, g), cache, simulated);
+  EXPECT_EQ(simulated, 0);  // known from the cache across generations
+}
+
+TEST(GpEngine, ThreadsDoNotChangeTheRun) {
+  GpParams gp = small_gp();
+  gp.generations = 5;
+  RunState one = run_to_end(gp, SizeFitness{}, 1);
+  RunState two = run_to_end(gp, SizeFitness{}, 2);
+  ASSERT_EQ(one.history.size(), two.history.size());
+  for (std::size_t i = 0; i < one.history.size(); ++i) {
+    GenerationStats a = one.history[i], b = two.history[i];
+    a.seconds = b.seconds = 0;
+    EXPECT_EQ(a, b);
+  }
+  EXPECT_EQ(one.best->genome, two.best->genome);
+  EXPECT_EQ(one.population, two.population);
+  EXPECT_EQ(one.rng, two.rng);
+}
+
+TEST(GpEngine, StopRequestLeavesAStateThatContinuesToTheSameEnd) {
+  GpParams gp = small_gp();
+  gp.generations = 5;
+  const RunState whole = run_to_end(gp, SizeFitness{});
+
+  RunState state = new_run(gp);
+  Engine engine(gp, SizeFitness{}, 1);
+  int observed = 0;
+  const auto count = [&](const RunState&, std::span<const Individual>) { ++observed; };
+  EXPECT_FALSE(engine.run(state, count, [&] { return observed == 2; }));  // stop after generation 1
+  EXPECT_EQ(state.generation, 2);
+  EXPECT_FALSE(state.stopped);
+  EXPECT_TRUE(engine.run(state, count, [] { return false; }));
+  EXPECT_EQ(observed, 6);
+  EXPECT_EQ(state.best->genome, whole.best->genome);
+  EXPECT_EQ(state.population, whole.population);
+  EXPECT_EQ(state.cache.size(), whole.cache.size());
+  for (std::size_t i = 0; i < whole.history.size(); ++i) EXPECT_EQ(state.history[i].best, whole.history[i].best);
+}
+
+TEST(GpEngine, ElitismKeepsTheBestFromFalling) {
+  GpParams gp = small_gp();
+  gp.generations = 8;
+  // A rugged fake fitness: a hash of the genome, so offspring are usually worse than their parents.
+  const RunState state = run_to_end(gp, [](const Genome& g) {
+    sim::TrialResult r;
+    r.fitness = static_cast<double>(std::hash<std::string>{}(canonical(g)) % 1000);
+    return r;
+  });
+  for (std::size_t i = 1; i < state.history.size(); ++i)
+    EXPECT_GE(state.history[i].best, state.history[i - 1].best);
+}
+
+// --- seeding -----------------------------------------------------------------------------------------
+
+struct GpSeedDir : ::testing::Test {
+  fs::path dir = fs::temp_directory_path() / ("snakebot_seeds_" + std::to_string(::getpid()));
+  void SetUp() override { fs::create_directories(dir); }
+  void TearDown() override { fs::remove_all(dir); }
+  void write(const std::string& name, const std::string& text) { std::ofstream(dir / name) << text; }
+  static Genome genome(Op leaf) {
+    Genome g;
+    g.h.nodes = {Node{Op::Sin}, Node{leaf}};
+    g.v.nodes = {Node{Op::Adf}};
+    return g;
+  }
+};
+
+TEST_F(GpSeedDir, LoadsEveryXmlInNameOrderIntoTheFirstSlots) {
+  write("b.xml", genome_to_xml(genome(Op::Pi)));
+  write("a.xml", genome_to_xml(genome(Op::Time)));
+  write("notes.txt", "not a genome");
+  const GpParams gp = small_gp();
+  const std::vector<Genome> seeds = load_seed_genomes(dir.string(), gp);
+  ASSERT_EQ(seeds.size(), 2u);
+  EXPECT_EQ(seeds[0], genome(Op::Time));
+  EXPECT_EQ(seeds[1], genome(Op::Pi));
+  const RunState state = new_run(gp, seeds);
+  ASSERT_EQ(state.population.size(), 20u);
+  EXPECT_EQ(state.population[0], genome(Op::Time));
+  EXPECT_EQ(state.population[1], genome(Op::Pi));
+}
+
+TEST_F(GpSeedDir, RejectsWhatCannotSeedARun) {
+  GpParams gp = small_gp();
+  EXPECT_THROW(load_seed_genomes((dir / "missing").string(), gp), UserError);
+  EXPECT_THROW(load_seed_genomes(dir.string(), gp), UserError);  // no *.xml
+  write("a.xml", genome_to_xml(genome(Op::Time)));
+  gp.max_depth = 1;
+  EXPECT_THROW(load_seed_genomes(dir.string(), gp), UserError);  // GenH is 2 deep
+  gp = small_gp();
+  gp.population = 2;
+  write("b.xml", genome_to_xml(genome(Op::Pi)));
+  write("c.xml", genome_to_xml(genome(Op::SegmentId)));
+  EXPECT_THROW(load_seed_genomes(dir.string(), gp), UserError);  // 3 seeds, population 2
+  gp = small_gp();
+  write("d.xml", "<genome><GenH><ADF/></GenH><GenV><ADF/></GenV></genome>");
+  try {
+    load_seed_genomes(dir.string(), gp);
+    FAIL() << "an invalid seed genome was accepted";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("d.xml"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace snakebot::gp

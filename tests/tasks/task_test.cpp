@@ -1,0 +1,209 @@
+// Tests for tasks/task.cpp and the tasks it makes (any_direction.h, forward.h, tunnel.cpp,
+// head_elevation.cpp), through tasks/evaluate.cpp. The tasks of docs/TASKS.md: each fitness is its definition
+// on constructed trials, and means what it should on real ones.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/config.h"
+#include "gp/genome_xml.h"
+#include "tasks/evaluate.h"
+#include "tasks/task.h"
+
+namespace snakebot::tasks {
+namespace {
+
+const std::string kGenomes = std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/";
+
+sim::TrialResult moved(sim::Vec3 from, sim::Vec3 to) {
+  sim::TrialResult r;
+  r.com_start = from;
+  r.com_end = to;
+  r.distance = std::hypot(to[0] - from[0], to[1] - from[1]);
+  return r;
+}
+
+// A body of 15 segments with its centre of mass at `com` and its head (last segment) at height `head_z`.
+sim::Frame frame(int step, sim::Vec3 com, double head_z = 0.2) {
+  sim::Frame f;
+  f.step = step;
+  f.com = com;
+  f.position.assign(15, {com[0], com[1], 0.2});
+  f.position.back()[2] = head_z;
+  return f;
+}
+
+// The seed's definition: displacement over the whole trial.
+const std::string kWholeTrial = "fitness.measure_from=0";
+
+TEST(Tasks, AnyIsTheDisplacementPerTwoBodyLengths) {
+  auto task = make_task(load_config({}, {kWholeTrial}));
+  auto r = moved({0, 2.8, 0.2}, {-3, 2.8 - 4, 0.2});  // 5 units
+  task->score(r);
+  EXPECT_DOUBLE_EQ(r.fitness, 100.0 * 5 / 12);
+  EXPECT_TRUE(r.extra.empty());
+}
+
+TEST(Tasks, ForwardCountsOnlyTheLongAxisEitherWay) {
+  auto task = make_task(load_config({}, {"fitness.task=forward", kWholeTrial}));
+  auto ahead = moved({0, 2.8, 0.2}, {-3, 2.8 + 4, 0.2}), back = moved({0, 2.8, 0.2}, {3, 2.8 - 4, 0.2});
+  auto sideways = moved({0, 2.8, 0.2}, {6, 2.8, 0.2});
+  task->score(ahead);
+  task->score(back);
+  task->score(sideways);
+  EXPECT_DOUBLE_EQ(ahead.fitness, 100.0 * 4 / 12);
+  EXPECT_DOUBLE_EQ(back.fitness, 100.0 * 4 / 12);
+  EXPECT_DOUBLE_EQ(sideways.fitness, 0.0);
+}
+
+TEST(Tasks, TunnelGivesTheVelocityInsideAndAfter) {
+  // The default tunnel: y from 2.8 - 6 to 2.8 + 6. Inside 0.1 per step (2 units/s); the centre of mass
+  // leaves at step 61 (y = 8.9), then 0.02 per step (0.4 units/s) to the end, step 180.
+  const Config c = load_config({}, {"world.name=tunnel", "fitness.task=tunnel", kWholeTrial});
+  auto task = make_task(c);
+  double y = 2.8;
+  for (int t = 0; t <= 180; ++t) {
+    task->frame(frame(t, {0, y, 0.2}));
+    y += t < 61 ? 0.1 : 0.02;
+  }
+  auto r = moved({0, 2.8, 0.2}, {0, y - 0.02, 0.2});
+  task->score(r);
+  EXPECT_DOUBLE_EQ(r.fitness, 100.0 * (y - 0.02 - 2.8) / 12);  // forward fitness
+  EXPECT_NEAR(r.extra.at("tunnel_inside_velocity"), 2.0, 1e-9);
+  EXPECT_NEAR(r.extra.at("tunnel_after_velocity"), 0.4, 1e-9);
+  EXPECT_NEAR(r.extra.at("tunnel_exit_s"), 61 * 0.05, 1e-12);
+  EXPECT_EQ(r.extra.at("tunnel_over_wall"), 0.0);
+}
+
+TEST(Tasks, TunnelWithoutAnExitOrOverAWall) {
+  const Config c = load_config({}, {"world.name=tunnel", "fitness.task=tunnel"});
+  auto stays = make_task(c), climbs = make_task(c);
+  for (int t = 0; t <= 180; ++t) {
+    stays->frame(frame(t, {0, 2.8 - 0.01 * t, 0.2}));
+    climbs->frame(frame(t, {0.01 * t, 2.8, 0.2}));  // sideways through x = 0.6, the inner face of a wall
+  }
+  auto r = moved({0, 2.8, 0.2}, {0, 2.8 - 1.8, 0.2}), q = moved({0, 2.8, 0.2}, {1.8, 2.8, 0.2});
+  stays->score(r);
+  climbs->score(q);
+  EXPECT_NEAR(r.extra.at("tunnel_inside_velocity"), 0.2, 1e-9);
+  EXPECT_FALSE(r.extra.contains("tunnel_after_velocity"));
+  EXPECT_FALSE(r.extra.contains("tunnel_exit_s"));
+  EXPECT_EQ(q.extra.at("tunnel_over_wall"), 1.0);
+  EXPECT_DOUBLE_EQ(q.fitness, 0.0);
+}
+
+TEST(Tasks, TheMeasuredPartStartsAtMeasureFromAndIsScaledToTheWholeTrial) {
+  // measure_from 0.5 of 180 steps: from frame 90. A body that moves 3 units in the first half and 1 in the
+  // second scores as if it kept up the second half's velocity for the whole trial: 2 units.
+  for (const char* name : {"any", "forward"}) {
+    auto task = make_task(load_config({}, {std::string("fitness.task=") + name, "fitness.measure_from=0.5"}));
+    for (int t = 0; t <= 180; ++t) task->frame(frame(t, {0, t <= 90 ? 2.8 + 3.0 * t / 90 : 5.8 + 1.0 * (t - 90) / 90, 0.2}));
+    auto r = moved({0, 2.8, 0.2}, {0, 6.8, 0.2});
+    task->score(r);
+    EXPECT_DOUBLE_EQ(r.fitness, 100.0 * 2 / 12) << name;
+  }
+}
+
+TEST(Tasks, AFixedPostureReachedEarlyScoresLittleWithTheDefaults) {
+  // A posture that shifts the centre of mass 3 units while the body settles in the first half of the trial,
+  // then holds still: worth 25 with the seed's whole-trial measure, nothing with the default measure.
+  auto whole = make_task(load_config({}, {kWholeTrial})), measured = make_task(load_config());
+  for (int t = 0; t <= 180; ++t) {
+    const auto f = frame(t, {std::min(t, 80) * 3.0 / 80, 2.8, 0.2});
+    whole->frame(f);
+    measured->frame(f);
+  }
+  auto a = moved({0, 2.8, 0.2}, {3, 2.8, 0.2}), b = a;
+  whole->score(a);
+  measured->score(b);
+  EXPECT_DOUBLE_EQ(a.fitness, 25.0);
+  EXPECT_DOUBLE_EQ(b.fitness, 0.0);
+}
+
+TEST(Tasks, HeadScoresTheHeldElevationMinusTheDrift) {
+  // 3 diameters (1.2) above the resting height 0.2 over the final 20 % (steps 145..180); anything before
+  // does not count.
+  for (double drift : {0.0, 0.6, 2.0}) {
+    auto task = make_task(load_config({}, {"fitness.task=head"}));
+    for (int t = 0; t <= 180; ++t) task->frame(frame(t, {0, 2.8, 0.2}, t >= 145 ? 1.4 : 10.0));
+    auto r = moved({0, 2.8, 0.2}, {drift, 2.8, 0.2});
+    task->score(r);
+    EXPECT_NEAR(r.fitness, std::max(0.0, 100.0 * (1.2 - drift) / 1.2), 1e-9) << drift;
+    EXPECT_NEAR(r.extra.at("head_elevation_diameters"), 3.0, 1e-9);
+    EXPECT_NEAR(r.extra.at("head_elevation_pct_length"), 20.0, 1e-9);
+    EXPECT_DOUBLE_EQ(r.extra.at("head_drift"), drift);
+  }
+}
+
+class NanAfter10 : public sim::Controller {
+ public:
+  void desired_angles(int t, std::span<double> h, std::span<double> v) override {
+    for (auto& x : h) x = t < 10 ? 0.3 : std::numeric_limits<double>::quiet_NaN();
+    for (auto& x : v) x = 0.3;
+  }
+};
+
+TEST(Tasks, InvalidTrialsScoreZeroInEveryTask) {
+  for (const std::vector<std::string>& sets : std::vector<std::vector<std::string>>{
+           {}, {"fitness.task=forward"}, {"fitness.task=head"}, {"fitness.task=tunnel", "world.name=tunnel"}}) {
+    NanAfter10 nan;
+    auto r = scored_trial(load_config({}, sets), nan);
+    EXPECT_FALSE(r.valid);
+    EXPECT_EQ(r.fitness, 0.0);
+    EXPECT_TRUE(r.extra.empty());
+  }
+}
+
+sim::TrialResult eval_file(const std::string& genome, const std::vector<std::string>& sets) {
+  return scored_trial(load_config({}, sets), gp::read_genome_file(kGenomes + genome));
+}
+
+TEST(Tasks, TheConfirmingTrialKeepsTheLowerFitnessAndBothFigures) {
+  const auto single = eval_file("sidewinding.xml", {"fitness.confirm_finer=0"});
+  const std::string twice = "physics.substeps=" + std::to_string(2 * load_config().physics.substeps);
+  const auto finer = eval_file("sidewinding.xml", {"fitness.confirm_finer=0", twice});
+  const auto confirmed = eval_file("sidewinding.xml", {});  // default: confirm_finer = 2
+  EXPECT_EQ(confirmed.extra.at("fitness_first"), single.fitness);
+  EXPECT_EQ(confirmed.extra.at("fitness_confirm"), finer.fitness);
+  EXPECT_EQ(confirmed.fitness, std::min(single.fitness, finer.fitness));
+  EXPECT_EQ(confirmed.distance, single.distance);  // the result describes the first trial
+  EXPECT_TRUE(single.extra.empty());
+}
+
+TEST(Tasks, TheCoilThatWonUnderTheWholeTrialMeasureIsWorthLittleUnderTheDefaults) {
+  const auto coil = gp::read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/tests/data/coil_posture.xml");
+  // The physics of that run: 10 sub-steps, the default then.
+  const auto seed_measure = scored_trial(load_config({}, {kWholeTrial, "fitness.confirm_finer=0", "physics.substeps=10"}), coil);
+  const auto defaults = scored_trial(load_config(), coil);
+  const auto sidewinder = eval_file("sidewinding.xml", {});
+  EXPECT_GT(seed_measure.fitness, 20.0);  // what the first full run's best scored: 26.1
+  EXPECT_LT(defaults.fitness, 5.0);
+  EXPECT_GT(sidewinder.fitness, 10 * defaults.fitness);
+}
+
+TEST(Tasks, OnRealTrialsForwardPenalizesSidewindingAndHeadRewardsTheHandPosture) {
+  const auto any = eval_file("sidewinding.xml", {}), forward = eval_file("sidewinding.xml", {"fitness.task=forward"});
+  EXPECT_EQ(forward.distance, any.distance);  // the same trial...
+  EXPECT_LT(forward.fitness, 0.5 * any.fitness);  // ...mostly sideways, so worth little forward
+
+  const auto head = eval_file("head.xml", {"fitness.task=head"});
+  EXPECT_TRUE(head.valid);
+  EXPECT_GT(head.extra.at("head_elevation_diameters"), 2.0);
+  EXPECT_GT(head.fitness, 50.0);
+  EXPECT_EQ(eval_file("sidewinding.xml", {"fitness.task=head"}).fitness, 0.0);  // it leaves its place
+}
+
+TEST(Tasks, TheTunnelTaskReportsItsVelocitiesOnARealTrial) {
+  const auto r = eval_file("sidewinding.xml",
+                           {"world.name=tunnel", "fitness.task=tunnel", "trial.steps=60", kWholeTrial, "fitness.confirm_finer=0"});
+  ASSERT_TRUE(r.valid);
+  EXPECT_DOUBLE_EQ(r.fitness, 100.0 * std::abs(r.com_end[1] - r.com_start[1]) / 12);
+  EXPECT_GT(r.extra.at("tunnel_inside_velocity"), 0.0);
+  EXPECT_EQ(r.extra.at("tunnel_over_wall"), 0.0);
+}
+
+}  // namespace
+}  // namespace snakebot::tasks
