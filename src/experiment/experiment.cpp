@@ -126,6 +126,8 @@ void claim_directory(const ExperimentOptions& o, const Config& config, const std
 const std::vector<Experiment>& experiments() {
   // The task, world and damage an experiment is about are its own (tunnel's world is its preset's).
   using enum FromDir;
+  // A table in columns, kept as written:
+  // clang-format off
   static const std::vector<Experiment> all = {
       // name          evolves takes_runs from      owned_keys                       world_seeds grid_levels search
       {"sidewinding",  true,   true,      Refused,  {},                              false,      true,       false, sidewinding_experiment, {}},
@@ -139,6 +141,7 @@ const std::vector<Experiment>& experiments() {
                                                                                       true,       true,       false, paper_experiment,
        {"sidewinding", "robustness", "adaptation", "forward", "tunnel", "head", "serpenoid", "paper.html"}},
   };
+  // clang-format on
   return all;
 }
 

@@ -32,6 +32,8 @@ struct SectionText {
 };
 
 const std::vector<SectionText>& section_texts() {
+  // A table, one section a row, kept as written:
+  // clang-format off
   static const std::vector<SectionText> texts = {
       {"sidewinding", "3.1 Sidewinding under any-direction fitness",
        "The seed evolves the fastest gait in any direction (Table 1 budget): all 10 runs converge to sidewinding "
@@ -61,6 +63,7 @@ const std::vector<SectionText>& section_texts() {
        "serpenoid sidewinders, scored as evolved gaits are.",
        "", {}},
   };
+  // clang-format on
   return texts;
 }
 

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "core/config.h"
+#include "gp/evaluator.h"
 #include "gp/generation_stats.h"
 #include "gp/individual.h"
-#include "gp/evaluator.h"
 #include "gp/parallel_eval.h"
 #include "gp/rng.h"
 #include "gp/termination.h"

@@ -17,9 +17,9 @@
 // (chaotic bang-bang gaits, integrator artefacts) would otherwise win on a number the physics does not
 // give it (docs/TASKS.md "Confirming trial"). The sink sees the first trial only.
 #include "core/config.h"
+#include "gp/evaluator.h"
 #include "gp/genome.h"
 #include "gp/genome_controller.h"
-#include "gp/evaluator.h"
 #include "sim/controller.h"
 #include "sim/trial.h"
 

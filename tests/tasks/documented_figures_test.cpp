@@ -44,6 +44,8 @@ struct DocumentedCommand {
 };
 
 const std::vector<DocumentedCommand>& documented() {
+  // A table, one command a row, kept as written:
+  // clang-format off
   static const std::vector<DocumentedCommand> table = {
       {"sidewinder", "README.md, docs/TASKS.md, docs/RESULTS.md", "sidewinding.xml",
        {{"fitness", 2, "58.79"}, {"heading_deg", 1, "71.8"}, {"velocity", 3, "0.721"},
@@ -79,6 +81,7 @@ const std::vector<DocumentedCommand>& documented() {
       {"world_tunnel", "docs/WORLDS.md", "sidewinding.xml --world tunnel" + kWorldsTable,
        {{"fitness", 2, "11.37"}, {"distance", 3, "1.364"}, {"heading_deg", 1, "3.5"}}},
   };
+  // clang-format on
   return table;
 }
 
