@@ -30,8 +30,9 @@ case $kind in
     if [[ ${1:-} == --fast ]]; then
       shift
       # The long real-run tests (minutes each: whole experiments, evolutions, MPI jobs, browsers) run only
-      # in the default build; every other test runs here.
-      selection=(-E '^(PaperCli|WorldTrial|ExperimentCli|GpEvolveCli|GpEvolveSim|ScoringSavings|islands\.mpi|browser_)')
+      # in the default build; so do DocumentedFigures, the docs' figures as the default build prints them
+      # (15 processes of real trials). Every other test runs here.
+      selection=(-E '^(PaperCli|WorldTrial|ExperimentCli|GpEvolveCli|GpEvolveSim|ScoringSavings|DocumentedFigures|islands\.mpi|browser_)')
     fi
     cd build-asan ;;
   thread)
