@@ -49,7 +49,8 @@ void robustness_experiment(const ExperimentOptions& o, const Config&, Summary& s
       for (int k = 1; k <= o.world_seeds; ++k) jobs.push_back({i, w, gait_config(o, gaits[i], kWorlds[w], k)});
   }
   std::vector<std::function<sim::TrialResult()>> trials;
-  for (const auto& j : jobs) trials.push_back([&j, &genomes] { return tasks::scored_trial(j.config, genomes[j.gait]); });
+  for (const auto& j : jobs)
+    trials.push_back([&j, &genomes] { return tasks::scored_trial(j.config, genomes[j.gait]); });
   const auto results = run_trials(trials, o.threads);
 
   // The seed's measure (Sections 3.2-3.3): the velocity of the centre of mass over the whole trial in the

@@ -62,7 +62,8 @@ int Engine::confirm(const std::vector<std::pair<std::string, const Genome*>>& ke
   if (!evaluator_.pending || keys.empty()) return 0;
   // At least one place; 1.0 gives every place whatever the rounding.
   const std::size_t best = std::clamp<std::size_t>(
-      static_cast<std::size_t>(std::ceil(evaluator_.confirm_top * static_cast<double>(keys.size()) - 1e-9)), 1, keys.size());
+      static_cast<std::size_t>(std::ceil(evaluator_.confirm_top * static_cast<double>(keys.size()) - 1e-9)), 1,
+      keys.size());
   int confirmations = 0;
   // Rounds: rank the distinct genomes by their current scores (a pending score is an upper bound: the
   // confirming trial can only lower it); confirm, in one parallel batch, the pending ones among the best

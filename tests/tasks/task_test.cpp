@@ -176,7 +176,8 @@ TEST(Tasks, TheConfirmingTrialKeepsTheLowerFitnessAndBothFigures) {
 TEST(Tasks, TheCoilThatWonUnderTheWholeTrialMeasureIsWorthLittleUnderTheDefaults) {
   const auto coil = gp::read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/tests/data/coil_posture.xml");
   // The physics of that run: 10 sub-steps, the default then.
-  const auto seed_measure = scored_trial(load_config({}, {kWholeTrial, "fitness.confirm_finer=0", "physics.substeps=10"}), coil);
+  const auto seed_measure =
+      scored_trial(load_config({}, {kWholeTrial, "fitness.confirm_finer=0", "physics.substeps=10"}), coil);
   const auto defaults = scored_trial(load_config(), coil);
   const auto sidewinder = eval_file("sidewinding.xml", {});
   EXPECT_GT(seed_measure.fitness, 20.0);  // what the first full run's best scored: 26.1
