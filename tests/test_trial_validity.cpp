@@ -10,6 +10,7 @@
 #include "gp/genome_xml.h"
 #include "sim/reference_gaits.h"
 #include "sim/trial.h"
+#include "support/fixtures.h"
 #include "tasks/evaluate.h"
 
 namespace snakebot {
@@ -23,14 +24,9 @@ sim::SerpenoidController bounding_wave() {
   return sim::SerpenoidController({0.8, 0.0, 2 * std::numbers::pi * 1.6 * 0.05, 0.8, 0.0});
 }
 
-struct Frames : sim::FrameSink {
-  int count = 0;
-  void frame(const sim::Frame&) override { ++count; }
-};
-
 TEST(TrialValidity, TheBoundingWaveIsALaunchOnFlatGround) {
   auto wave = bounding_wave();
-  const auto r = tasks::evaluate(load_config(), wave);
+  const auto r = tasks::scored_trial(load_config(), wave);
   EXPECT_FALSE(r.valid);
   EXPECT_EQ(r.flags, std::vector<std::string>{"launch"});
   EXPECT_EQ(r.fitness, 0.0);
@@ -61,7 +57,7 @@ TEST(TrialValidity, TheRiseRuleAloneFlagsALaunch) {
 TEST(TrialValidity, ALaunchedTrialEndsWhereItWasDecidedWithItsFullLengthResult) {
   const Config config = load_config();
   auto early = bounding_wave(), whole = bounding_wave();
-  Frames seen_early, seen_whole;
+  test::FrameCounter seen_early, seen_whole;
   const auto a = sim::run_trial(config, early, &seen_early);
   const auto b = sim::run_trial(config, whole, &seen_whole, {.to_full_length = true});
   EXPECT_EQ(a.flags, std::vector<std::string>{"launch"});
@@ -71,8 +67,8 @@ TEST(TrialValidity, ALaunchedTrialEndsWhereItWasDecidedWithItsFullLengthResult) 
   EXPECT_EQ(a.heading_deg, b.heading_deg);
   EXPECT_EQ(a.velocity, b.velocity);
   EXPECT_EQ(a.max_airborne_s, b.max_airborne_s);
-  EXPECT_EQ(seen_whole.count, config.trial.steps + 1);  // a replay still sees the whole trial
-  EXPECT_LT(seen_early.count, seen_whole.count / 2);     // the launch comes early: most of the trial is saved
+  EXPECT_EQ(seen_whole.frames, config.trial.steps + 1);  // a replay still sees the whole trial
+  EXPECT_LT(seen_early.frames, seen_whole.frames / 2);     // the launch comes early: most of the trial is saved
 }
 
 // The evolved sidewinder (valid on flat ground) falls off the piles of boxes world 1 and hops off the
@@ -81,8 +77,8 @@ TEST(TrialValidity, ALaunchedTrialEndsWhereItWasDecidedWithItsFullLengthResult) 
 TEST(TrialValidity, InObstacleWorldsTheLaunchRuleIsJudgedOnFlatGround) {
   const gp::Genome g = gp::read_genome_file(kGenomes + "evolved_sidewinding.xml");
   for (const char* world : {"world.name=boxes", "world.name=pen"}) {
-    const auto flat = tasks::evaluate(load_config({}, {world, "physics.substeps=10"}), g);
-    const auto in_trial = tasks::evaluate(load_config({}, {world, "physics.substeps=10", "validity.launch_world=trial"}), g);
+    const auto flat = tasks::scored_trial(load_config({}, {world, "physics.substeps=10"}), g);
+    const auto in_trial = tasks::scored_trial(load_config({}, {world, "physics.substeps=10", "validity.launch_world=trial"}), g);
     EXPECT_TRUE(flat.valid) << world;
     EXPECT_GT(flat.fitness, 0.0) << world;
     EXPECT_FALSE(in_trial.valid) << world;
@@ -93,7 +89,7 @@ TEST(TrialValidity, InObstacleWorldsTheLaunchRuleIsJudgedOnFlatGround) {
 TEST(TrialValidity, AGaitThatLaunchesOnFlatGroundIsInvalidInEveryObstacleWorld) {
   for (const char* world : {"world.name=burial", "world.name=rugged"}) {
     auto wave = bounding_wave();
-    const auto r = tasks::evaluate(load_config({}, {world}), wave);
+    const auto r = tasks::scored_trial(load_config({}, {world}), wave);
     EXPECT_FALSE(r.valid) << world;
     EXPECT_EQ(r.fitness, 0.0) << world;
     EXPECT_EQ(r.flags, std::vector<std::string>{"flat:launch"}) << world;
@@ -103,7 +99,7 @@ TEST(TrialValidity, AGaitThatLaunchesOnFlatGroundIsInvalidInEveryObstacleWorld) 
 TEST(TrialValidity, AnInvalidConfirmingTrialIsFlaggedConfirmFlag) {
   // Rugged world 2 with the launch rule in the trial, at 10 sub-steps: the evolved sidewinder's first
   // trial is valid, its confirming trial at 2x sub-steps launches.
-  const auto r = tasks::evaluate(load_config({}, {"world.name=rugged", "world.seed=2", "physics.substeps=10",
+  const auto r = tasks::scored_trial(load_config({}, {"world.name=rugged", "world.seed=2", "physics.substeps=10",
                                                   "validity.launch_world=trial"}),
                                  gp::read_genome_file(kGenomes + "evolved_sidewinding.xml"));
   EXPECT_FALSE(r.valid);
