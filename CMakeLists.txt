@@ -85,8 +85,8 @@ if(SNAKEBOT_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   # tests/MODULE/FILE_test.cpp tests src/MODULE/FILE.* (its first line says which); tests/dist/ has its own
-  # binary below. tests/test_*.cpp: the trial, world and damage tests not yet moved.
-  file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
+  # binary below.
+  set(TEST_SOURCES)
   foreach(module core sim gp tasks report experiment cli)
     file(GLOB MODULE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${module}/*_test.cpp)
     list(APPEND TEST_SOURCES ${MODULE_TEST_SOURCES})

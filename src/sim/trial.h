@@ -2,7 +2,7 @@
 // The trial of seed Fig. 2: 180 control steps at 20 Hz; at each, every joint's desired angles come from the
 // controller, the servos follow them, and the physics is sub-stepped. It runs in the world and with the
 // damage of the config (sim::Scene) and measures the centre of mass; the fitness is the task's
-// (tasks::evaluate, docs/TASKS.md).
+// (tasks::scored_trial, docs/TASKS.md).
 #include <map>
 #include <string>
 #include <vector>
@@ -37,7 +37,7 @@ class FrameSink {
 };
 
 struct TrialResult {
-  double fitness = 0;       // the task's fitness (tasks::evaluate), 100 = the task's target; 0 when invalid.
+  double fitness = 0;       // the task's fitness (tasks::scored_trial), 100 = the task's target; 0 when invalid.
                             // sim::run_trial alone leaves it 0.
   double distance = 0;      // horizontal (XY) displacement of the centre of mass over the trial
   double velocity = 0;      // distance / trial duration (units/s)
@@ -62,7 +62,7 @@ struct TrialOptions {
   // explosion): its fitness is 0 whatever follows. to_full_length runs a launched trial on to its last
   // step (the sink sees every frame, for a replay); its result is the same, bit for bit.
   bool to_full_length = false;
-  // false: the launch rule is not applied (tasks::evaluate judges it on flat ground instead, in the
+  // false: the launch rule is not applied (tasks::scored_trial judges it on flat ground instead, in the
   // obstacle worlds; config validity.launch_world).
   bool judge_launch = true;
 };

@@ -77,14 +77,13 @@ std::string snake_mjcf(const Config& c, const std::vector<Obstacle>& obstacles, 
       "    <motor ctrllimited=\"true\" ctrlrange=\"{} {}\"/>\n"
       "    <velocity kv=\"{}\" forcelimited=\"true\" forcerange=\"{} {}\"/>\n"
       "  </default>\n",
-      num(c.contact.mu), solref(p.contact_timeconst, p.contact_dampratio), solimp(p), num(-stop),
-      num(stop), solref(p.limit_timeconst, 1.0), solimp(p), num(-c.actuator.max_force),
-      num(c.actuator.max_force), num(p.servo_gain), num(-c.actuator.max_force), num(c.actuator.max_force));
+      num(c.contact.mu), solref(p.contact_timeconst, p.contact_dampratio), solimp(p), num(-stop), num(stop),
+      solref(p.limit_timeconst, 1.0), solimp(p), num(-c.actuator.max_force), num(c.actuator.max_force),
+      num(p.servo_gain), num(-c.actuator.max_force), num(c.actuator.max_force));
   x += "  <worldbody>\n    <geom name=\"ground\" type=\"plane\" size=\"0 0 1\"/>\n";
   const std::string sphere = fmt::format("type=\"sphere\" size=\"{}\"", num(r));
-  const std::string inertial =
-      fmt::format("<inertial pos=\"0 0 0\" mass=\"{}\" diaginertia=\"{} {} {}\"/>", num(b.segment_mass),
-                  num(inertia), num(inertia), num(inertia));
+  const std::string inertial = fmt::format("<inertial pos=\"0 0 0\" mass=\"{}\" diaginertia=\"{} {} {}\"/>",
+                                           num(b.segment_mass), num(inertia), num(inertia), num(inertia));
   if (o.held) {
     // Held still: the spheres are part of the world (boxes settle on them; nothing moves them).
     for (int i = 0; i < b.segments; ++i)
@@ -116,15 +115,16 @@ std::string snake_mjcf(const Config& c, const std::vector<Obstacle>& obstacles, 
     x += "  <actuator>\n";
     for (int j = 0; j + 1 < b.segments; ++j)
       if (std::find(o.damaged.begin(), o.damaged.end(), j) == o.damaged.end())
-        x += fmt::format("    <{1} name=\"ah{0}\" joint=\"h{0}\"/>\n    <{1} name=\"av{0}\" joint=\"v{0}\"/>\n", j, kind);
+        x += fmt::format("    <{1} name=\"ah{0}\" joint=\"h{0}\"/>\n    <{1} name=\"av{0}\" joint=\"v{0}\"/>\n", j,
+                         kind);
     x += "  </actuator>\n";
     if (!o.frozen.empty()) {
       // A frozen joint is held straight by an equality constraint on each hinge (q = 0), as hard as a stop.
       x += "  <equality>\n";
       for (int j : o.frozen)
         for (const char* axis : {"h", "v"})
-          x += fmt::format("    <joint joint1=\"{}{}\" polycoef=\"0 0 0 0 0\" solref=\"{}\" solimp=\"{}\"/>\n", axis,
-                           j, solref(p.limit_timeconst, 1.0), solimp(p));
+          x += fmt::format("    <joint joint1=\"{}{}\" polycoef=\"0 0 0 0 0\" solref=\"{}\" solimp=\"{}\"/>\n", axis, j,
+                           solref(p.limit_timeconst, 1.0), solimp(p));
       x += "  </equality>\n";
     }
   }

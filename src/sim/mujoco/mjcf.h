@@ -21,10 +21,10 @@
 namespace snakebot::sim::mujoco {
 
 struct MjcfOptions {
-  double timestep = 0;     // seconds per MuJoCo step
-  bool held = false;       // the body welded to the world in its rest pose (settling boxes on it)
-  std::vector<int> frozen; // joints locked straight (damage.mode "frozen")
-  std::vector<int> damaged; // joints without actuators (damage.spec, either mode)
+  double timestep = 0;       // seconds per MuJoCo step
+  bool held = false;         // the body welded to the world in its rest pose (settling boxes on it)
+  std::vector<int> frozen;   // joints locked straight (damage.mode "frozen")
+  std::vector<int> damaged;  // joints without actuators (damage.spec, either mode)
 };
 
 std::string snake_mjcf(const Config& config, const std::vector<Obstacle>& obstacles, const MjcfOptions& options);

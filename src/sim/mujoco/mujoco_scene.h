@@ -53,15 +53,15 @@ class MujocoScene final : public Scene {
   DataPtr data_;
   int inner_steps_;
   double gain_, max_force_;
-  bool velocity_actuators_ = false;  // mujoco.servo = "actuator": ctrl is the commanded velocity
-  std::vector<int> segment_body_;  // per segment: body id
-  std::vector<int> geom_segment_;  // per geom: segment index, or -1 (ground, obstacles)
+  bool velocity_actuators_ = false;         // mujoco.servo = "actuator": ctrl is the commanded velocity
+  std::vector<int> segment_body_;           // per segment: body id
+  std::vector<int> geom_segment_;           // per geom: segment index, or -1 (ground, obstacles)
   std::vector<int> qpos_, dof_, actuator_;  // per joint j: [2j] the h hinge, [2j+1] the v hinge
-  std::vector<double> command_;    // per hinge: the commanded velocity
-  std::vector<char> powered_;      // per joint
-  std::vector<char> supported_;    // per segment, during the last step
-  std::vector<Obstacle> obstacles_;    // as built (static ones stay so)
-  std::vector<int> obstacle_body_;     // per obstacle: body id of a dynamic one, -1 for static
+  std::vector<double> command_;             // per hinge: the commanded velocity
+  std::vector<char> powered_;               // per joint
+  std::vector<char> supported_;             // per segment, during the last step
+  std::vector<Obstacle> obstacles_;         // as built (static ones stay so)
+  std::vector<int> obstacle_body_;          // per obstacle: body id of a dynamic one, -1 for static
   long long steps_ = 0;
 };
 

@@ -1,3 +1,4 @@
+// Tests for src/sim/scene.h, src/sim/mujoco/ and src/sim/ode/ode_scene.cpp.
 // The two physics engines behind sim::Scene (src/sim/scene.h): ODE (src/sim/ode/, the reference) and MuJoCo
 // (src/sim/mujoco/). The MuJoCo body is ODE's body: the same rest pose, masses, joint axes and signs, stops
 // and damage; every world builds in both; a MuJoCo trial is deterministic and thread-independent.
@@ -111,8 +112,8 @@ TEST(MujocoBody, AnglesHaveOdesSigns) {
   sim::ConstantController bend(0.0, 0.15);
   sim::run_trial(engine("ode", {"trial.steps=40"}), bend, &ode);
   sim::run_trial(engine("mujoco", {"trial.steps=40"}), bend, &mj);
-  std::cout << "turn of the body under v = 0.15 per joint: ODE " << turning(ode.last) << ", MuJoCo "
-            << turning(mj.last) << " rad (13 x 0.15 = 1.95)\n";
+  std::cout << "turn of the body under v = 0.15 per joint: ODE " << turning(ode.last) << ", MuJoCo " << turning(mj.last)
+            << " rad (13 x 0.15 = 1.95)\n";
   EXPECT_LT(turning(ode.last), -0.1);  // the same way round, clearly
   EXPECT_LT(turning(mj.last), -0.1);
 }
@@ -157,13 +158,13 @@ TEST(MujocoBody, AFrozenJointHoldsStraightWhateverIsCommanded) {
 TEST(MujocoTrial, IsBitIdenticalRunToRunAndInAnyThread) {
   const Config c = engine("mujoco");
   const gp::Genome g = gp::read_genome_file(kGenomes + "sidewinding.xml");
-  const auto a = tasks::evaluate(c, g);
-  const auto b = tasks::evaluate(c, g);
+  const auto a = tasks::scored_trial(c, g);
+  const auto b = tasks::scored_trial(c, g);
   EXPECT_EQ(a.fitness, b.fitness);
   EXPECT_EQ(a.com_end, b.com_end);
   sim::TrialResult threaded[2];
-  std::thread t0([&] { threaded[0] = tasks::evaluate(c, g); });
-  std::thread t1([&] { threaded[1] = tasks::evaluate(c, g); });
+  std::thread t0([&] { threaded[0] = tasks::scored_trial(c, g); });
+  std::thread t1([&] { threaded[1] = tasks::scored_trial(c, g); });
   t0.join();
   t1.join();
   for (const auto& r : threaded) {
@@ -188,8 +189,10 @@ TEST(MujocoWorlds, EveryWorldBuildsFromItsLayout) {
     for (std::size_t k = 0; k < layout.size(); ++k) {
       EXPECT_EQ(built[k].dynamic, layout[k].dynamic);
       EXPECT_EQ(built[k].size, layout[k].size);
-      if (!layout[k].dynamic) EXPECT_EQ(built[k].position, layout[k].position) << world << " box " << k;
-      else EXPECT_GT(built[k].position[2], 0.0) << world << " box " << k;  // above the ground, not through it
+      if (!layout[k].dynamic)
+        EXPECT_EQ(built[k].position, layout[k].position) << world << " box " << k;
+      else
+        EXPECT_GT(built[k].position[2], 0.0) << world << " box " << k;  // above the ground, not through it
     }
     EXPECT_EQ(s->dynamic_poses().size(),
               static_cast<std::size_t>(std::count_if(layout.begin(), layout.end(), [](auto& o) { return o.dynamic; })));
@@ -237,7 +240,9 @@ double slide_on_slope(const Config& c, double slope) {
   sim::Obstacle slab{{3, 4, 0.2}, slab_at, q, false, 0};
   sim::Obstacle plate{{0.5, 0.5, 0.05},
                       {slab_at[0] + gap * normal[0], slab_at[1] + gap * normal[1], slab_at[2] + gap * normal[2]},
-                      q, true, 0.25};
+                      q,
+                      true,
+                      0.25};
   auto s = scene_of(c, {slab, plate});
   const sim::Vec3 start = s->dynamic_poses().at(0).position;
   run(*s, c, 1.0);

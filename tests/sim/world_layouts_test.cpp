@@ -1,3 +1,4 @@
+// Tests for src/sim/worlds/ and src/sim/settle.cpp.
 // The worlds of seed Section 3.2 as built (docs/WORLDS.md): every obstacle where its config says, read back
 // from the ODE geoms of a real scene; seeded; obstacle contacts are support.
 #include <gtest/gtest.h>

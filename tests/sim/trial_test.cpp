@@ -1,3 +1,4 @@
+// Tests for src/sim/trial.cpp.
 // The trial of seed Fig. 2 on the real simulator: the shipped gaits do what they are meant to, the
 // results are reproducible and converged, and broken physics is a flagged result, not a crash.
 #include <gtest/gtest.h>

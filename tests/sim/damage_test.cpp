@@ -1,3 +1,4 @@
+// Tests for src/core/damage_spec.cpp and the damage of src/sim/ode/ode_scene.cpp.
 // Damage (seed Section 3.3): which joints a spec names, and that a damaged joint's actuators do nothing.
 #include <gtest/gtest.h>
 

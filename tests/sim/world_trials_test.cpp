@@ -1,3 +1,4 @@
+// Tests for src/sim/trial.cpp in the worlds of src/sim/worlds/.
 // Trials in the worlds of docs/WORLDS.md on the real simulator: every world runs the shipped sidewinder to a
 // valid result, bit-identically run to run and across threads, and a replay sees every obstacle.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// Tests for src/sim/ode/world.cpp.
 // The ODE world wrapper: contact springs, support detection, and survival of ODE's internal errors.
 #include <gtest/gtest.h>
 
