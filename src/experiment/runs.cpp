@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <numbers>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
@@ -19,6 +18,7 @@
 #include "report/history_csv.h"
 #include "report/record_trial.h"
 #include "report/run_report.h"
+#include "sim/joint_stops.h"
 #include "tasks/evaluate.h"
 
 namespace fs = std::filesystem;
@@ -70,13 +70,13 @@ double fine_step_fitness(const Config& config, const std::string& genome_path) {
 double joint_spread(const Config& config, const std::string& genome_path) {
   gp::GenomeController controller(gp::read_genome_file(genome_path), tasks::terminal_binding(config));
   const int joints = config.body.segments - 1;
-  const double stop = config.actuator.stop_deg * std::numbers::pi / 180;
+  const double stop = sim::stop_radians(config.actuator);
   std::vector<double> h(joints), v(joints);
   double sum = 0;
   for (int t = 0; t < config.trial.steps; ++t) {
     controller.desired_angles(t, h, v);
     for (auto* angles : {&h, &v}) {
-      for (double& a : *angles) a = std::clamp(a, -stop, stop);
+      sim::clamp_to_stops(*angles, stop);
       const auto [lo, hi] = std::minmax_element(angles->begin(), angles->end());
       sum += (*hi - *lo) / 2;  // the mean of the two actuators' spreads
     }

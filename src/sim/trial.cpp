@@ -6,6 +6,7 @@
 #include <numbers>
 #include <optional>
 
+#include "sim/joint_stops.h"
 #include "sim/scene.h"
 
 namespace snakebot::sim {
@@ -66,7 +67,7 @@ TrialResult run_trial(const Config& config, Controller& controller, FrameSink* s
   Scene& scene = *built;
 
   const int joints = scene.joints();
-  const double stop = config.actuator.stop_deg * std::numbers::pi / 180.0;
+  const double stop = stop_radians(config.actuator);
   const double gain = config.actuator.gain, max_speed = config.actuator.max_speed;
   const int substeps = config.physics.substeps;
   const double dt = config.trial.control_dt() / substeps;
@@ -106,10 +107,8 @@ TrialResult run_trial(const Config& config, Controller& controller, FrameSink* s
       for (int j = 0; j < joints; ++j)
         if (!std::isfinite(want_h[j]) || !std::isfinite(want_v[j])) fail("nonfinite");  // never fed to ODE
       if (broken) break;
-      for (int j = 0; j < joints; ++j) {
-        want_h[j] = std::clamp(want_h[j], -stop, stop);
-        want_v[j] = std::clamp(want_v[j], -stop, stop);
-      }
+      clamp_to_stops(want_h, stop);
+      clamp_to_stops(want_v, stop);
       std::fill(touched.begin(), touched.end(), 0);
       for (int s = 0; s < substeps && !done(); ++s) {
         // The servo (velocity proportional to the angle error, Fig. 2 lines 21-24) runs at the physics

@@ -9,6 +9,7 @@
 #include "sim/reference_gaits.h"
 #include "sim/ode/ode_scene.h"
 #include "sim/settle.h"
+#include "support/fixtures.h"
 #include "tasks/evaluate.h"
 
 namespace snakebot {
@@ -44,22 +45,13 @@ TEST(Damage, DamagedJointsHaveTheirMotorsOff) {
   for (int j = 0; j < scene.body().joints(); ++j) EXPECT_EQ(scene.body().joint_powered(j), j != 2 && j != 9) << j;
 }
 
-// Commands the last joint to lift the head as far as the stop allows, the other joints to stay straight.
-class LiftHead : public sim::Controller {
- public:
-  void desired_angles(int, std::span<double> h, std::span<double> v) override {
-    for (std::size_t j = 0; j < h.size(); ++j) h[j] = v[j] = 0;
-    h.back() = -0.87;
-  }
-};
-
 struct HeadHeight : sim::FrameSink {
   double last = 0;
   void frame(const sim::Frame& f) override { last = f.position.back()[2]; }
 };
 
 TEST(Damage, ADamagedJointExertsNoTorqueAndHangsUnderGravity) {
-  LiftHead lift;
+  test::LiftHead lift;
   HeadHeight healthy, damaged;
   tasks::scored_trial(load_config({}, {"trial.steps=40"}), lift, &healthy);
   tasks::scored_trial(load_config({}, {"trial.steps=40", "damage.spec=13"}), lift, &damaged);
@@ -70,7 +62,7 @@ TEST(Damage, ADamagedJointExertsNoTorqueAndHangsUnderGravity) {
 // damage.mode = "frozen" (the sensitivity study's alternative reading): the joint is locked straight; the
 // head neither rises (no motor follows the command) nor hangs (the joint holds against gravity).
 TEST(Damage, AFrozenJointHoldsStraightWhateverIsCommanded) {
-  LiftHead lift;
+  test::LiftHead lift;
   HeadHeight frozen;
   const Config c = load_config({}, {"trial.steps=40", "damage.spec=13", "damage.mode=frozen"});
   sim::ode::OdeScene scene(c, sim::start_obstacles(c));

@@ -21,6 +21,7 @@
 #include "sim/settle.h"
 #include "sim/trial.h"
 #include "sim/worlds/layout.h"
+#include "support/fixtures.h"
 #include "tasks/evaluate.h"
 
 namespace snakebot {
@@ -42,20 +43,6 @@ void run(sim::Scene& s, const Config& c, double seconds, double vel_h = 0, doubl
     s.step(dt);
   }
 }
-
-// The last joint lifts the head as far as the stop allows; the others stay straight.
-class LiftHead : public sim::Controller {
- public:
-  void desired_angles(int, std::span<double> h, std::span<double> v) override {
-    for (std::size_t j = 0; j < h.size(); ++j) h[j] = v[j] = 0;
-    h.back() = -0.87;
-  }
-};
-
-struct LastFrame : sim::FrameSink {
-  sim::Frame last;
-  void frame(const sim::Frame& f) override { last = f; }
-};
 
 TEST(MujocoBody, RestsWhereOdesBodyRestsWithItsMassesAndStops) {
   const Config c = engine("mujoco");
@@ -103,8 +90,8 @@ double turning(const sim::Frame& f) {
 // turns the body the same way round in the ground plane. How far it turns against mu = 5 in 2 s differs
 // between the engines (printed; docs/MODEL.md "MuJoCo": an open point of the calibration).
 TEST(MujocoBody, AnglesHaveOdesSigns) {
-  LastFrame ode, mj;
-  LiftHead lift;
+  test::LastFrame ode, mj;
+  test::LiftHead lift;
   sim::run_trial(engine("ode", {"trial.steps=40"}), lift, &ode);
   sim::run_trial(engine("mujoco", {"trial.steps=40"}), lift, &mj);
   EXPECT_GT(ode.last.position.back()[2], 0.2 + 0.1);
@@ -134,8 +121,8 @@ TEST(MujocoBody, AJointStopsAtTheSeedsFiftyDegrees) {
 }
 
 TEST(MujocoBody, ADamagedJointExertsNoTorqueAndHangsUnderGravity) {
-  LiftHead lift;
-  LastFrame healthy, damaged;
+  test::LiftHead lift;
+  test::LastFrame healthy, damaged;
   sim::run_trial(engine("mujoco", {"trial.steps=40"}), lift, &healthy);
   const Config broken = engine("mujoco", {"trial.steps=40", "damage.spec=13"});
   sim::run_trial(broken, lift, &damaged);
@@ -146,8 +133,8 @@ TEST(MujocoBody, ADamagedJointExertsNoTorqueAndHangsUnderGravity) {
 }
 
 TEST(MujocoBody, AFrozenJointHoldsStraightWhateverIsCommanded) {
-  LiftHead lift;
-  LastFrame frozen;
+  test::LiftHead lift;
+  test::LastFrame frozen;
   const Config c = engine("mujoco", {"trial.steps=40", "damage.spec=13", "damage.mode=frozen"});
   sim::run_trial(c, lift, &frozen);
   EXPECT_NEAR(frozen.last.position.back()[2], 0.2, 2e-3);

@@ -1,5 +1,7 @@
 #pragma once
 // Fixtures that several test files share, each defined once.
+#include <span>
+
 #include "core/config.h"
 #include "gp/genome_xml.h"
 #include "report/record_trial.h"
@@ -42,5 +44,20 @@ inline const char* const kMovingGenomeXml = R"(<?xml version="1.0" encoding="UTF
 inline report::Recording record_moving(const Config& config = load_config()) {
   return report::record_trial(config, gp::parse_genome_xml(kMovingGenomeXml, "moving.xml"), "moving.xml");
 }
+
+// Commands the last joint to lift the head as far as the stop allows, the other joints to stay straight.
+class LiftHead : public sim::Controller {
+ public:
+  void desired_angles(int, std::span<double> h, std::span<double> v) override {
+    for (std::size_t j = 0; j < h.size(); ++j) h[j] = v[j] = 0;
+    h.back() = -0.87;
+  }
+};
+
+// Keeps the last frame a trial sends.
+struct LastFrame : sim::FrameSink {
+  sim::Frame last;
+  void frame(const sim::Frame& f) override { last = f; }
+};
 
 }  // namespace snakebot::test

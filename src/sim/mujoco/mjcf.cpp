@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <numbers>
 
+#include "sim/joint_stops.h"
 #include "sim/rest_pose.h"
 
 namespace snakebot::sim::mujoco {
@@ -65,7 +66,7 @@ std::string snake_mjcf(const Config& c, const std::vector<Obstacle>& obstacles, 
   const auto& b = c.body;
   const auto& p = c.mujoco;
   const double r = b.radius;
-  const double stop = c.actuator.stop_deg * std::numbers::pi / 180.0;
+  const double stop = stop_radians(c.actuator);
   const double inertia = 0.4 * b.segment_mass * r * r;  // a solid sphere's, as ODE's dMassSetSphereTotal
   std::string x = "<mujoco model=\"snakebot\">\n  <compiler angle=\"radian\"/>\n";
   x += option(c, o);

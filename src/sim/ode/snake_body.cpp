@@ -1,7 +1,8 @@
 #include "sim/ode/snake_body.h"
 
 #include <cmath>
-#include <numbers>
+
+#include "sim/joint_stops.h"
 
 namespace snakebot::sim::ode {
 
@@ -9,7 +10,7 @@ SnakeBody::SnakeBody(World& world, const Config& config) {
   const auto& b = config.body;
   const auto& a = config.actuator;
   const double r = b.radius;
-  const double stop = a.stop_deg * std::numbers::pi / 180.0;
+  const double stop = stop_radians(a);
   world.resize_segments(b.segments);
   // All bodies are placed in the rest pose before any joint is created: joint zero angles are fixed then.
   for (int i = 0; i < b.segments; ++i) {
