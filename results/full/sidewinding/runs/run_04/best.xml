@@ -1,41 +1,47 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <genome>
-  <meta seed="4" generation="1" fitness="14.927075307903586" valid="true" heading_deg="62.29960585510016"/>
+  <meta seed="4" generation="24" fitness="69.99524537630498" valid="true" heading_deg="84.98562871243863"/>
   <GenH>
-    <sub>
-      <mul>
-        <mul>
-          <const value="0.10527315118123037"/>
-          <const value="1.9163940794186094"/>
-        </mul>
-        <add>
+    <sin>
+      <div>
+        <div>
+          <sin>
+            <add>
+              <segment_ID/>
+              <time/>
+            </add>
+          </sin>
+          <mul>
+            <div>
+              <segment_ID/>
+              <const value="1.308286996228072"/>
+            </div>
+            <cos>
+              <cos>
+                <sub>
+                  <segment_ID/>
+                  <segment_ID/>
+                </sub>
+              </cos>
+            </cos>
+          </mul>
+        </div>
+        <sub>
           <Pi/>
-          <const value="1.8949635803532703"/>
-        </add>
-      </mul>
-      <mul>
-        <add>
-          <segment_ID/>
-          <time/>
-        </add>
-        <cos>
-          <time/>
-        </cos>
-      </mul>
-    </sub>
+          <cos>
+            <segment_ID/>
+          </cos>
+        </sub>
+      </div>
+    </sin>
   </GenH>
   <GenV>
-    <cos>
-      <sub>
-        <add>
-          <Pi/>
-          <ADF/>
-        </add>
-        <sub>
-          <ADF/>
-          <const value="0.0043247380495805565"/>
-        </sub>
-      </sub>
-    </cos>
+    <mul>
+      <div>
+        <ADF/>
+        <Pi/>
+      </div>
+      <time/>
+    </mul>
   </GenV>
 </genome>

@@ -1,0 +1,43 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="4" generation="19" fitness="43.6641288503345" valid="true" heading_deg="87.89268898780043"/>
+  <GenH>
+    <sin>
+      <div>
+        <div>
+          <sin>
+            <add>
+              <segment_ID/>
+              <time/>
+            </add>
+          </sin>
+          <mul>
+            <div>
+              <segment_ID/>
+              <const value="1.308286996228072"/>
+            </div>
+            <cos>
+              <cos>
+                <cos>
+                  <time/>
+                </cos>
+              </cos>
+            </cos>
+          </mul>
+        </div>
+        <sub>
+          <Pi/>
+          <cos>
+            <add>
+              <Pi/>
+              <time/>
+            </add>
+          </cos>
+        </sub>
+      </div>
+    </sin>
+  </GenH>
+  <GenV>
+    <ADF/>
+  </GenV>
+</genome>

@@ -1,0 +1,58 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="4" generation="22" fitness="48.976769201007095" valid="true" heading_deg="36.06184172436292"/>
+  <GenH>
+    <sin>
+      <div>
+        <div>
+          <sin>
+            <sub>
+              <time/>
+              <segment_ID/>
+            </sub>
+          </sin>
+          <mul>
+            <div>
+              <segment_ID/>
+              <const value="1.308286996228072"/>
+            </div>
+            <cos>
+              <cos>
+                <sub>
+                  <add>
+                    <segment_ID/>
+                    <time/>
+                  </add>
+                  <cos>
+                    <add>
+                      <Pi/>
+                      <time/>
+                    </add>
+                  </cos>
+                </sub>
+              </cos>
+            </cos>
+          </mul>
+        </div>
+        <sub>
+          <Pi/>
+          <div>
+            <sin>
+              <Pi/>
+            </sin>
+            <add>
+              <time/>
+              <Pi/>
+            </add>
+          </div>
+        </sub>
+      </div>
+    </sin>
+  </GenH>
+  <GenV>
+    <sub>
+      <ADF/>
+      <const value="0.0043247380495805565"/>
+    </sub>
+  </GenV>
+</genome>
