@@ -18,16 +18,17 @@ struct ModelDeleter {
 };
 
 std::shared_ptr<const mjModel> compile(const std::string& mjcf) {
-  mjVFS vfs;
-  mj_defaultVFS(&vfs);
+  // mjVFS holds the names of up to mjMAXVFS files inline (megabytes): on the heap, never on a thread's stack.
+  const auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
   const char* name = "snakebot.xml";
-  if (mj_makeEmptyFileVFS(&vfs, name, static_cast<int>(mjcf.size())) != 0)
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(mjcf.size())) != 0)
     throw std::logic_error("MuJoCo: cannot make the in-memory model file");
-  const int file = mj_findFileVFS(&vfs, name);
-  std::memcpy(vfs.filedata[file], mjcf.data(), mjcf.size());
+  const int file = mj_findFileVFS(vfs.get(), name);
+  std::memcpy(vfs->filedata[file], mjcf.data(), mjcf.size());
   char error[1000] = "";
-  mjModel* m = mj_loadXML(name, &vfs, error, sizeof error);
-  mj_deleteVFS(&vfs);
+  mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof error);
+  mj_deleteVFS(vfs.get());
   if (!m) throw std::logic_error(std::string("MuJoCo cannot compile the generated model: ") + error);
   return std::shared_ptr<const mjModel>(m, ModelDeleter{});
 }
