@@ -35,11 +35,11 @@ Config engine(const std::string& name, std::vector<std::string> sets = {}) {
   return load_config({}, sets);
 }
 
-// Steps a scene for `seconds` with every servo commanded to `vel` (rad/s), at the trial's physics step.
-void run(sim::Scene& s, const Config& c, double seconds, double vel_h = 0, double vel_v = 0) {
+// Steps a scene for `seconds` with every servo holding still, at the trial's physics step.
+void run(sim::Scene& s, const Config& c, double seconds) {
   const double dt = c.trial.control_dt() / c.physics.substeps;
   for (long i = 0, n = std::lround(seconds / dt); i < n; ++i) {
-    for (int j = 0; j < s.joints(); ++j) s.set_velocity(j, vel_h, vel_v);
+    for (int j = 0; j < s.joints(); ++j) s.set_velocity(j, 0, 0);
     s.step(dt);
   }
 }

@@ -113,7 +113,6 @@ void MujocoScene::step(double dt) {
     mj_step(model_.get(), data_.get());  // collision, then the step; d.contact holds this step's contacts
     check_warnings(*data_);
     collect_support();
-    ++steps_;
   }
   refresh_state(*model_, *data_);
 }

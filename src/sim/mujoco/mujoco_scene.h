@@ -41,8 +41,6 @@ class MujocoScene final : public Scene {
   std::vector<ObstaclePose> dynamic_poses() const override;
 
   const mjModel& model() const { return *model_; }
-  // The MuJoCo steps taken so far.
-  long long mujoco_steps() const { return steps_; }
 
  private:
   void apply_servo();
@@ -62,7 +60,6 @@ class MujocoScene final : public Scene {
   std::vector<char> supported_;             // per segment, during the last step
   std::vector<Obstacle> obstacles_;         // as built (static ones stay so)
   std::vector<int> obstacle_body_;          // per obstacle: body id of a dynamic one, -1 for static
-  long long steps_ = 0;
 };
 
 // Where the dynamic obstacles come to rest after `seconds` of physics with the body held still in its rest
