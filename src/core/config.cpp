@@ -140,7 +140,7 @@ const std::vector<Field>& fields() {
       choice_field("physics.solver", &C::physics, &PhysicsParams::solver, {"exact", "quick"}),
       int_field("mujoco.inner_steps", &C::mujoco, &MujocoParams::inner_steps, 1, 1000),
       real_field("mujoco.servo_gain", &C::mujoco, &MujocoParams::servo_gain, 0, 1e6),
-      choice_field("mujoco.servo", &C::mujoco, &MujocoParams::servo, {"explicit", "actuator"}),
+      choice_field("mujoco.servo", &C::mujoco, &MujocoParams::servo, {"constraint", "explicit", "actuator"}),
       choice_field("mujoco.integrator", &C::mujoco, &MujocoParams::integrator, {"euler", "implicit", "rk4"}),
       choice_field("mujoco.solver", &C::mujoco, &MujocoParams::solver, {"newton", "cg", "pgs"}),
       int_field("mujoco.iterations", &C::mujoco, &MujocoParams::iterations, 1, 10000),
@@ -153,6 +153,7 @@ const std::vector<Field>& fields() {
       real_field("mujoco.solimp_dmax", &C::mujoco, &MujocoParams::solimp_dmax, 1e-4, 0.9999),
       real_field("mujoco.solimp_width", &C::mujoco, &MujocoParams::solimp_width, 0, 10),
       real_field("mujoco.limit_timeconst", &C::mujoco, &MujocoParams::limit_timeconst, 1e-5, 10),
+      real_field("mujoco.servo_timeconst", &C::mujoco, &MujocoParams::servo_timeconst, 1e-5, 10),
       int_field("trial.steps", &C::trial, &TrialParams::steps, 1, 100000),
       real_field("trial.control_hz", &C::trial, &TrialParams::control_hz, 0.1, 1e4),
       real_field("validity.max_airborne_s", &C::validity, &ValidityParams::max_airborne_s, 0, 1e6),
@@ -278,9 +279,10 @@ void check_consistency(const Config& c, const std::string& where, const Sources&
   // MuJoCo silently stiffens no constraint beyond a time constant of two steps (its "refsafe"): a shorter
   // one would not be the contact asked for.
   if (c.physics.engine == "mujoco") {
-    const double step = 1.0 / c.trial.control_hz / c.physics.substeps / c.mujoco.inner_steps;
+    const double step = mujoco_step_seconds(c);
     const std::pair<const char*, double> constants[] = {{"mujoco.contact_timeconst", c.mujoco.contact_timeconst},
-                                                        {"mujoco.limit_timeconst", c.mujoco.limit_timeconst}};
+                                                        {"mujoco.limit_timeconst", c.mujoco.limit_timeconst},
+                                                        {"mujoco.servo_timeconst", c.mujoco.servo_timeconst}};
     for (const auto& [key, tc] : constants) {
       if (tc < 2 * step)
         throw UserError(fmt::format("{}: {}: {} s is below two MuJoCo steps ({} s); MuJoCo cannot honour it "
@@ -386,6 +388,10 @@ std::string to_toml(const Config& config) {
     out += fmt::format("{} = {}\n", f.path.substr(dot + 1), f.get(config));
   }
   return out;
+}
+
+double mujoco_step_seconds(const Config& c) {
+  return c.trial.control_dt() / c.physics.substeps / c.mujoco.inner_steps;
 }
 
 }  // namespace snakebot

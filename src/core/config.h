@@ -43,7 +43,8 @@ struct PhysicsParams {
 struct MujocoParams {
   int inner_steps{};          // MuJoCo steps per physics sub-step (its step = sub-step / inner_steps)
   double servo_gain{};        // N*m*s/rad: the velocity servo's torque per rad/s of error, before the max_force clamp
-  std::string servo;          // "explicit": torque computed before each step | "actuator": MuJoCo velocity actuators
+  std::string servo;          // "constraint": ODE's AMotor, a velocity constraint bounded by max_force |
+                              // "explicit": torque computed before each step | "actuator": MuJoCo velocity actuators
   std::string integrator;     // "euler" | "implicit" | "rk4"
   std::string solver;         // "newton" | "cg" | "pgs"
   int iterations{};
@@ -56,6 +57,7 @@ struct MujocoParams {
   double solimp_dmax{};
   double solimp_width{};      // units
   double limit_timeconst{};   // s: solref of the joint stops (at least two MuJoCo steps)
+  double servo_timeconst{};   // s: solref of the constraint servo (servo = "constraint"; at least two MuJoCo steps)
 };
 
 struct TrialParams {      // seed Table 1 / Fig. 2
@@ -154,6 +156,9 @@ struct Config {
   FitnessParams fitness;
   GpParams gp;
 };
+
+// The MuJoCo step (s): one physics sub-step divided by mujoco.inner_steps.
+double mujoco_step_seconds(const Config& config);
 
 // A string value given by a flag of its own (e.g. `--world boxes` for world.name): taken literally, and
 // named by the flag in error messages.

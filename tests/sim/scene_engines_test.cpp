@@ -54,15 +54,12 @@ TEST(MujocoBody, RestsWhereOdesBodyRestsWithItsMassesAndStops) {
     EXPECT_EQ(mj->orientation(i), (sim::Quat{1, 0, 0, 0}));
   }
   const mjModel& m = dynamic_cast<sim::mujoco::MujocoScene&>(*mj).model();
-  EXPECT_EQ(m.nu, 28);  // two actuators per joint
-  for (int a = 0; a < m.nu; ++a) {
-    EXPECT_DOUBLE_EQ(m.actuator_ctrlrange[2 * a], -12.0);
-    EXPECT_DOUBLE_EQ(m.actuator_ctrlrange[2 * a + 1], 12.0);
-  }
+  EXPECT_EQ(m.nu, 0);  // the default servo is a constraint on each hinge, not an actuator
   int hinges = 0;
   for (int j = 0; j < m.njnt; ++j) {
     if (m.jnt_type[j] != mjJNT_HINGE) continue;
     ++hinges;
+    EXPECT_DOUBLE_EQ(m.dof_frictionloss[m.jnt_dofadr[j]], 12.0);  // the servo's force bound: max_force
     EXPECT_TRUE(m.jnt_limited[j]);
     EXPECT_DOUBLE_EQ(m.jnt_range[2 * j], -kStop);
     EXPECT_DOUBLE_EQ(m.jnt_range[2 * j + 1], kStop);
@@ -97,12 +94,46 @@ TEST(MujocoBody, AnglesHaveOdesSigns) {
   EXPECT_GT(ode.last.position.back()[2], 0.2 + 0.1);
   EXPECT_NEAR(mj.last.position.back()[2], ode.last.position.back()[2], 0.01);
   sim::ConstantController bend(0.0, 0.15);
+  test::LastFrame explicit_servo;
   sim::run_trial(engine("ode", {"trial.steps=40"}), bend, &ode);
   sim::run_trial(engine("mujoco", {"trial.steps=40"}), bend, &mj);
+  sim::run_trial(engine("mujoco", {"trial.steps=40", "mujoco.servo=\"explicit\""}), bend, &explicit_servo);
   std::cout << "turn of the body under v = 0.15 per joint: ODE " << turning(ode.last) << ", MuJoCo " << turning(mj.last)
-            << " rad (13 x 0.15 = 1.95)\n";
+            << " (explicit servo " << turning(explicit_servo.last) << ") rad (13 x 0.15 = 1.95)\n";
   EXPECT_LT(turning(ode.last), -0.1);  // the same way round, clearly
   EXPECT_LT(turning(mj.last), -0.1);
+  EXPECT_LT(turning(explicit_servo.last), -0.1);
+}
+
+TEST(MujocoBody, TheExplicitServoIsTwoTorqueLimitedMotorsPerJoint) {
+  const Config c = engine("mujoco", {"mujoco.servo=\"explicit\""});
+  auto mj = sim::make_scene(c);
+  const mjModel& m = dynamic_cast<sim::mujoco::MujocoScene&>(*mj).model();
+  EXPECT_EQ(m.nu, 28);
+  for (int a = 0; a < m.nu; ++a) {
+    EXPECT_DOUBLE_EQ(m.actuator_ctrlrange[2 * a], -12.0);
+    EXPECT_DOUBLE_EQ(m.actuator_ctrlrange[2 * a + 1], 12.0);
+  }
+  for (int d = 0; d < m.nv; ++d) EXPECT_EQ(m.dof_frictionloss[d], 0.0) << d;
+}
+
+// The constraint servo does what ODE's AMotor does: an unloaded joint reaches the commanded velocity within
+// one physics sub-step, and a loaded one gets no more than max_force (the head-lift heights of
+// AnglesHaveOdesSigns agree with ODE's, where the torque limit holds the head).
+TEST(MujocoBody, TheConstraintServoReachesTheCommandedVelocityInOneSubStep) {
+  for (const char* name : {"ode", "mujoco"}) {
+    const Config c = engine(name);
+    auto s = sim::make_scene(c);
+    const double dt = c.trial.control_dt() / c.physics.substeps;
+    for (int j = 0; j < s->joints(); ++j) s->set_velocity(j, 0, 0);
+    s->set_velocity(13, -1.0, 0);  // lift the head at 1 rad/s: its weight needs 3.9 N*m of the 12
+    const double before = s->angle_h(13);
+    s->step(dt);
+    const double first = s->angle_h(13);
+    s->step(dt);
+    EXPECT_NEAR((s->angle_h(13) - first) / dt, -1.0, 0.05) << name;
+    EXPECT_LT(first - before, -0.5 * dt) << name;
+  }
 }
 
 TEST(MujocoBody, AJointStopsAtTheSeedsFiftyDegrees) {
@@ -130,6 +161,12 @@ TEST(MujocoBody, ADamagedJointExertsNoTorqueAndHangsUnderGravity) {
   EXPECT_NEAR(damaged.last.position.back()[2], 0.2, 2e-3);
   auto s = sim::make_scene(broken);
   for (int j = 0; j < s->joints(); ++j) EXPECT_EQ(s->joint_powered(j), j != 13) << j;
+  const mjModel& m = dynamic_cast<sim::mujoco::MujocoScene&>(*s).model();
+  for (int j = 0; j < m.njnt; ++j)  // no servo constraint on the damaged joint's two hinges, one on all others
+    if (m.jnt_type[j] == mjJNT_HINGE) {
+      const bool limp = std::string(mj_id2name(&m, mjOBJ_JOINT, j)).substr(1) == "13";
+      EXPECT_EQ(m.dof_frictionloss[m.jnt_dofadr[j]], limp ? 0.0 : 12.0) << j;
+    }
 }
 
 TEST(MujocoBody, AFrozenJointHoldsStraightWhateverIsCommanded) {
@@ -282,8 +319,12 @@ TEST(MujocoConfig, AMujocoValueUnderOdeAndAContactFasterThanTwoStepsAreErrorsNam
   // 10 ms MuJoCo steps cannot make a 4 ms contact.
   EXPECT_NE(message({"physics.engine=\"mujoco\"", "mujoco.inner_steps=1"}).find("mujoco.contact_timeconst"),
             std::string::npos);
+  EXPECT_NE(message({"physics.engine=\"mujoco\"", "mujoco.inner_steps=1", "mujoco.contact_timeconst=0.02",
+                     "mujoco.limit_timeconst=0.02"})
+                .find("mujoco.servo_timeconst"),
+            std::string::npos);
   EXPECT_EQ(message({"physics.engine=\"mujoco\"", "mujoco.inner_steps=1", "mujoco.contact_timeconst=0.02",
-                     "mujoco.limit_timeconst=0.02"}),
+                     "mujoco.limit_timeconst=0.02", "mujoco.servo_timeconst=0.02"}),
             "");
 }
 

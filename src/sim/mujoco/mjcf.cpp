@@ -60,6 +60,18 @@ std::string obstacle_xml(const Obstacle& b, int k, const std::string& indent) {
       indent, k, vec(b.position), quat(b.orientation), vec(half), num(b.mass));
 }
 
+bool damaged(const MjcfOptions& o, int joint) {
+  return std::find(o.damaged.begin(), o.damaged.end(), joint) != o.damaged.end();
+}
+
+// mujoco.servo = "constraint": a powered hinge's servo is a dry-friction constraint row bounded by max_force,
+// whose target velocity the scene sets at every step (MujocoScene::apply_servo). A damaged joint has none.
+std::string servo_constraint(const Config& c, const MjcfOptions& o, int joint) {
+  if (c.mujoco.servo != "constraint" || damaged(o, joint)) return "";
+  return fmt::format(" frictionloss=\"{}\" solreffriction=\"{}\" solimpfriction=\"{}\"", num(c.actuator.max_force),
+                     solref(c.mujoco.servo_timeconst, 1.0), solimp(c.mujoco));
+}
+
 }  // namespace
 
 std::string snake_mjcf(const Config& c, const std::vector<Obstacle>& obstacles, const MjcfOptions& o) {
@@ -97,8 +109,9 @@ std::string snake_mjcf(const Config& c, const std::vector<Obstacle>& obstacles, 
       if (i == 0) {
         x += indent + "  <freejoint/>\n";
       } else {
-        x += fmt::format("{}  <joint name=\"h{}\" axis=\"-1 0 0\" pos=\"0 {} 0\"/>\n", indent, i - 1, num(-r));
-        x += fmt::format("{}  <joint name=\"v{}\" axis=\"0 0 -1\" pos=\"0 {} 0\"/>\n", indent, i - 1, num(-r));
+        const std::string servo = servo_constraint(c, o, i - 1);
+        x += fmt::format("{}  <joint name=\"h{}\" axis=\"-1 0 0\" pos=\"0 {} 0\"{}/>\n", indent, i - 1, num(-r), servo);
+        x += fmt::format("{}  <joint name=\"v{}\" axis=\"0 0 -1\" pos=\"0 {} 0\"{}/>\n", indent, i - 1, num(-r), servo);
       }
       x += fmt::format("{}  {}\n{}  <geom name=\"seg{}\" {}/>\n", indent, inertial, indent, i, sphere);
       indent += "  ";
@@ -114,8 +127,8 @@ std::string snake_mjcf(const Config& c, const std::vector<Obstacle>& obstacles, 
     // A damaged joint has no actuators at all: nothing drives it, nothing damps it.
     const char* kind = p.servo == "actuator" ? "velocity" : "motor";
     x += "  <actuator>\n";
-    for (int j = 0; j + 1 < b.segments; ++j)
-      if (std::find(o.damaged.begin(), o.damaged.end(), j) == o.damaged.end())
+    for (int j = 0; j + 1 < b.segments && p.servo != "constraint"; ++j)
+      if (!damaged(o, j))
         x += fmt::format("    <{1} name=\"ah{0}\" joint=\"h{0}\"/>\n    <{1} name=\"av{0}\" joint=\"v{0}\"/>\n", j,
                          kind);
     x += "  </actuator>\n";

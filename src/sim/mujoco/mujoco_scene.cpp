@@ -40,8 +40,6 @@ void refresh_state(const mjModel& m, mjData& d) {
 
 }  // namespace
 
-double mujoco_timestep(const Config& c) { return c.trial.control_dt() / c.physics.substeps / c.mujoco.inner_steps; }
-
 MujocoScene::MujocoScene(const Config& config, const std::vector<Obstacle>& obstacles)
     : inner_steps_(config.mujoco.inner_steps),
       gain_(config.mujoco.servo_gain),
@@ -50,7 +48,7 @@ MujocoScene::MujocoScene(const Config& config, const std::vector<Obstacle>& obst
   const int joints = config.body.segments - 1;
   const std::vector<int> damaged = damaged_joints(config.damage.spec, joints);
   MjcfOptions options;
-  options.timestep = mujoco_timestep(config);
+  options.timestep = mujoco_step_seconds(config);
   options.damaged = damaged;
   if (config.damage.mode == "frozen") options.frozen = damaged;
   model_ = compiled_model(snake_mjcf(config, obstacles, options));
@@ -71,9 +69,13 @@ MujocoScene::MujocoScene(const Config& config, const std::vector<Obstacle>& obst
   for (int j : damaged) powered_[j] = 0;
   for (int j = 0; j < joints; ++j)
     for (const char* axis : {"h", "v"})
-      actuator_.push_back(powered_[j] ? id_of(m, mjOBJ_ACTUATOR, fmt::format("a{}{}", axis, j)) : -1);
+      actuator_.push_back(powered_[j] && config.mujoco.servo != "constraint" ? id_of(m, mjOBJ_ACTUATOR, fmt::format("a{}{}", axis, j)) : -1);
   command_.assign(2 * joints, 0.0);
   velocity_actuators_ = config.mujoco.servo == "actuator";
+  constraint_servo_ = config.mujoco.servo == "constraint";
+  command_of_dof_.assign(m.nv, -1);
+  for (std::size_t k = 0; k < dof_.size(); ++k)
+    if (powered_[k / 2]) command_of_dof_[dof_[k]] = static_cast<int>(k);
   supported_.assign(config.body.segments, 0);
   for (std::size_t k = 0; k < obstacles.size(); ++k)
     obstacle_body_.push_back(obstacles[k].dynamic ? id_of(m, mjOBJ_BODY, fmt::format("box{}", k)) : -1);
@@ -82,6 +84,18 @@ MujocoScene::MujocoScene(const Config& config, const std::vector<Obstacle>& obst
 
 void MujocoScene::apply_servo() {
   mjData& d = *data_;
+  if (constraint_servo_) {
+    // The servo as ODE's AMotor: a velocity constraint on each powered hinge whose force is bounded by
+    // max_force, solved together with contacts and stops. MuJoCo's dry-friction rows are exactly that
+    // constraint with the target velocity 0 (reference acceleration -B * velocity); shifting the reference
+    // by B * command makes the target the command.
+    for (int i = 0; i < d.nefc; ++i) {
+      if (d.efc_type[i] != mjCNSTR_FRICTION_DOF) continue;
+      const int k = command_of_dof_[d.efc_id[i]];
+      if (k >= 0) d.efc_aref[i] += d.efc_KBIP[4 * i + 1] * command_[k];
+    }
+    return;
+  }
   for (std::size_t k = 0; k < command_.size(); ++k) {
     if (actuator_[k] < 0) continue;  // damaged: no actuator
     d.ctrl[actuator_[k]] = velocity_actuators_
@@ -109,8 +123,11 @@ void MujocoScene::step(double dt) {
   std::fill(supported_.begin(), supported_.end(), 0);
   const PhysicsTimer timer;
   for (int s = 0; s < inner_steps_; ++s) {
+    // mj_step in its two halves: collision, constraints and their references, then the servo, then the
+    // solver and the integration; d.contact holds this step's contacts.
+    mj_step1(model_.get(), data_.get());
     apply_servo();
-    mj_step(model_.get(), data_.get());  // collision, then the step; d.contact holds this step's contacts
+    mj_step2(model_.get(), data_.get());
     check_warnings(*data_);
     collect_support();
   }
@@ -165,7 +182,7 @@ std::vector<ObstaclePose> MujocoScene::dynamic_poses() const {
 
 std::vector<Obstacle> settle_obstacles(const Config& config, const std::vector<Obstacle>& obstacles, double seconds) {
   MjcfOptions options;
-  options.timestep = mujoco_timestep(config);
+  options.timestep = mujoco_step_seconds(config);
   options.held = true;
   const auto model = compiled_model(snake_mjcf(config, obstacles, options));
   DataPtr data = make_data(*model);

@@ -52,6 +52,8 @@ class MujocoScene final : public Scene {
   int inner_steps_;
   double gain_, max_force_;
   bool velocity_actuators_ = false;         // mujoco.servo = "actuator": ctrl is the commanded velocity
+  bool constraint_servo_ = false;           // mujoco.servo = "constraint": a bounded velocity constraint
+  std::vector<int> command_of_dof_;         // per degree of freedom: index into command_, or -1
   std::vector<int> segment_body_;           // per segment: body id
   std::vector<int> geom_segment_;           // per geom: segment index, or -1 (ground, obstacles)
   std::vector<int> qpos_, dof_, actuator_;  // per joint j: [2j] the h hinge, [2j+1] the v hinge
@@ -65,8 +67,5 @@ class MujocoScene final : public Scene {
 // Where the dynamic obstacles come to rest after `seconds` of physics with the body held still in its rest
 // pose (sim/settle.h): every obstacle, the dynamic ones at their settled poses.
 std::vector<Obstacle> settle_obstacles(const Config& config, const std::vector<Obstacle>& obstacles, double seconds);
-
-// The MuJoCo step of `config` (seconds): a physics sub-step divided by mujoco.inner_steps.
-double mujoco_timestep(const Config& config);
 
 }  // namespace snakebot::sim::mujoco
