@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 #include <thread>
+#include <string>
 #include <tuple>
 
 #include "core/config.h"
@@ -106,14 +107,15 @@ gp::Genome whip(double c, double time_scale, bool vertical) {
   return vertical ? gp::Genome{zero, e} : gp::Genome{e, zero};
 }
 
-// docs/MODEL.md "Segment mass": with mass 1 no whip leaves the ground or crawls fast. One case per whip
-// family (axis x time scale), each over 9 values of c; the single first trial (no confirming trial: it
-// can only lower the fitness, so without it the bound is stricter).
-class WhippingControllers : public ::testing::TestWithParam<std::tuple<bool, double>> {};
+// docs/MODEL.md "Segment mass": with mass 1 no whip leaves the ground or crawls fast, in either engine
+// (docs/MODEL.md "MuJoCo": one of its calibration criteria). One case per engine and whip family (axis x
+// time scale), each over 9 values of c; the single first trial (no confirming trial: it can only lower the
+// fitness, so without it the bound is stricter).
+class WhippingControllers : public ::testing::TestWithParam<std::tuple<std::string, bool, double>> {};
 
 TEST_P(WhippingControllers, CannotFly) {
-  const auto [vertical, scale] = GetParam();
-  const Config config = load_config({}, {"fitness.confirm_finer=0"});
+  const auto [engine, vertical, scale] = GetParam();
+  const Config config = load_config({}, {"fitness.confirm_finer=0", "physics.engine=\"" + engine + "\""});
   for (double c = 0.0; c <= 2.0; c += 0.25) {
     auto r = tasks::scored_trial(config, whip(c, scale, vertical));
     EXPECT_FALSE(r.valid && r.fitness > 10.0) << "c=" << c << " fitness " << r.fitness;
@@ -122,7 +124,8 @@ TEST_P(WhippingControllers, CannotFly) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Trial, WhippingControllers,
-                         ::testing::Combine(::testing::Bool(), ::testing::Values(1.0, 0.2, 0.05)));
+                         ::testing::Combine(::testing::Values("ode", "mujoco"), ::testing::Bool(),
+                                            ::testing::Values(1.0, 0.2, 0.05)));
 
 // The detector itself: with the light segments of PHYSICS-NOTES the same whips do fly, and are flagged
 // as launches.
