@@ -98,7 +98,7 @@ void add_experiment_command(CLI::App& app) {
                   "gp.seed of the first run; run i uses seed + i (default 1); serpenoid optimizer: its first seed")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", e.out, "Experiment directory (default runs/experiment-NAME)");
-  cmd->add_option("--from", e.from, "robustness, adaptation (required), forward, tunnel (comparison): a sidewinding experiment's directory");
+  cmd->add_option("--from", e.from, "robustness, adaptation, transfer (required), forward, tunnel (comparison): an experiment's directory");
   cmd->add_option("--world-seeds", e.world_seeds, "robustness: worlds of each obstacle kind (world.seed 1..N)")
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--grid-levels", e.grid_levels, "serpenoid, sidewinding: values per serpenoid parameter")

@@ -53,6 +53,10 @@ void check_options(const Experiment& e, const ExperimentOptions& o) {
     throw UserError(fmt::format("experiment {}: --from does not apply", o.name));
   if (!o.from.empty()) gaits_from(o.from);  // a bad --from is refused before anything is written
   check_search(e, o);
+  for (const auto& set : o.overrides)
+    for (const auto& key : e.owned_sets)
+      if (set.rfind(key + "=", 0) == 0)
+        throw UserError(fmt::format("experiment {}: --set {}: the experiment sets {} itself", o.name, set, key));
   for (const auto& flag : o.scenario) {
     if (std::find(e.owned_keys.begin(), e.owned_keys.end(), flag.path) != e.owned_keys.end())
       throw UserError(fmt::format("experiment {}: {} cannot be given, the experiment sets {} itself", o.name,
@@ -137,6 +141,8 @@ const std::vector<Experiment>& experiments() {
       {"robustness",   false,  false,     Required, {"fitness.task", "world.name"},  true,       false,      false, robustness_experiment, {}},
       {"adaptation",   false,  true,      Required, {"fitness.task", "damage.spec"}, false,      false,      false, adaptation_experiment, {}},
       {"serpenoid",    false,  false,     Refused,  {},                              false,      true,       true,  serpenoid_experiment, {}},
+      {"transfer",     false,  false,     Required, {},                              false,      false,      false, transfer_experiment, {},
+       {"physics.engine"}},
       {"paper",        false,  false,     Refused,  {"fitness.task", "world.name", "damage.spec"},
                                                                                       true,       true,       false, paper_experiment,
        {"sidewinding", "robustness", "adaptation", "forward", "tunnel", "head", "serpenoid", "paper.html"}},

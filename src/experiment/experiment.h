@@ -29,6 +29,7 @@ struct Experiment {
   // Entries a directory may hold without DIR/experiment.json and still be taken as this experiment's:
   // paper adopts the section directories of a campaign started section by section.
   std::vector<std::string> adopts;
+  std::vector<std::string> owned_sets;  // config keys it sets itself that --set may not give either
 };
 
 const std::vector<Experiment>& experiments();

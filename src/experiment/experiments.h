@@ -18,6 +18,8 @@ void robustness_experiment(const ExperimentOptions& options, const Config& confi
 void adaptation_experiment(const ExperimentOptions& options, const Config& config, Summary& summary);
 // serpenoid: the grid search of experiment/serpenoid.h.
 void serpenoid_experiment(const ExperimentOptions& options, const Config& config, Summary& summary);
+// transfer: the gaits of --from, each scored in the engine it was evolved in and in the other one.
+void transfer_experiment(const ExperimentOptions& options, const Config& config, Summary& summary);
 // paper: all of the above in the paper's order into options.out/NAME, and options.out/paper.html.
 void paper_experiment(const ExperimentOptions& options, const Config& config, Summary& summary);
 

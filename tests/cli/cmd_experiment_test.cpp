@@ -209,6 +209,62 @@ TEST_F(ExperimentCli, AdaptationRecoveryIsTheDamagedBestOverTheHealthyBest) {
   EXPECT_EQ(read_csv(out / "recovery_k2.csv").size(), 3u);  // header + generations 0 and 1
 }
 
+// transfer: each gait is scored in the engine it was evolved in (its fitness as `eval` gives it, under its
+// run's configuration) and in the other; kept = other / home; gaits evolved in MuJoCo are read as such.
+TEST_F(ExperimentCli, TransferScoresEachGaitInItsOwnEngineAndInTheOther) {
+  ASSERT_EQ(first_.status, 0) << first_.err;
+  const fs::path out = scratch_->path() / "transfer";
+  const auto r = run_snakebot("experiment transfer --from '" + sidewinding_.string() + "' --out '" + out.string() +
+                              "' --threads 2 --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = read_csv(out / "transfer.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"gait", "home", "home_fitness", "other_fitness", "kept_pct",
+                                                "home_velocity", "other_velocity", "home_heading_deg",
+                                                "other_heading_deg", "heading_change_deg", "home_kind", "other_kind",
+                                                "joint_spread_rad", "lower_of_both"}));
+  std::vector<double> kept;
+  for (int i : {1, 2}) {
+    const fs::path run = sidewinding_ / fmt::format("runs/run_0{}", i);
+    EXPECT_EQ(rows[i][1], "ode");
+    EXPECT_EQ(rows[i][2], fmt::format("{:.3f}", best_json(run).at("fitness").get<double>()));
+    // The other engine's score is eval's, under the run's configuration, in MuJoCo.
+    const auto eval = run_snakebot("eval '" + (run / "best.xml").string() + "' --config '" +
+                                   (run / "config.toml").string() + "' --set physics.engine=mujoco --json");
+    ASSERT_EQ(eval.status, 0) << eval.err;
+    EXPECT_EQ(rows[i][3], fmt::format("{:.3f}", nlohmann::json::parse(eval.out).at("fitness").get<double>()));
+    EXPECT_EQ(rows[i][13], fmt::format("{:.3f}", std::min(std::stod(rows[i][2]), std::stod(rows[i][3]))));
+    if (rows[i][4] != "n/a") {
+      EXPECT_NEAR(std::stod(rows[i][4]), 100 * std::stod(rows[i][3]) / std::stod(rows[i][2]), 0.1);
+      kept.push_back(std::stod(rows[i][4]));
+    }
+  }
+  ASSERT_FALSE(kept.empty());
+  const auto fig = figures(out);
+  EXPECT_EQ(fig.at("fitness kept in the other engine (%)").second, "not measured (ODE only)");
+  EXPECT_NEAR(std::stod(fig.at("fitness kept in the other engine (%)").first),
+              std::accumulate(kept.begin(), kept.end(), 0.0) / kept.size(), 0.1);
+
+  // The other way round: a gait whose run was evolved in MuJoCo has MuJoCo as its home.
+  const fs::path mujoco_runs = scratch_->path() / "mujoco_genomes";
+  fs::create_directories(mujoco_runs / "runs/run_01");
+  fs::copy_file(sidewinding_ / "runs/run_01/best.xml", mujoco_runs / "runs/run_01/best.xml");
+  std::string config = slurp(sidewinding_ / "runs/run_01/config.toml");
+  const std::string ode = "engine = \"ode\"";
+  ASSERT_NE(config.find(ode), std::string::npos);
+  config.replace(config.find(ode), ode.size(), "engine = \"mujoco\"");
+  std::ofstream(mujoco_runs / "runs/run_01/config.toml") << config;
+  const fs::path back = scratch_->path() / "transfer_back";
+  const auto rb = run_snakebot("experiment transfer --from '" + mujoco_runs.string() + "' --out '" + back.string() +
+                               "' --threads 2 --quiet");
+  ASSERT_EQ(rb.status, 0) << rb.err;
+  const auto back_rows = read_csv(back / "transfer.csv");
+  ASSERT_EQ(back_rows.size(), 2u);
+  EXPECT_EQ(back_rows[1][1], "mujoco");
+  EXPECT_EQ(back_rows[1][2], rows[1][3]);  // its home score is the first experiment's other-engine score
+  EXPECT_EQ(back_rows[1][3], rows[1][2]);
+}
+
 TEST(ExperimentCliInput, BadInputIsOneLineAndStatusTwo) {
   const std::string genomes = std::string(SNAKEBOT_SOURCE_DIR) + "/genomes";
   const test::ScratchDir scratch("bad_experiment");
@@ -232,6 +288,8 @@ TEST(ExperimentCliInput, BadInputIsOneLineAndStatusTwo) {
       {"experiment serpenoid --trials 30", "--trials applies to --search optimizer or both"},
       {"experiment sidewinding --search optimizer", "--search does not apply"},
       {"experiment paper --search both", "--search does not apply"},
+      {"experiment transfer", "needs --from"},
+      {"experiment transfer --from '" + genomes + "' --set physics.engine=mujoco", "sets physics.engine itself"},
   };
   for (const auto& [args, message] : cases) {
     const auto r = run_snakebot(args + " --out '" + out.string() + "'");

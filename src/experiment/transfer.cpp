@@ -1,0 +1,133 @@
+// transfer (ours; issue 15): whether an evolved gait is a property of the body or of the simulator it was
+// evolved in. Every gait of --from is scored under its own run's configuration in the engine it was evolved
+// in and in the other one (physics.engine = "ode" | "mujoco", docs/MODEL.md "MuJoCo"), with the same task,
+// world, damage and scoring; what it keeps of its fitness, how its heading changes, and whether it still
+// sidewinds. The seed evolves and judges in ODE alone.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "experiment/experiments.h"
+#include "experiment/gait_source.h"
+#include "experiment/parallel_trials.h"
+#include "experiment/runs.h"
+#include "gp/genome_xml.h"
+#include "tasks/evaluate.h"
+
+namespace snakebot::experiment {
+namespace {
+
+const char* other_engine(const std::string& engine) { return engine == "ode" ? "mujoco" : "ode"; }
+
+// The gait's own run configuration (when it has one), the experiment's --config files and --set values,
+// then the engine (unless empty: the one the gait was evolved in).
+Config gait_config(const ExperimentOptions& o, const Gait& g, const std::string& engine) {
+  std::vector<std::string> files;
+  if (g.config) files.push_back(*g.config);
+  files.insert(files.end(), o.config_files.begin(), o.config_files.end());
+  std::vector<std::string> overrides = o.overrides;
+  if (!engine.empty()) overrides.push_back(fmt::format("physics.engine=\"{}\"", engine));
+  return load_config(files, overrides);
+}
+
+// As the summaries of the evolving experiments classify a best gait (experiment/runs.h).
+std::string kind(const sim::TrialResult& r, double joint_spread_rad) {
+  if (!r.valid) return "invalid: " + (r.flags.empty() ? std::string("?") : r.flags.front());
+  if (r.heading_deg < kSidewindingHeading) return "not sideways";
+  return joint_spread_rad < kUnisonSpread ? "rolling arc" : "sidewinding";
+}
+
+// A gait whose home fitness is below this (1 % of the task's target of 100) barely moves: what it keeps
+// elsewhere is a ratio of noise, so it is listed but left out of the figures.
+constexpr double kMovingFitness = 1.0;
+
+}  // namespace
+
+void transfer_experiment(const ExperimentOptions& o, const Config&, Summary& s) {
+  const std::vector<Gait> gaits = gaits_from(o.from);
+  struct Job {
+    std::size_t gait;
+    bool home;  // the engine it was evolved in
+    Config config;
+  };
+  std::vector<gp::Genome> genomes;
+  std::vector<std::string> home_engine;
+  std::vector<double> spread;
+  std::vector<Job> jobs;
+  for (std::size_t i = 0; i < gaits.size(); ++i) {
+    genomes.push_back(gp::read_genome_file(gaits[i].genome_path));
+    const Config home = gait_config(o, gaits[i], "");
+    home_engine.push_back(home.physics.engine);
+    spread.push_back(joint_spread(home, gaits[i].genome_path));
+    jobs.push_back({i, true, home});
+    jobs.push_back({i, false, gait_config(o, gaits[i], other_engine(home.physics.engine))});
+  }
+  std::vector<std::function<sim::TrialResult()>> trials;
+  for (const auto& j : jobs) trials.push_back([&j, &genomes] { return tasks::scored_trial(j.config, genomes[j.gait]); });
+  const auto results = run_trials(trials, o.threads);
+
+  Table t{"transfer",
+          "Each gait in the engine it was evolved in (home) and in the other: guarded fitness (ours: second half, "
+          "confirming trial), whole-trial velocity, heading, kind; kept = other / home fitness",
+          {"gait", "home", "home_fitness", "other_fitness", "kept_pct", "home_velocity", "other_velocity",
+           "home_heading_deg", "other_heading_deg", "heading_change_deg", "home_kind", "other_kind",
+           "joint_spread_rad", "lower_of_both"},
+          {}};
+  std::vector<double> kept;
+  std::vector<double> heading_change;
+  int home_sidewinders = 0, still_sidewinding = 0, same_kind = 0, scored = 0;
+  for (std::size_t i = 0; i < gaits.size(); ++i) {
+    const sim::TrialResult& h = results[2 * i];
+    const sim::TrialResult& x = results[2 * i + 1];
+    const std::string hk = kind(h, spread[i]), xk = kind(x, spread[i]);
+    const bool moves = h.valid && h.fitness >= kMovingFitness;
+    std::string kept_cell = "n/a", change_cell = "n/a";
+    if (moves) {
+      ++scored;
+      kept.push_back(100.0 * x.fitness / h.fitness);
+      kept_cell = fixed(kept.back(), 1);
+      if (x.valid) {
+        // The change of direction, in (-180, 180]: headings are measured from the body's rest axis.
+        double d = std::fmod(x.heading_deg - h.heading_deg + 540.0, 360.0) - 180.0;
+        heading_change.push_back(std::abs(d));
+        change_cell = fixed(d, 1);
+      }
+      same_kind += hk == xk;
+      if (hk == "sidewinding") {
+        ++home_sidewinders;
+        still_sidewinding += xk == "sidewinding";
+      }
+    }
+    t.rows.push_back({gaits[i].name, home_engine[i], fixed(h.fitness, 3), fixed(x.fitness, 3), kept_cell,
+                      fixed(h.velocity, 4), fixed(x.velocity, 4), fixed(h.heading_deg, 1), fixed(x.heading_deg, 1),
+                      change_cell, hk, xk, fixed(spread[i], 3), fixed(std::min(h.fitness, x.fitness), 3)});
+  }
+  if (scored == 0) throw UserError(fmt::format("--from {}: none of its gaits moves in its own engine", o.from));
+
+  const auto count = [&](const std::string& engine) {
+    return std::count(home_engine.begin(), home_engine.end(), engine);
+  };
+  s.paragraph(fmt::format(
+      "{} gaits from {} ({} evolved in ODE, {} in MuJoCo), each scored under its own run's configuration in the "
+      "engine it was evolved in and in the other, with the same task, world, damage and scoring (the guarded "
+      "fitness: second half of the trial, the lower of two step sizes). The MuJoCo engine and its calibration "
+      "are docs/MODEL.md \"MuJoCo\". A gait that keeps its fitness and its kind in the other engine is a "
+      "property of the body; one that does not is an artefact of its simulator. \"lower of both\" is the "
+      "fitness a run would see if every trial were confirmed in the other engine as well.",
+      gaits.size(), o.from, count("ode"), count("mujoco")));
+  s.figure({fmt::format("gaits (moving in their own engine: fitness >= {:g})", kMovingFitness), fmt::format("{} ({})", gaits.size(), scored),
+            "the seed evolves and judges in ODE only", ""});
+  s.figure({"fitness kept in the other engine (%)", mean_sd_range(stats_of(kept), 1), "not measured (ODE only)",
+            "other / home guarded fitness, over the moving gaits"});
+  s.figure({"heading change (deg, absolute)", heading_change.empty() ? "n/a" : mean_sd_range(stats_of(heading_change), 1),
+            "not measured (ODE only)", "over the moving gaits valid in both engines"});
+  s.figure({"same kind in both engines", fmt::format("{}/{}", same_kind, scored), "not measured (ODE only)",
+            "kinds: sidewinding, rolling arc, not sideways (heading < 60 deg), invalid (with its rule)"});
+  s.figure({"sidewinders that still sidewind in the other engine", fmt::format("{}/{}", still_sidewinding, home_sidewinders),
+            "not measured (ODE only)", "heading >= 60 deg and not a rolling arc, in both"});
+  s.table(t);
+}
+
+}  // namespace snakebot::experiment
