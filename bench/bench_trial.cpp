@@ -73,15 +73,30 @@ void BM_TrialConstantController(benchmark::State& state) {
 // The shipped sidewinding genome's trial in each engine at its step (docs/MODEL.md "MuJoCo", speed):
 // ODE at the default 10 ms; MuJoCo at mujoco.inner_steps MuJoCo steps per 10 ms sub-step. "ode_share" is
 // then the share inside the MuJoCo step.
-void BM_TrialEngine(benchmark::State& state, const char* engine, int inner_steps) {
-  std::vector<std::string> sets = {std::string("physics.engine=\"") + engine + "\""};
-  if (inner_steps > 0) sets.push_back("mujoco.inner_steps=" + std::to_string(inner_steps));
+// One trial of the shipped serpenoid in each engine, at the given settings (docs/PERFORMANCE.md, issue 15:
+// each engine at its own step). The MuJoCo step is the 10 ms sub-step / mujoco.inner_steps.
+void BM_TrialEngine(benchmark::State& state, std::vector<std::string> sets) {
   gp::Genome g = gp::read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/sidewinding.xml");
   run(state, [&] { return std::make_unique<gp::GenomeController>(g); }, load_config({}, sets));
 }
-BENCHMARK_CAPTURE(BM_TrialEngine, ode, "ode", 0)->Unit(benchmark::kMillisecond)->MinTime(3.0);
-BENCHMARK_CAPTURE(BM_TrialEngine, mujoco_2ms, "mujoco", 5)->Unit(benchmark::kMillisecond)->MinTime(3.0);
-BENCHMARK_CAPTURE(BM_TrialEngine, mujoco_1ms, "mujoco", 10)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+const std::vector<std::string> kMujoco = {"physics.engine=\"mujoco\""};
+std::vector<std::string> mujoco(std::vector<std::string> sets) {
+  sets.insert(sets.begin(), kMujoco.begin(), kMujoco.end());
+  return sets;
+}
+BENCHMARK_CAPTURE(BM_TrialEngine, ode, std::vector<std::string>{})->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK_CAPTURE(BM_TrialEngine, mujoco_2ms, mujoco({}))->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK_CAPTURE(BM_TrialEngine, mujoco_1ms, mujoco({"mujoco.inner_steps=10"}))
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0);
+BENCHMARK_CAPTURE(BM_TrialEngine, mujoco_explicit_2ms, mujoco({"mujoco.servo=\"explicit\""}))
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0);
+BENCHMARK_CAPTURE(BM_TrialEngine, mujoco_5ms_pgs,
+                  mujoco({"mujoco.inner_steps=2", "mujoco.contact_timeconst=0.01", "mujoco.limit_timeconst=0.01",
+                          "mujoco.servo_timeconst=0.01", "mujoco.solver=\"pgs\"", "mujoco.iterations=10"}))
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0);
 
 BENCHMARK(BM_TrialShippedGenome)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 BENCHMARK(BM_TrialConstantController)->Unit(benchmark::kMillisecond)->MinTime(3.0);
