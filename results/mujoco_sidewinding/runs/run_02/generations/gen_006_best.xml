@@ -1,0 +1,47 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="6" fitness="12.450925162106662" valid="true" heading_deg="48.33238524157909"/>
+  <GenH>
+    <mul>
+      <add>
+        <mul>
+          <add>
+            <cos>
+              <Pi/>
+            </cos>
+            <time/>
+          </add>
+          <time/>
+        </mul>
+        <add>
+          <sin>
+            <add>
+              <segment_ID/>
+              <const value="1.0645941257793805"/>
+            </add>
+          </sin>
+          <add>
+            <mul>
+              <segment_ID/>
+              <time/>
+            </mul>
+            <sin>
+              <segment_ID/>
+            </sin>
+          </add>
+        </add>
+      </add>
+      <sin>
+        <div>
+          <time/>
+          <Pi/>
+        </div>
+      </sin>
+    </mul>
+  </GenH>
+  <GenV>
+    <sin>
+      <time/>
+    </sin>
+  </GenV>
+</genome>

@@ -1,0 +1,60 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="3" generation="6" fitness="14.779868734098903" valid="true" heading_deg="53.466063710638466"/>
+  <GenH>
+    <cos>
+      <sub>
+        <mul>
+          <cos>
+            <sub>
+              <sin>
+                <cos>
+                  <const value="0.7657688592291072"/>
+                </cos>
+              </sin>
+              <const value="0.7657688592291072"/>
+            </sub>
+          </cos>
+          <time/>
+        </mul>
+        <Pi/>
+      </sub>
+    </cos>
+  </GenH>
+  <GenV>
+    <div>
+      <mul>
+        <div>
+          <add>
+            <time/>
+            <ADF/>
+          </add>
+          <mul>
+            <ADF/>
+            <Pi/>
+          </mul>
+        </div>
+        <cos>
+          <div>
+            <Pi/>
+            <segment_ID/>
+          </div>
+        </cos>
+      </mul>
+      <sub>
+        <add>
+          <sub>
+            <segment_ID/>
+            <ADF/>
+          </sub>
+          <sin>
+            <segment_ID/>
+          </sin>
+        </add>
+        <cos>
+          <const value="1.800878820939326"/>
+        </cos>
+      </sub>
+    </div>
+  </GenV>
+</genome>

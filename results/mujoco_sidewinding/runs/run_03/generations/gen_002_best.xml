@@ -1,0 +1,114 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="3" generation="2" fitness="8.904033241743235" valid="true" heading_deg="30.77951430441137"/>
+  <GenH>
+    <mul>
+      <sub>
+        <cos>
+          <add>
+            <add>
+              <time/>
+              <segment_ID/>
+            </add>
+            <mul>
+              <const value="0.9018714874765199"/>
+              <time/>
+            </mul>
+          </add>
+        </cos>
+        <cos>
+          <mul>
+            <mul>
+              <segment_ID/>
+              <Pi/>
+            </mul>
+            <cos>
+              <segment_ID/>
+            </cos>
+          </mul>
+        </cos>
+      </sub>
+      <sin>
+        <cos>
+          <sub>
+            <sin>
+              <cos>
+                <const value="0.7657688592291072"/>
+              </cos>
+            </sin>
+            <sub>
+              <add>
+                <segment_ID/>
+                <Pi/>
+              </add>
+              <cos>
+                <const value="1.6340952442913201"/>
+              </cos>
+            </sub>
+          </sub>
+        </cos>
+      </sin>
+    </mul>
+  </GenH>
+  <GenV>
+    <sub>
+      <sin>
+        <div>
+          <mul>
+            <add>
+              <const value="1.304929264234857"/>
+              <time/>
+            </add>
+            <sub>
+              <time/>
+              <time/>
+            </sub>
+          </mul>
+          <sin>
+            <add>
+              <time/>
+              <ADF/>
+            </add>
+          </sin>
+        </div>
+      </sin>
+      <div>
+        <add>
+          <div>
+            <sub>
+              <time/>
+              <const value="1.70556469894699"/>
+            </sub>
+            <div>
+              <ADF/>
+              <const value="0.7971151610519303"/>
+            </div>
+          </div>
+          <div>
+            <mul>
+              <const value="0.939279719802874"/>
+              <time/>
+            </mul>
+            <add>
+              <segment_ID/>
+              <segment_ID/>
+            </add>
+          </div>
+        </add>
+        <div>
+          <cos>
+            <add>
+              <ADF/>
+              <Pi/>
+            </add>
+          </cos>
+          <sin>
+            <sin>
+              <const value="0.2968330827840382"/>
+            </sin>
+          </sin>
+        </div>
+      </div>
+    </sub>
+  </GenV>
+</genome>

@@ -1,0 +1,76 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="3" generation="3" fitness="9.161194814570848" valid="true" heading_deg="24.932786733019626"/>
+  <GenH>
+    <cos>
+      <sub>
+        <add>
+          <mul>
+            <sin>
+              <segment_ID/>
+            </sin>
+            <sin>
+              <segment_ID/>
+            </sin>
+          </mul>
+          <mul>
+            <div>
+              <time/>
+              <const value="1.3292247749306267"/>
+            </div>
+            <sin>
+              <segment_ID/>
+            </sin>
+          </mul>
+        </add>
+        <cos>
+          <mul>
+            <Pi/>
+            <time/>
+          </mul>
+        </cos>
+      </sub>
+    </cos>
+  </GenH>
+  <GenV>
+    <div>
+      <mul>
+        <div>
+          <add>
+            <time/>
+            <ADF/>
+          </add>
+          <cos>
+            <add>
+              <const value="1.205656743565835"/>
+              <ADF/>
+            </add>
+          </cos>
+        </div>
+        <cos>
+          <div>
+            <Pi/>
+            <segment_ID/>
+          </div>
+        </cos>
+      </mul>
+      <sub>
+        <add>
+          <sub>
+            <segment_ID/>
+            <ADF/>
+          </sub>
+          <sin>
+            <segment_ID/>
+          </sin>
+        </add>
+        <cos>
+          <add>
+            <Pi/>
+            <time/>
+          </add>
+        </cos>
+      </sub>
+    </div>
+  </GenV>
+</genome>

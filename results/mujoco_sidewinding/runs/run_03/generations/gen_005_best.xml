@@ -1,0 +1,35 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="3" generation="5" fitness="14.22487544516265" valid="true" heading_deg="39.587628373186156"/>
+  <GenH>
+    <cos>
+      <cos>
+        <mul>
+          <Pi/>
+          <time/>
+        </mul>
+      </cos>
+    </cos>
+  </GenH>
+  <GenV>
+    <cos>
+      <mul>
+        <div>
+          <add>
+            <segment_ID/>
+            <segment_ID/>
+          </add>
+          <sin>
+            <ADF/>
+          </sin>
+        </div>
+        <sin>
+          <sub>
+            <time/>
+            <segment_ID/>
+          </sub>
+        </sin>
+      </mul>
+    </cos>
+  </GenV>
+</genome>

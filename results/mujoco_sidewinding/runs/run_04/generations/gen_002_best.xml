@@ -1,0 +1,42 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="4" generation="2" fitness="5.135862948954669" valid="true" heading_deg="48.03536623278597"/>
+  <GenH>
+    <cos>
+      <sub>
+        <add>
+          <Pi/>
+          <Pi/>
+        </add>
+        <div>
+          <time/>
+          <segment_ID/>
+        </div>
+      </sub>
+    </cos>
+  </GenH>
+  <GenV>
+    <mul>
+      <mul>
+        <add>
+          <ADF/>
+          <time/>
+        </add>
+        <sub>
+          <const value="0.3610945733226967"/>
+          <ADF/>
+        </sub>
+      </mul>
+      <div>
+        <mul>
+          <ADF/>
+          <ADF/>
+        </mul>
+        <mul>
+          <Pi/>
+          <time/>
+        </mul>
+      </div>
+    </mul>
+  </GenV>
+</genome>

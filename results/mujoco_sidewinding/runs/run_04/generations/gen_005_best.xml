@@ -1,0 +1,41 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="4" generation="5" fitness="17.037202877302388" valid="true" heading_deg="81.66647051328465"/>
+  <GenH>
+    <cos>
+      <sub>
+        <cos>
+          <time/>
+        </cos>
+        <div>
+          <time/>
+          <segment_ID/>
+        </div>
+      </sub>
+    </cos>
+  </GenH>
+  <GenV>
+    <mul>
+      <mul>
+        <add>
+          <ADF/>
+          <time/>
+        </add>
+        <sub>
+          <const value="0.3610945733226967"/>
+          <ADF/>
+        </sub>
+      </mul>
+      <div>
+        <mul>
+          <ADF/>
+          <ADF/>
+        </mul>
+        <mul>
+          <Pi/>
+          <time/>
+        </mul>
+      </div>
+    </mul>
+  </GenV>
+</genome>

@@ -1,0 +1,47 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="4" generation="24" fitness="69.99524537630498" valid="true" heading_deg="84.98562871243863"/>
+  <GenH>
+    <sin>
+      <div>
+        <div>
+          <sin>
+            <add>
+              <segment_ID/>
+              <time/>
+            </add>
+          </sin>
+          <mul>
+            <div>
+              <segment_ID/>
+              <const value="1.308286996228072"/>
+            </div>
+            <cos>
+              <cos>
+                <sub>
+                  <segment_ID/>
+                  <segment_ID/>
+                </sub>
+              </cos>
+            </cos>
+          </mul>
+        </div>
+        <sub>
+          <Pi/>
+          <cos>
+            <segment_ID/>
+          </cos>
+        </sub>
+      </div>
+    </sin>
+  </GenH>
+  <GenV>
+    <mul>
+      <div>
+        <ADF/>
+        <Pi/>
+      </div>
+      <time/>
+    </mul>
+  </GenV>
+</genome>
