@@ -40,4 +40,12 @@ std::vector<Gait> gaits_from(const std::string& dir) {
   return gaits;
 }
 
+Config gait_config(const Gait& gait, const std::vector<std::string>& config_files,
+                   const std::vector<std::string>& overrides) {
+  std::vector<std::string> files;
+  if (gait.config) files.push_back(*gait.config);
+  files.insert(files.end(), config_files.begin(), config_files.end());
+  return load_config(files, overrides);
+}
+
 }  // namespace snakebot::experiment

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/config.h"
+
 namespace snakebot::experiment {
 
 struct Gait {
@@ -16,5 +18,10 @@ struct Gait {
 
 // Throws snakebot::UserError when DIR is missing or holds none of the above.
 std::vector<Gait> gaits_from(const std::string& dir);
+
+// The configuration a gait is scored under: defaults < its run's config.toml (when it has one) <
+// `config_files` (--config) < `overrides` (--set, then what the experiment sets itself).
+Config gait_config(const Gait& gait, const std::vector<std::string>& config_files,
+                   const std::vector<std::string>& overrides);
 
 }  // namespace snakebot::experiment

@@ -17,16 +17,14 @@ namespace {
 
 const std::vector<std::string>& kWorlds = sim::obstacle_worlds();
 
-// The gait's own run configuration (when it has one), then the experiment's --config files and --set values.
-Config gait_config(const ExperimentOptions& o, const Gait& g, const std::string& world, int world_seed) {
-  std::vector<std::string> files;
-  if (g.config) files.push_back(*g.config);
-  files.insert(files.end(), o.config_files.begin(), o.config_files.end());
+// The gait's own run configuration (when it has one), the experiment's --config files and --set values,
+// then the world.
+Config world_config(const ExperimentOptions& o, const Gait& g, const std::string& world, int world_seed) {
   std::vector<std::string> overrides = o.overrides;
   overrides.push_back("world.name=" + world);
   overrides.push_back(fmt::format("world.seed={}", world_seed));
   overrides.push_back("fitness.task=any");
-  return load_config(files, overrides);
+  return gait_config(g, o.config_files, overrides);
 }
 
 }  // namespace
@@ -44,9 +42,9 @@ void robustness_experiment(const ExperimentOptions& o, const Config&, Summary& s
   };
   std::vector<Job> jobs;
   for (std::size_t i = 0; i < gaits.size(); ++i) {
-    jobs.push_back({i, -1, gait_config(o, gaits[i], "flat", 1)});
+    jobs.push_back({i, -1, world_config(o, gaits[i], "flat", 1)});
     for (int w = 0; w < static_cast<int>(kWorlds.size()); ++w)
-      for (int k = 1; k <= o.world_seeds; ++k) jobs.push_back({i, w, gait_config(o, gaits[i], kWorlds[w], k)});
+      for (int k = 1; k <= o.world_seeds; ++k) jobs.push_back({i, w, world_config(o, gaits[i], kWorlds[w], k)});
   }
   std::vector<std::function<sim::TrialResult()>> trials;
   for (const auto& j : jobs)

@@ -23,13 +23,10 @@ const char* other_engine(const std::string& engine) { return engine == "ode" ? "
 
 // The gait's own run configuration (when it has one), the experiment's --config files and --set values,
 // then the engine (unless empty: the one the gait was evolved in).
-Config gait_config(const ExperimentOptions& o, const Gait& g, const std::string& engine) {
-  std::vector<std::string> files;
-  if (g.config) files.push_back(*g.config);
-  files.insert(files.end(), o.config_files.begin(), o.config_files.end());
+Config engine_config(const ExperimentOptions& o, const Gait& g, const std::string& engine) {
   std::vector<std::string> overrides = o.overrides;
   if (!engine.empty()) overrides.push_back(fmt::format("physics.engine=\"{}\"", engine));
-  return load_config(files, overrides);
+  return gait_config(g, o.config_files, overrides);
 }
 
 // As the summaries of the evolving experiments classify a best gait (experiment/runs.h).
@@ -58,11 +55,11 @@ void transfer_experiment(const ExperimentOptions& o, const Config&, Summary& s) 
   std::vector<Job> jobs;
   for (std::size_t i = 0; i < gaits.size(); ++i) {
     genomes.push_back(gp::read_genome_file(gaits[i].genome_path));
-    const Config home = gait_config(o, gaits[i], "");
+    const Config home = engine_config(o, gaits[i], "");
     home_engine.push_back(home.physics.engine);
     spread.push_back(joint_spread(home, gaits[i].genome_path));
     jobs.push_back({i, true, home});
-    jobs.push_back({i, false, gait_config(o, gaits[i], other_engine(home.physics.engine))});
+    jobs.push_back({i, false, engine_config(o, gaits[i], other_engine(home.physics.engine))});
   }
   std::vector<std::function<sim::TrialResult()>> trials;
   for (const auto& j : jobs) trials.push_back([&j, &genomes] { return tasks::scored_trial(j.config, genomes[j.gait]); });
