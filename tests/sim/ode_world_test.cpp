@@ -21,8 +21,8 @@ TEST(World, ContactSpringGivesOdeErpCfm) {
 
 TEST(World, RestingBodyIsSupportedEverywhere) {
   Config c = load_config();
-  World world(c);
-  SnakeBody body(world, c);
+  World world(c.physics, c.contact);
+  SnakeBody body(world, c.body, c.actuator);
   for (int i = 0; i < 20; ++i) world.step(0.005);
   for (int s = 0; s < body.segments(); ++s) EXPECT_TRUE(world.supported(s)) << s;
   // Resting on the contact spring: sunk by about m g / kp.
@@ -32,8 +32,8 @@ TEST(World, RestingBodyIsSupportedEverywhere) {
 
 TEST(World, LiftedBodyIsNotSupported) {
   Config c = load_config();
-  World world(c);
-  SnakeBody body(world, c);
+  World world(c.physics, c.contact);
+  SnakeBody body(world, c.body, c.actuator);
   for (int s = 0; s < body.segments(); ++s) {
     const dReal* p = dBodyGetPosition(body.sphere(s));
     dBodySetPosition(body.sphere(s), p[0], p[1], p[2] + 1.0);
@@ -44,8 +44,8 @@ TEST(World, LiftedBodyIsNotSupported) {
 
 TEST(World, OdeInternalErrorBecomesAnExceptionAndTheWorldCanBeDropped) {
   Config c = load_config();
-  auto world = std::make_unique<World>(c);
-  SnakeBody body(*world, c);
+  auto world = std::make_unique<World>(c.physics, c.contact);
+  SnakeBody body(*world, c.body, c.actuator);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   dBodySetAngularVel(body.sphere(3), nan, nan, nan);
   bool failed = false;

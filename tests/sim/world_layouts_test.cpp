@@ -163,8 +163,8 @@ TEST(WorldLayout, TheSameSeedBuildsTheSameWorldAndAnotherSeedAnother) {
 
 TEST(WorldLayout, ObstacleContactsAreSupport) {
   Config c = load_config();
-  World world(c);
-  SnakeBody body(world, c);
+  World world(c.physics, c.contact);
+  SnakeBody body(world, c.body, c.actuator);
   // A static slab 0.1 high under the whole body, the body laid on it.
   Obstacle slab;
   slab.size = {2, 8, 0.1};

@@ -7,7 +7,7 @@
 namespace snakebot::sim::ode {
 
 OdeScene::OdeScene(const Config& config, const std::vector<Obstacle>& obstacles)
-    : world_(config), body_(world_, config) {
+    : world_(config.physics, config.contact), body_(world_, config.body, config.actuator) {
   for (int j : damaged_joints(config.damage.spec, body_.joints())) {
     if (config.damage.mode == "frozen")
       body_.freeze_joint(j);
@@ -38,8 +38,8 @@ Vec3 OdeScene::angular_velocity(int i) const {
 }
 
 std::vector<Obstacle> settle_obstacles(const Config& config, const std::vector<Obstacle>& obstacles, double seconds) {
-  World world(config);
-  SnakeBody body(world, config);
+  World world(config.physics, config.contact);
+  SnakeBody body(world, config.body, config.actuator);
   body.hold(true);
   for (const Obstacle& o : obstacles) world.add_obstacle(o);
   const double dt = config.trial.control_dt() / config.physics.substeps;

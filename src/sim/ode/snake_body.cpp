@@ -6,9 +6,7 @@
 
 namespace snakebot::sim::ode {
 
-SnakeBody::SnakeBody(World& world, const Config& config) {
-  const auto& b = config.body;
-  const auto& a = config.actuator;
+SnakeBody::SnakeBody(World& world, const BodyParams& b, const ActuatorParams& a) {
   const double r = b.radius;
   const double stop = stop_radians(a);
   world.resize_segments(b.segments);

@@ -9,6 +9,7 @@
 
 #include <vector>
 
+#include "core/config.h"
 #include "sim/obstacle.h"
 #include "sim/rest_pose.h"
 #include "sim/ode/world.h"
@@ -17,7 +18,8 @@ namespace snakebot::sim::ode {
 
 class SnakeBody {
  public:
-  SnakeBody(World& world, const Config& config);
+  // The morphology and the actuators with their stops: all a body reads.
+  SnakeBody(World& world, const BodyParams& body, const ActuatorParams& actuator);
 
   int segments() const { return static_cast<int>(spheres_.size()); }
   int joints() const { return static_cast<int>(motors_.size()); }

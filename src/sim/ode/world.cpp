@@ -19,14 +19,14 @@ constexpr int kSleepSteps = 20;
 
 }  // namespace
 
-World::World(const Config& config)
-    : contact_(config.contact), quick_(config.physics.solver == "quick"), scratch_(config.contact.max_contacts) {
+World::World(const PhysicsParams& physics, const ContactParams& contact)
+    : contact_(contact), quick_(physics.solver == "quick"), scratch_(contact.max_contacts) {
   ensure_ode_ready();
   world_ = dWorldCreate();
-  dWorldSetGravity(world_, 0, 0, -config.physics.gravity);
+  dWorldSetGravity(world_, 0, 0, -physics.gravity);
   // Joints copy ERP/CFM when they are created, so these must be set first (PHYSICS-NOTES).
-  dWorldSetERP(world_, config.physics.erp);
-  dWorldSetCFM(world_, config.physics.cfm);
+  dWorldSetERP(world_, physics.erp);
+  dWorldSetCFM(world_, physics.cfm);
   threading_ = dThreadingAllocateSelfThreadedImplementation();
   dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_), threading_);
   // A simple space: the body has 15 geoms; its pair order is the creation order, so it is deterministic.

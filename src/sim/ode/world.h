@@ -21,7 +21,9 @@ namespace snakebot::sim::ode {
 
 class World {
  public:
-  explicit World(const Config& config);
+  // The physics section's gravity, ERP/CFM and solver and the contact section: all a world reads (the step
+  // size comes with each step).
+  World(const PhysicsParams& physics, const ContactParams& contact);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
