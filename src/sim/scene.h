@@ -53,8 +53,10 @@ class Scene {
   virtual std::vector<ObstaclePose> dynamic_poses() const = 0;
 };
 
-// Builds the scene of `config` in its engine. Settling the boxes of a world steps the physics, so this can
-// throw PhysicsFailure too.
+// Builds the scene of `config` in its engine: the obstacles of config.world at their start (sim/settle.h), the
+// rest from scene_config(config) (sim/scene_config.h), all an engine's scene gets. It takes the Config
+// because the world's layout and the cache of settled boxes read it. Settling the boxes of a world steps the
+// physics, so this can throw PhysicsFailure too.
 std::unique_ptr<Scene> make_scene(const Config& config);
 
 }  // namespace snakebot::sim

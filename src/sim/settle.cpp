@@ -7,6 +7,7 @@
 
 #include "sim/mujoco/mujoco_scene.h"
 #include "sim/ode/ode_scene.h"
+#include "sim/scene_config.h"
 #include "sim/worlds/layout.h"
 
 namespace snakebot::sim {
@@ -15,8 +16,9 @@ namespace {
 std::vector<Obstacle> settle(const Config& config, const WorldLayout& layout) {
   if (layout.settle_s <= 0) return layout.obstacles;
   // Each engine settles its own boxes: where a pile comes to rest is part of the engine's physics.
-  if (config.physics.engine == "mujoco") return mujoco::settle_obstacles(config, layout.obstacles, layout.settle_s);
-  return ode::settle_obstacles(config, layout.obstacles, layout.settle_s);
+  const SceneConfig scene = scene_config(config);
+  if (config.physics.engine == "mujoco") return mujoco::settle_obstacles(scene, layout.obstacles, layout.settle_s);
+  return ode::settle_obstacles(scene, layout.obstacles, layout.settle_s);
 }
 
 // The configuration with what settling does not read (trial length, validity, damage: the body is held,

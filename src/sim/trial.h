@@ -67,6 +67,10 @@ struct TrialOptions {
   bool judge_launch = true;
 };
 
+// The trial of `config`. It takes the Config because it reads every section of the simulator's: the
+// scene's (world, body, actuator, contact, physics, mujoco, damage) and trial and validity, all but those of
+// the layers above (genome, fitness, gp); a struct of them would be the Config less three sections, built
+// by every caller. Beneath it each part gets only its own (sim/scene_config.h, sim/ode/world.h).
 TrialResult run_trial(const Config& config, Controller& controller, FrameSink* sink = nullptr,
                       TrialOptions options = {});
 

@@ -18,6 +18,7 @@
 #include "sim/ode/ode_scene.h"
 #include "sim/reference_gaits.h"
 #include "sim/scene.h"
+#include "sim/scene_config.h"
 #include "sim/settle.h"
 #include "sim/trial.h"
 #include "sim/worlds/layout.h"
@@ -233,8 +234,8 @@ TEST(MujocoWorlds, EveryWorldBuildsFromItsLayout) {
 // The physical criteria of docs/MODEL.md "MuJoCo" (the calibration), measured in both engines. Each prints
 // its figures: `ctest -R EngineCriteria -V`.
 std::unique_ptr<sim::Scene> scene_of(const Config& c, const std::vector<sim::Obstacle>& obstacles) {
-  if (c.physics.engine == "mujoco") return std::make_unique<sim::mujoco::MujocoScene>(c, obstacles);
-  return std::make_unique<sim::ode::OdeScene>(c, obstacles);
+  if (c.physics.engine == "mujoco") return std::make_unique<sim::mujoco::MujocoScene>(sim::scene_config(c), obstacles);
+  return std::make_unique<sim::ode::OdeScene>(sim::scene_config(c), obstacles);
 }
 
 double resting_sink(const Config& c) {

@@ -8,6 +8,7 @@
 
 #include "core/config.h"
 #include "sim/ode/ode_scene.h"
+#include "sim/scene_config.h"
 #include "sim/settle.h"
 #include "sim/worlds/layout.h"
 
@@ -20,7 +21,7 @@ constexpr double kEps = 1e-9;
 
 std::vector<Obstacle> built(const std::vector<std::string>& sets) {
   Config c = load_config({}, sets);
-  OdeScene scene(c, start_obstacles(c));
+  OdeScene scene(scene_config(c), start_obstacles(c));
   return scene.world().obstacles();
 }
 
@@ -134,7 +135,7 @@ TEST(WorldLayout, BoxesAreTwoPilesOfDynamicBoxesBesideTheBody) {
 
 TEST(WorldLayout, BuriedBodyStartsUnderBoxesAndWhereItLay) {
   Config c = load_config({}, {"world.name=burial"});
-  OdeScene scene(c, start_obstacles(c));
+  OdeScene scene(scene_config(c), start_obstacles(c));
   auto boxes = scene.world().obstacles();
   ASSERT_EQ(boxes.size(), 80u);
   int over_body = 0;

@@ -23,7 +23,7 @@ std::string solimp(const MujocoParams& p) {
   return fmt::format("{} {} {} 0.5 2", p.solimp_dmin, p.solimp_dmax, p.solimp_width);
 }
 
-std::string option(const Config& c, const MjcfOptions& o) {
+std::string option(const SceneConfig& c, const MjcfOptions& o) {
   const auto& p = c.mujoco;
   const char* integrator = p.integrator == "implicit" ? "implicit" : p.integrator == "rk4" ? "RK4" : "Euler";
   const char* solver = p.solver == "cg" ? "CG" : p.solver == "pgs" ? "PGS" : "Newton";
@@ -38,7 +38,7 @@ std::string option(const Config& c, const MjcfOptions& o) {
 // the trial would be flagged): every contact involves a moving body, and a sphere or a box in a pile touches
 // at most a dozen points at once. The stack holds the solver's matrices for that many constraint rows
 // (dense up to 64 degrees of freedom, sparse beyond).
-std::string size(const Config& c, const std::vector<Obstacle>& obstacles) {
+std::string size(const SceneConfig& c, const std::vector<Obstacle>& obstacles) {
   long long dynamic = 0;
   for (const Obstacle& o : obstacles) dynamic += o.dynamic ? 1 : 0;
   const long long moving = c.body.segments + dynamic;
@@ -66,7 +66,7 @@ bool damaged(const MjcfOptions& o, int joint) {
 
 // mujoco.servo = "constraint": a powered hinge's servo is a dry-friction constraint row bounded by max_force,
 // whose target velocity the scene sets at every step (MujocoScene::apply_servo). A damaged joint has none.
-std::string servo_constraint(const Config& c, const MjcfOptions& o, int joint) {
+std::string servo_constraint(const SceneConfig& c, const MjcfOptions& o, int joint) {
   if (c.mujoco.servo != "constraint" || damaged(o, joint)) return "";
   return fmt::format(" frictionloss=\"{}\" solreffriction=\"{}\" solimpfriction=\"{}\"", num(c.actuator.max_force),
                      solref(c.mujoco.servo_timeconst, 1.0), solimp(c.mujoco));
@@ -74,7 +74,7 @@ std::string servo_constraint(const Config& c, const MjcfOptions& o, int joint) {
 
 }  // namespace
 
-std::string snake_mjcf(const Config& c, const std::vector<Obstacle>& obstacles, const MjcfOptions& o) {
+std::string snake_mjcf(const SceneConfig& c, const std::vector<Obstacle>& obstacles, const MjcfOptions& o) {
   const auto& b = c.body;
   const auto& p = c.mujoco;
   const double r = b.radius;

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "core/config.h"
 #include "sim/obstacle.h"
+#include "sim/scene_config.h"
 
 namespace snakebot::sim::mujoco {
 
@@ -27,6 +27,8 @@ struct MjcfOptions {
   std::vector<int> damaged;  // joints without actuators (damage.spec, either mode)
 };
 
-std::string snake_mjcf(const Config& config, const std::vector<Obstacle>& obstacles, const MjcfOptions& options);
+// From `config` it reads the body, actuator, contact.mu, physics.gravity and mujoco sections; the step and the
+// damaged joints are `options`' (the model settling boxes on the held body has neither damage nor servo).
+std::string snake_mjcf(const SceneConfig& config, const std::vector<Obstacle>& obstacles, const MjcfOptions& options);
 
 }  // namespace snakebot::sim::mujoco

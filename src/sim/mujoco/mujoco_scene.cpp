@@ -40,7 +40,7 @@ void refresh_state(const mjModel& m, mjData& d) {
 
 }  // namespace
 
-MujocoScene::MujocoScene(const Config& config, const std::vector<Obstacle>& obstacles)
+MujocoScene::MujocoScene(const SceneConfig& config, const std::vector<Obstacle>& obstacles)
     : inner_steps_(config.mujoco.inner_steps),
       gain_(config.mujoco.servo_gain),
       max_force_(config.actuator.max_force),
@@ -180,7 +180,8 @@ std::vector<ObstaclePose> MujocoScene::dynamic_poses() const {
   return out;
 }
 
-std::vector<Obstacle> settle_obstacles(const Config& config, const std::vector<Obstacle>& obstacles, double seconds) {
+std::vector<Obstacle> settle_obstacles(const SceneConfig& config, const std::vector<Obstacle>& obstacles,
+                                       double seconds) {
   MjcfOptions options;
   options.timestep = mujoco_step_seconds(config);
   options.held = true;

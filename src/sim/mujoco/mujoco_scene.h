@@ -12,16 +12,16 @@
 #include <memory>
 #include <vector>
 
-#include "core/config.h"
 #include "sim/mujoco/mujoco_model.h"
 #include "sim/scene.h"
+#include "sim/scene_config.h"
 
 namespace snakebot::sim::mujoco {
 
 class MujocoScene final : public Scene {
  public:
   // `obstacles`: the world's obstacles at the trial's start (sim/settle.h).
-  MujocoScene(const Config& config, const std::vector<Obstacle>& obstacles);
+  MujocoScene(const SceneConfig& config, const std::vector<Obstacle>& obstacles);
 
   int segments() const override { return static_cast<int>(segment_body_.size()); }
   double angle_h(int j) const override { return data_->qpos[qpos_[2 * j]]; }
@@ -66,6 +66,7 @@ class MujocoScene final : public Scene {
 
 // Where the dynamic obstacles come to rest after `seconds` of physics with the body held still in its rest
 // pose (sim/settle.h): every obstacle, the dynamic ones at their settled poses.
-std::vector<Obstacle> settle_obstacles(const Config& config, const std::vector<Obstacle>& obstacles, double seconds);
+std::vector<Obstacle> settle_obstacles(const SceneConfig& config, const std::vector<Obstacle>& obstacles,
+                                       double seconds);
 
 }  // namespace snakebot::sim::mujoco

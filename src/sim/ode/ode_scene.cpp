@@ -6,7 +6,7 @@
 
 namespace snakebot::sim::ode {
 
-OdeScene::OdeScene(const Config& config, const std::vector<Obstacle>& obstacles)
+OdeScene::OdeScene(const SceneConfig& config, const std::vector<Obstacle>& obstacles)
     : world_(config.physics, config.contact), body_(world_, config.body, config.actuator) {
   for (int j : damaged_joints(config.damage.spec, body_.joints())) {
     if (config.damage.mode == "frozen")
@@ -37,13 +37,13 @@ Vec3 OdeScene::angular_velocity(int i) const {
   return {w[0], w[1], w[2]};
 }
 
-std::vector<Obstacle> settle_obstacles(const Config& config, const std::vector<Obstacle>& obstacles, double seconds) {
+std::vector<Obstacle> settle_obstacles(const SceneConfig& config, const std::vector<Obstacle>& obstacles,
+                                       double seconds) {
   World world(config.physics, config.contact);
   SnakeBody body(world, config.body, config.actuator);
   body.hold(true);
   for (const Obstacle& o : obstacles) world.add_obstacle(o);
-  const double dt = config.trial.control_dt() / config.physics.substeps;
-  for (long i = 0, n = std::lround(seconds / dt); i < n; ++i) world.step(dt);
+  for (long i = 0, n = std::lround(seconds / config.dt); i < n; ++i) world.step(config.dt);
   return world.obstacles();
 }
 

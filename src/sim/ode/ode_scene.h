@@ -5,17 +5,17 @@
 // so its results are unchanged.
 #include <vector>
 
-#include "core/config.h"
 #include "sim/ode/snake_body.h"
 #include "sim/ode/world.h"
 #include "sim/scene.h"
+#include "sim/scene_config.h"
 
 namespace snakebot::sim::ode {
 
 class OdeScene final : public Scene {
  public:
   // `obstacles`: the world's obstacles at the trial's start (sim/settle.h).
-  OdeScene(const Config& config, const std::vector<Obstacle>& obstacles);
+  OdeScene(const SceneConfig& config, const std::vector<Obstacle>& obstacles);
 
   World& world() { return world_; }
   SnakeBody& body() { return body_; }
@@ -41,8 +41,9 @@ class OdeScene final : public Scene {
   SnakeBody body_;
 };
 
-// Where the dynamic obstacles come to rest after `seconds` of physics at step dt with the body held still
-// in its rest pose (sim/settle.h): every obstacle, the dynamic ones at their settled poses.
-std::vector<Obstacle> settle_obstacles(const Config& config, const std::vector<Obstacle>& obstacles, double seconds);
+// Where the dynamic obstacles come to rest after `seconds` of physics at step config.dt with the body held
+// still in its rest pose (sim/settle.h): every obstacle, the dynamic ones at their settled poses.
+std::vector<Obstacle> settle_obstacles(const SceneConfig& config, const std::vector<Obstacle>& obstacles,
+                                       double seconds);
 
 }  // namespace snakebot::sim::ode
