@@ -29,7 +29,7 @@ void run(benchmark::State& state, MakeController make, const Config& config = lo
     auto r = sim::run_trial(config, *controller);
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ode += sim::physics_time_ns() - ode0;
-    benchmark::DoNotOptimize(r.fitness);
+    benchmark::DoNotOptimize(r.distance);
   }
   state.counters["ode_share"] = ode * 1e-9 / wall;
   state.counters["trials_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);

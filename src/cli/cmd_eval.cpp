@@ -7,9 +7,9 @@
 
 #include "cli/commands.h"
 #include "cli/config_options.h"
-#include "sim/trial_json.h"
 #include "cli/scenario_options.h"
 #include "gp/genome_xml.h"
+#include "gp/score_json.h"
 #include "report/gait_measures.h"
 #include "report/recording.h"
 #include "tasks/evaluate.h"
@@ -27,7 +27,7 @@ struct EvalOptions {
 };
 
 // The task's own figures after the plain ones, e.g. "  tunnel_inside_velocity 0.412".
-std::string extras(const sim::TrialResult& r) {
+std::string extras(const gp::Score& r) {
   std::string out;
   for (const auto& [name, value] : r.extra) out += fmt::format("  {} {:.3f}", name, value);
   return out;
@@ -38,7 +38,7 @@ void run_eval(const EvalOptions& o) {
   gp::Genome genome = gp::read_genome_file(o.genome);
   std::optional<report::Recorder> recorder;  // with --loop: the trial recorded, as `replay` records it
   if (o.loop) recorder.emplace(config, o.genome);
-  const sim::TrialResult r = tasks::scored_trial(config, genome, recorder ? &*recorder : nullptr);
+  const gp::Score r = tasks::scored_trial(config, genome, recorder ? &*recorder : nullptr);
   std::optional<report::LoopShape> loop;
   if (recorder) loop = report::central_segment_loop(recorder->finish(r), config.fitness.measure_from);
   if (o.json) {
@@ -51,9 +51,9 @@ void run_eval(const EvalOptions& o) {
   }
   // Which part of the trial each figure covers: the fitness the task's measured part, the rest the whole trial.
   fmt::print("{}: fitness {:.2f} ({})  distance {:.3f}  velocity {:.3f}/s (whole trial)  heading {:.1f} deg  {}{}{}\n",
-             o.genome, r.fitness, tasks::fitness_scope(config), r.distance, r.velocity, r.heading_deg,
-             r.valid ? "valid" : "INVALID",
-             r.flags.empty() ? "" : fmt::format(" [{}]", fmt::join(r.flags, ", ")), extras(r));
+             o.genome, r.fitness, tasks::fitness_scope(config), r.trial.distance, r.trial.velocity,
+             r.trial.heading_deg, r.trial.valid ? "valid" : "INVALID",
+             r.trial.flags.empty() ? "" : fmt::format(" [{}]", fmt::join(r.trial.flags, ", ")), extras(r));
   if (loop)
     fmt::print("  central segment's loop (second part of the trial): up {:.2f} d, along {:.2f} d, up/along {:.3f}\n",
                loop->up_diameters, loop->along_diameters, loop->ratio);

@@ -4,7 +4,9 @@
 // back here as NaN. A missing key or a wrong type throws nlohmann::json::exception, which the callers turn
 // into a UserError naming their file.
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 namespace snakebot {
@@ -19,6 +21,10 @@ class JsonRow {
   void read(const char* key, std::vector<double>& values) const {
     values.clear();
     for (const auto& x : j_.at(key)) values.push_back(number(x));
+  }
+  void read(const char* key, std::map<std::string, double>& values) const {
+    values.clear();
+    for (const auto& [name, x] : j_.at(key).items()) values[name] = number(x);
   }
 
  private:

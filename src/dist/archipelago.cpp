@@ -91,13 +91,13 @@ std::vector<MigrationRecord> migrate(const World& w, const IslandSettings& s, co
 }
 
 gp::GenomeMeta best_meta(const Config& config, int rank, const gp::RunState& state) {
-  const sim::TrialResult& r = state.best->result;
+  const gp::Score& r = state.best->result;
   return {{"seed", fmt::format("{}", config.gp.seed)},
           {"island", fmt::format("{}", rank)},
           {"generation", fmt::format("{}", state.best_generation)},
           {"fitness", fmt::format("{}", r.fitness)},
-          {"valid", r.valid ? "true" : "false"},
-          {"heading_deg", fmt::format("{}", r.heading_deg)}};
+          {"valid", r.trial.valid ? "true" : "false"},
+          {"heading_deg", fmt::format("{}", r.trial.heading_deg)}};
 }
 
 IslandReport report(const Config& config, int rank, const gp::RunState& state,
@@ -105,9 +105,9 @@ IslandReport report(const Config& config, int rank, const gp::RunState& state,
   IslandReport r;
   r.row = state.history.back();
   for (const gp::Individual& ind : evaluated) r.fitness.push_back(ind.result.fitness);
-  r.best_valid = state.best->result.valid;
+  r.best_valid = state.best->result.trial.valid;
   r.best_fitness = state.best->result.fitness;
-  r.best_heading_deg = state.best->result.heading_deg;
+  r.best_heading_deg = state.best->result.trial.heading_deg;
   r.best_generation = state.best_generation;
   r.best_xml = gp::genome_to_xml(state.best->genome, best_meta(config, rank, state));
   r.stopped = state.stopped;

@@ -10,9 +10,9 @@
 namespace snakebot::dist {
 namespace {
 
-sim::TrialResult as_result(bool valid, double fitness) {
-  sim::TrialResult r;
-  r.valid = valid;
+gp::Score as_result(bool valid, double fitness) {
+  gp::Score r;
+  r.trial.valid = valid;
   r.fitness = fitness;
   return r;
 }
@@ -21,9 +21,9 @@ sim::TrialResult as_result(bool valid, double fitness) {
 
 int generations_without_improvement(const std::vector<ArchipelagoRow>& rows) {
   int stale = 0;
-  sim::TrialResult best;
+  gp::Score best;
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    const sim::TrialResult here = as_result(rows[i].best_valid, rows[i].best);
+    const gp::Score here = as_result(rows[i].best_valid, rows[i].best);
     if (i == 0 || gp::better(here, best)) {
       best = here;
       stale = 0;

@@ -56,10 +56,10 @@ IslandReport island_report_from_text(const std::string& text) {
 }
 
 bool better_best(const IslandReport& a, const IslandReport& b) {
-  sim::TrialResult ra, rb;
-  ra.valid = a.best_valid;
+  gp::Score ra, rb;
+  ra.trial.valid = a.best_valid;
   ra.fitness = a.best_fitness;
-  rb.valid = b.best_valid;
+  rb.trial.valid = b.best_valid;
   rb.fitness = b.best_fitness;
   return gp::better(ra, rb);
 }

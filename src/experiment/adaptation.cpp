@@ -50,12 +50,12 @@ void adaptation_experiment(const ExperimentOptions& o, const Config& config, Sum
     gp::write_genome_file(fmt::format("{}/gait_{:02d}.xml", seeds_dir, i + 1), genomes.back(),
                           {{"source", gaits[i].genome_path}});
   }
-  std::vector<std::function<sim::TrialResult()>> jobs;
+  std::vector<std::function<gp::Score()>> jobs;
   for (const auto& g : genomes) jobs.push_back([&config, &g] { return tasks::scored_trial(config, g); });
   const auto healthy_results = run_trials(jobs, o.threads);
   double healthy = 0, healthy_velocity = 0;  // of the fittest healthy gait
   for (const auto& r : healthy_results)
-    if (r.fitness > healthy) healthy = r.fitness, healthy_velocity = r.valid ? r.velocity : 0;
+    if (r.fitness > healthy) healthy = r.fitness, healthy_velocity = r.trial.valid ? r.trial.velocity : 0;
   if (healthy <= 0) throw UserError(fmt::format("--from {}: none of its gaits moves on the healthy body", o.from));
 
   const int count = o.runs.value_or(4);

@@ -46,7 +46,7 @@ void robustness_experiment(const ExperimentOptions& o, const Config&, Summary& s
     for (int w = 0; w < static_cast<int>(kWorlds.size()); ++w)
       for (int k = 1; k <= o.world_seeds; ++k) jobs.push_back({i, w, world_config(o, gaits[i], kWorlds[w], k)});
   }
-  std::vector<std::function<sim::TrialResult()>> trials;
+  std::vector<std::function<gp::Score()>> trials;
   for (const auto& j : jobs)
     trials.push_back([&j, &genomes] { return tasks::scored_trial(j.config, genomes[j.gait]); });
   const auto results = run_trials(trials, o.threads);
@@ -58,8 +58,9 @@ void robustness_experiment(const ExperimentOptions& o, const Config&, Summary& s
   std::vector<std::vector<double>> velocity(gaits.size(), std::vector<double>(kWorlds.size(), 0));
   std::vector<std::vector<double>> fitness = velocity;
   for (std::size_t n = 0; n < jobs.size(); ++n) {
-    const sim::TrialResult& r = results[n];
-    const double v = r.valid ? r.velocity : 0;  // an invalid trial (broken physics, a launch on flat) moves nowhere
+    const gp::Score& r = results[n];
+    // An invalid trial (broken physics, a launch on flat) moves nowhere.
+    const double v = r.trial.valid ? r.trial.velocity : 0;
     if (jobs[n].world < 0) {
       flat_velocity[jobs[n].gait] = v;
       flat_fitness[jobs[n].gait] = r.fitness;

@@ -86,7 +86,7 @@ gp::Genome serpenoid_genome(const sim::SerpenoidParams& p) {
   return gp::parse_genome_xml(serpenoid_genome_xml(p), "serpenoid");
 }
 
-sim::TrialResult score_serpenoid(const Config& config, const gp::Genome& genome) {
+gp::Score score_serpenoid(const Config& config, const gp::Genome& genome) {
   return tasks::scored_trial(config, genome);
 }
 
@@ -111,13 +111,13 @@ SerpenoidSearch tune_serpenoid(const Config& config, int levels, int threads, co
     search.grid.push_back({p});
     genomes.push_back(serpenoid_genome(p));
   }
-  std::vector<std::function<sim::TrialResult()>> jobs;
+  std::vector<std::function<gp::Score()>> jobs;
   for (const auto& g : genomes) jobs.push_back([&config, &g] { return score_serpenoid(config, g); });
   const auto results = run_trials(jobs, threads);
   for (std::size_t i = 0; i < results.size(); ++i) {
     search.grid[i].fitness = results[i].fitness;
-    search.grid[i].heading_deg = results[i].heading_deg;
-    search.grid[i].valid = results[i].valid;
+    search.grid[i].heading_deg = results[i].trial.heading_deg;
+    search.grid[i].valid = results[i].trial.valid;
   }
   // The fittest points (ties: grid order), re-evaluated at the fine step (fine_step_config).
   std::vector<std::size_t> order(search.grid.size());

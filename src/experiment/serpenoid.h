@@ -11,8 +11,8 @@
 #include "core/config.h"
 #include "experiment/summary.h"
 #include "gp/genome.h"
+#include "gp/score.h"
 #include "sim/reference_gaits.h"
-#include "sim/trial.h"
 
 namespace snakebot::experiment {
 
@@ -47,7 +47,7 @@ std::string serpenoid_genome_xml(const sim::SerpenoidParams& p);
 gp::Genome serpenoid_genome(const sim::SerpenoidParams& p);
 // How every serpenoid gait is scored, by the grid and by the optimizer (experiment/serpenoid_optimizer.h):
 // as the GP scores an evolved genome (tasks::scored_trial under `config`, its confirming trial included).
-sim::TrialResult score_serpenoid(const Config& config, const gp::Genome& genome);
+gp::Score score_serpenoid(const Config& config, const gp::Genome& genome);
 // "amp_h 0.350, amp_v 0.600, omega_t 0.400/step, omega_s 1.200/joint, phase 1.571"
 std::string serpenoid_params_text(const sim::SerpenoidParams& p);
 // A tuned gait's genome file, its parameters, fitness and heading in the file's metadata.

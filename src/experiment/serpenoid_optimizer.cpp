@@ -39,9 +39,9 @@ OptimizerSeedRun run_seed(const Config& config, const OptimizerSettings& setting
   const int every = std::max(1, settings.trials / 10);
   const auto objective = [&](const std::vector<double>& x) {
     if (stop_requested()) throw Interrupted{};
-    const sim::TrialResult r = score_serpenoid(config, serpenoid_genome(params_of(x)));
+    const gp::Score r = score_serpenoid(config, serpenoid_genome(params_of(x)));
     if (run.fitness.empty() || r.fitness > run.best.fitness) {
-      run.best = {params_of(x), r.fitness, r.heading_deg, r.valid, -1};
+      run.best = {params_of(x), r.fitness, r.trial.heading_deg, r.trial.valid, -1};
       run.best_trial = static_cast<int>(run.fitness.size()) + 1;
     }
     run.fitness.push_back(r.fitness);

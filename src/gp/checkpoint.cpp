@@ -11,7 +11,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "gp/genome_xml.h"
-#include "sim/trial_json.h"
+#include "gp/score_json.h"
 
 namespace snakebot::gp {
 namespace {
@@ -32,7 +32,7 @@ std::string checkpoint_json(const std::string& config_toml, const RunState& s) {
   j["stale"] = s.stale;
   if (s.best)
     j["best"] = {{"generation", s.best_generation}, {"genome", genome_to_xml(s.best->genome)},
-                 {"result", sim::to_json(s.best->result)}};
+                 {"result", to_json(s.best->result)}};
   else
     j["best"] = nullptr;
   j["population"] = Json::array();
@@ -40,7 +40,7 @@ std::string checkpoint_json(const std::string& config_toml, const RunState& s) {
   j["history"] = Json::array();
   for (const GenerationStats& row : s.history) j["history"].push_back(to_json(row));
   j["cache"] = Json::array();
-  for (const auto& [key, result] : s.cache) j["cache"].push_back({{"key", key}, {"result", sim::to_json(result)}});
+  for (const auto& [key, result] : s.cache) j["cache"].push_back({{"key", key}, {"result", to_json(result)}});
   return j.dump(1) + "\n";
 }
 
@@ -72,7 +72,7 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
       Individual best;
       best.genome = parse_genome_xml(b.at("genome").get<std::string>(), source + " (best)");
       best.key = canonical(best.genome);
-      best.result = sim::trial_result_from_json(b.at("result"));
+      best.result = score_from_json(b.at("result"));
       s.best = std::move(best);
       s.best_generation = b.at("generation").get<int>();
       if (s.best_generation < 0 || s.best_generation > s.generation)
@@ -85,12 +85,12 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
       s.population.push_back(parse_genome_xml(pop.at(i).get<std::string>(), fmt::format("{} (population[{}])", source, i)));
     for (const Json& row : j.at("history")) s.history.push_back(generation_stats_from_json(row));
     for (const Json& entry : j.at("cache"))
-      s.cache.emplace(entry.at("key").get<std::string>(), sim::trial_result_from_json(entry.at("result")));
+      s.cache.emplace(entry.at("key").get<std::string>(), score_from_json(entry.at("result")));
     if (s.population.empty()) throw unusable("empty population");
     return c;
   } catch (const nlohmann::json::exception& e) {
     throw unusable(e.what());
-  } catch (const std::invalid_argument& e) {  // Rng::from_state, trial_result
+  } catch (const std::invalid_argument& e) {  // Rng::from_state, score_from_json
     throw unusable(e.what());
   }
 }

@@ -41,8 +41,8 @@ std::vector<Individual> Engine::evaluate_population(const std::vector<Genome>& p
   // efficiency"); the results are the same as confirming in rounds.
   const bool confirm_all = evaluator_.pending && evaluator_.confirm_top >= 1.0;
   std::vector<char> confirmed_now(todo.size(), 0);
-  const auto results = parallel_.map<sim::TrialResult>(todo.size(), [&](std::size_t k) {
-    sim::TrialResult r = evaluator_.first(*todo[k]);
+  const auto results = parallel_.map<Score>(todo.size(), [&](std::size_t k) {
+    Score r = evaluator_.first(*todo[k]);
     if (confirm_all && evaluator_.pending(r)) {
       r = evaluator_.confirm(*todo[k], r);
       confirmed_now[k] = 1;
@@ -80,7 +80,7 @@ int Engine::confirm(const std::vector<std::pair<std::string, const Genome*>>& ke
     for (std::size_t place = 0; place < std::min(best, order.size()); ++place)
       if (evaluator_.pending(cache.at(keys[order[place]].first))) batch.push_back(order[place]);
     if (batch.empty()) return confirmations;
-    const auto results = parallel_.map<sim::TrialResult>(batch.size(), [&](std::size_t k) {
+    const auto results = parallel_.map<Score>(batch.size(), [&](std::size_t k) {
       const auto& [key, genome] = keys[batch[k]];
       return evaluator_.confirm(*genome, cache.at(key));
     });

@@ -19,10 +19,10 @@
 
 namespace snakebot::gp {
 
-// canonical(genome) -> its trial. Trials are deterministic, so a genome met again (an elite, a copy, a
+// canonical(genome) -> its score. Trials are deterministic, so a genome met again (an elite, a copy, a
 // crossover that swapped equal subtrees) is never simulated twice in a run. Ordered, so that a checkpoint
 // lists it in one fixed order.
-using FitnessCache = std::map<std::string, sim::TrialResult>;
+using FitnessCache = std::map<std::string, Score>;
 
 struct RunState {
   int generation = 0;               // index of `population`: 0 = the initial one

@@ -6,12 +6,12 @@
 #include <utility>
 
 #include "gp/genome.h"
-#include "sim/trial.h"
+#include "gp/score.h"
 
 namespace snakebot::gp {
 
-// One trial of one genome; must be safe to call from several threads at once (tasks::scored_trial is).
-using TrialFunction = std::function<sim::TrialResult(const Genome&)>;
+// One scored trial of one genome; must be safe to call from several threads at once (tasks::scored_trial is).
+using TrialFunction = std::function<Score(const Genome&)>;
 
 // How the engine scores a genome (docs/TASKS.md "Confirming trial", docs/PERFORMANCE.md). A genome's
 // score is its first trial, lowered by a confirming trial when `pending` says the first one still needs
@@ -22,14 +22,14 @@ using TrialFunction = std::function<sim::TrialResult(const Genome&)>;
 // exact).
 struct Evaluator {
   TrialFunction first;
-  std::function<bool(const sim::TrialResult&)> pending;  // empty: nothing ever needs confirming
-  std::function<sim::TrialResult(const Genome&, const sim::TrialResult& first)> confirm;
+  std::function<bool(const Score&)> pending;  // empty: nothing ever needs confirming
+  std::function<Score(const Genome&, const Score& first)> confirm;
   double confirm_top = 1.0;
 
   Evaluator() = default;
   // A single trial that is the whole score (tests, fakes).
   template <class F>
-    requires std::is_invocable_r_v<sim::TrialResult, F, const Genome&>
+    requires std::is_invocable_r_v<Score, F, const Genome&>
   Evaluator(F whole) : first(std::move(whole)) {}  // NOLINT(google-explicit-constructor)
 };
 

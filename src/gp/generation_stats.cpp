@@ -31,8 +31,8 @@ GenerationStats summarize(int generation, std::span<const Individual> pop, std::
   s.mean_size = size_sum / static_cast<double>(n);
   s.evaluations = evaluations;
   s.cache_hits = static_cast<int>(n) - evaluations;
-  s.best_valid = pop[best].result.valid;
-  s.best_heading_deg = pop[best].result.heading_deg;
+  s.best_valid = pop[best].result.trial.valid;
+  s.best_heading_deg = pop[best].result.trial.heading_deg;
   return s;
 }
 

@@ -1,17 +1,17 @@
 #pragma once
 // A member of an evaluated population: its genome, the genome's canonical text (the fitness-cache key)
-// and the result of its trial.
+// and its score (its trial and the task's fitness of it, gp/score.h).
 #include <string>
 
 #include "gp/genome.h"
-#include "sim/trial.h"
+#include "gp/score.h"
 
 namespace snakebot::gp {
 
 struct Individual {
   Genome genome;
   std::string key;  // canonical(genome)
-  sim::TrialResult result;
+  Score result;
 };
 
 }  // namespace snakebot::gp

@@ -7,11 +7,11 @@
 #include <filesystem>
 #include <string>
 
-#include "sim/trial_json.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "gp/checkpoint.h"
 #include "gp/genome_xml.h"
+#include "gp/score_json.h"
 #include "gp/seed_genomes.h"
 #include "gp/selection.h"
 #include "gp/termination.h"
@@ -25,12 +25,12 @@ constexpr const char* kCheckpoint = "checkpoint.json";
 constexpr const char* kConfig = "config.toml";
 constexpr const char* kGenerations = "generations";
 
-GenomeMeta meta(const Config& config, int generation, const sim::TrialResult& r) {
+GenomeMeta meta(const Config& config, int generation, const Score& r) {
   return {{"seed", fmt::format("{}", config.gp.seed)},
           {"generation", fmt::format("{}", generation)},
           {"fitness", fmt::format("{}", r.fitness)},
-          {"valid", r.valid ? "true" : "false"},
-          {"heading_deg", fmt::format("{}", r.heading_deg)}};
+          {"valid", r.trial.valid ? "true" : "false"},
+          {"heading_deg", fmt::format("{}", r.trial.heading_deg)}};
 }
 
 // SNAKEBOT_TEST_KILL_BEFORE_CHECKPOINT=G ends the process (SIGKILL) at the worst moment for a resume:
@@ -98,7 +98,7 @@ void RunDirectory::record(const RunState& state, std::span<const Individual> eva
                     meta(config_, row.generation, gen_best.result));
   write_file_atomically(path("history.csv"), history_csv(state.history));
   write_genome_file(path("best.xml"), state.best->genome, meta(config_, state.best_generation, state.best->result));
-  nlohmann::ordered_json best = sim::to_json(state.best->result);
+  nlohmann::ordered_json best = to_json(state.best->result);
   best["genome"] = "best.xml";
   best["generation"] = state.best_generation;
   write_file_atomically(path("best.json"), best.dump(2) + "\n");

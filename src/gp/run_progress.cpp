@@ -55,12 +55,12 @@ std::string summary_line(const GpParams& gp, const RunState& state, const std::s
     trials += row.evaluations;
     hits += row.cache_hits;
   }
-  const sim::TrialResult& best = state.best->result;
+  const Score& best = state.best->result;
   return fmt::format(
       "evolve: stopped after generation {} ({}); best fitness {:.2f} ({}, heading {:.1f} deg) from generation {} in "
       "{}/best.xml; {} trials, {} cache hits, {}",
-      state.generation, describe(*state.stopped, gp), best.fitness, best.valid ? "valid" : "invalid",
-      best.heading_deg, state.best_generation, dir, trials, hits, clock_text(total_seconds(state)));
+      state.generation, describe(*state.stopped, gp), best.fitness, best.trial.valid ? "valid" : "invalid",
+      best.trial.heading_deg, state.best_generation, dir, trials, hits, clock_text(total_seconds(state)));
 }
 
 }  // namespace snakebot::gp

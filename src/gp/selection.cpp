@@ -6,8 +6,8 @@
 
 namespace snakebot::gp {
 
-bool better(const sim::TrialResult& a, const sim::TrialResult& b) {
-  if (a.valid != b.valid) return a.valid;
+bool better(const Score& a, const Score& b) {
+  if (a.trial.valid != b.trial.valid) return a.trial.valid;
   return a.fitness > b.fitness;
 }
 

@@ -7,12 +7,12 @@
 
 #include "gp/individual.h"
 #include "gp/rng.h"
-#include "sim/trial.h"
+#include "gp/score.h"
 
 namespace snakebot::gp {
 
 // True when a is strictly better than b.
-bool better(const sim::TrialResult& a, const sim::TrialResult& b);
+bool better(const Score& a, const Score& b);
 
 // Indices of `pop`, best first; equals keep their population order, so the ranking is deterministic.
 std::vector<std::size_t> ranking(std::span<const Individual> pop);

@@ -4,8 +4,8 @@
 
 namespace snakebot::gp {
 
-std::optional<StopReason> termination(const GpParams& gp, int generation, const sim::TrialResult& best, int stale) {
-  if (best.valid && best.fitness > gp.target_fitness) return StopReason::Target;
+std::optional<StopReason> termination(const GpParams& gp, int generation, const Score& best, int stale) {
+  if (best.trial.valid && best.fitness > gp.target_fitness) return StopReason::Target;
   if (generation >= gp.generations) return StopReason::Generations;
   if (stale >= gp.stagnation) return StopReason::Stagnation;
   return std::nullopt;

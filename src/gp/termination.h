@@ -6,7 +6,7 @@
 #include <string_view>
 
 #include "core/config.h"
-#include "sim/trial.h"
+#include "gp/score.h"
 
 namespace snakebot::gp {
 
@@ -16,7 +16,7 @@ enum class StopReason { Target, Generations, Stagnation };
 //   Target:      the best so far is valid and its fitness > gp.target_fitness;
 //   Generations: generation >= gp.generations, i.e. the next one would exceed the limit;
 //   Stagnation:  the best has not improved for gp.stagnation generations (`stale` counts them).
-std::optional<StopReason> termination(const GpParams& gp, int generation, const sim::TrialResult& best, int stale);
+std::optional<StopReason> termination(const GpParams& gp, int generation, const Score& best, int stale);
 
 std::string_view name(StopReason reason);                  // "target", "generations", "stagnation"
 std::optional<StopReason> stop_reason_named(std::string_view name);

@@ -6,7 +6,7 @@ namespace snakebot::report {
 
 Recording record_trial(const Config& config, const gp::Genome& genome, const std::string& genome_name) {
   Recorder recorder(config, genome_name);
-  const sim::TrialResult result = tasks::scored_trial(config, genome, &recorder);
+  const gp::Score result = tasks::scored_trial(config, genome, &recorder);
   return recorder.finish(result);
 }
 

@@ -7,7 +7,7 @@
 #include "core/limits.h"
 #include "core/error.h"
 #include "core/files.h"
-#include "sim/trial_json.h"
+#include "gp/score_json.h"
 
 namespace snakebot::report {
 namespace {
@@ -80,8 +80,8 @@ Recorder::Recorder(const Config& config, std::string genome_name) {
   recording_.config_toml = to_toml(config);
 }
 
-Recording Recorder::finish(const sim::TrialResult& result) {
-  recording_.result = sim::to_json(result);  // the same object `eval --json` prints
+Recording Recorder::finish(const gp::Score& result) {
+  recording_.result = gp::to_json(result);  // the same object `eval --json` prints
   return std::move(recording_);
 }
 

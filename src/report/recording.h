@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/config.h"
+#include "gp/score.h"
 #include "sim/obstacle.h"
 #include "sim/trial.h"
 
@@ -41,8 +42,8 @@ class Recorder : public sim::FrameSink {
   Recorder(const Config& config, std::string genome_name);
   void obstacles(const std::vector<sim::Obstacle>& all) override { recording_.obstacles = all; }
   void frame(const sim::Frame& f) override { recording_.frames.push_back(f); }
-  // The recording of the trial whose result is `result`; the frames move into it, so call it once.
-  Recording finish(const sim::TrialResult& result);
+  // The recording of the trial scored `result`; the frames move into it, so call it once.
+  Recording finish(const gp::Score& result);
 
  private:
   Recording recording_;

@@ -1,9 +1,8 @@
 #pragma once
 // The trial of seed Fig. 2: 180 control steps at 20 Hz; at each, every joint's desired angles come from the
 // controller, the servos follow them, and the physics is sub-stepped. It runs in the world and with the
-// damage of the config (sim::Scene) and measures the centre of mass; the fitness is the task's
-// (tasks::scored_trial, docs/TASKS.md).
-#include <map>
+// damage of the config (sim::Scene) and measures the centre of mass. It returns what it measured; the
+// fitness is the task's (gp::Score, tasks::scored_trial, docs/TASKS.md).
 #include <string>
 #include <vector>
 
@@ -37,14 +36,13 @@ class FrameSink {
 };
 
 struct TrialResult {
-  double fitness = 0;       // the task's fitness (tasks::scored_trial), 100 = the task's target; 0 when invalid.
-                            // sim::run_trial alone leaves it 0.
   double distance = 0;      // horizontal (XY) displacement of the centre of mass over the trial
   double velocity = 0;      // distance / trial duration (units/s)
   double heading_deg = 0;   // angle of the displacement to the initial long axis (Y): 90 = sidewinding
   // false when the trial broke a validity rule (docs/MODEL.md "Validity"); flags names the first rule it
   // broke: "launch", "nonfinite" or "explosion". A launched trial's figures (distance, heading, ...) cover
-  // the trial up to the launch; a non-finite or exploded one has none (0).
+  // the trial up to the launch; a non-finite or exploded one has none (0). The tasks add the flags of the
+  // trials they judge it by ("flat:launch", "confirm:...", tasks/evaluate.h).
   bool valid = true;
   std::vector<std::string> flags;
   Vec3 com_start{}, com_end{};
@@ -52,14 +50,11 @@ struct TrialResult {
   double max_airborne_s = 0;       // longest time with no segment touching any support (s)
   double head_height_final = 0;    // height of the last segment (the head) at the end
   long long nonfinite_outputs = 0; // controller outputs that were NaN/inf and replaced by 0
-  // The task's own figures (docs/TASKS.md), e.g. "tunnel_inside_velocity", "head_elevation_diameters";
-  // empty for the any and forward tasks. Ordered, so that printing is stable.
-  std::map<std::string, double> extra;
 };
 
 struct TrialOptions {
   // A trial stops at the physics step that decided it invalid (a launch, a non-finite state, an
-  // explosion): its fitness is 0 whatever follows. to_full_length runs a launched trial on to its last
+  // explosion): invalid, it scores 0 whatever follows. to_full_length runs a launched trial on to its last
   // step (the sink sees every frame, for a replay); its result is the same, bit for bit.
   bool to_full_length = false;
   // false: the launch rule is not applied (tasks::scored_trial judges it on flat ground instead, in the

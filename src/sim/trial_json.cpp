@@ -17,7 +17,6 @@ Vec3 vec3(const nlohmann::ordered_json& j) { return {number(j.at(0)), number(j.a
 
 nlohmann::ordered_json to_json(const TrialResult& r) {
   return {
-      {"fitness", r.fitness},
       {"distance", r.distance},
       {"velocity", r.velocity},
       {"heading_deg", r.heading_deg},
@@ -29,22 +28,19 @@ nlohmann::ordered_json to_json(const TrialResult& r) {
       {"max_airborne_s", r.max_airborne_s},
       {"head_height_final", r.head_height_final},
       {"nonfinite_outputs", r.nonfinite_outputs},
-      {"extra", r.extra},  // the task's own figures (docs/TASKS.md); {} for any and forward
   };
 }
 
 
-// The inverse of to_json, which is also the form of best.json and eval --json. A key
-// it does not know is an error: a field added to to_json but not here would otherwise be lost on resume,
-// and the checkpoint round-trip test catches it this way.
+// The inverse of to_json. A key it does not know is an error: a field added to to_json but not here would
+// otherwise be lost on resume, and the checkpoint round-trip test catches it this way.
 TrialResult trial_result_from_json(const nlohmann::ordered_json& j) {
   static const std::set<std::string> kKnown = {
-      "fitness",      "distance",     "velocity",       "heading_deg",       "valid",             "flags", "com_start",
-      "com_end",      "max_com_rise", "max_airborne_s", "head_height_final", "nonfinite_outputs", "extra"};
+      "distance",     "velocity",       "heading_deg",       "valid",           "flags", "com_start", "com_end",
+      "max_com_rise", "max_airborne_s", "head_height_final", "nonfinite_outputs"};
   for (const auto& item : j.items())
     if (!kKnown.contains(item.key())) throw std::invalid_argument("unknown trial result field \"" + item.key() + "\"");
   TrialResult r;
-  r.fitness = number(j.at("fitness"));
   r.distance = number(j.at("distance"));
   r.velocity = number(j.at("velocity"));
   r.heading_deg = number(j.at("heading_deg"));
@@ -56,7 +52,6 @@ TrialResult trial_result_from_json(const nlohmann::ordered_json& j) {
   r.max_airborne_s = number(j.at("max_airborne_s"));
   r.head_height_final = number(j.at("head_height_final"));
   r.nonfinite_outputs = j.at("nonfinite_outputs").get<long long>();
-  for (const auto& [name, value] : j.at("extra").items()) r.extra[name] = number(value);
   return r;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// The JSON form of a trial result: the contract of `eval --json` (README "Using it", docs/GP.md), also the form of best.json,
-// checkpoints and recordings.
+// The JSON form of a trial's measurements: the body of a score's JSON (gp/score_json.h), which is the
+// contract of `eval --json` (README "Using it", docs/GP.md) and the form of best.json, checkpoints and
+// recordings.
 #include <nlohmann/json.hpp>
 
 #include "sim/trial.h"

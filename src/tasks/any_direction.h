@@ -11,9 +11,9 @@ namespace snakebot::tasks {
 class AnyDirection : public Task {
  public:
   explicit AnyDirection(const Config& config) : Task(config), body_length_(config.body.length()) {}
-  void score(sim::TrialResult& r) const override {
-    const sim::Vec3 d = measured_displacement(r);
-    r.fitness = per_two_body_lengths(body_length_, std::hypot(d[0], d[1]));
+  gp::Score score(const sim::TrialResult& trial) const override {
+    const sim::Vec3 d = measured_displacement(trial);
+    return {trial, per_two_body_lengths(body_length_, std::hypot(d[0], d[1]))};
   }
 
  private:

@@ -57,43 +57,44 @@ sim::TrialResult run_judged(const Config& config, sim::Controller& controller, s
   return result;
 }
 
-sim::TrialResult run_and_score(const Config& config, sim::Controller& controller, sim::FrameSink* sink,
-                               sim::TrialOptions options, const AfterTrial& after = {}) {
+gp::Score run_and_score(const Config& config, sim::Controller& controller, sim::FrameSink* sink,
+                        sim::TrialOptions options, const AfterTrial& after = {}) {
   std::unique_ptr<Task> task = make_task(config);
   Tee tee(*task, sink);
-  sim::TrialResult result = run_judged(config, controller, &tee, options, after);
-  if (result.valid) task->score(result);
-  return result;
+  const sim::TrialResult trial = run_judged(config, controller, &tee, options, after);
+  if (!trial.valid) return {trial};  // not scored: fitness 0, no task figures
+  return task->score(trial);
 }
 
 }  // namespace
 
-bool confirmation_pending(const Config& config, const sim::TrialResult& first) {
-  return config.fitness.confirm_finer > 0 && first.valid && first.fitness > 0 && !first.extra.contains("fitness_confirm");
+bool confirmation_pending(const Config& config, const gp::Score& first) {
+  return config.fitness.confirm_finer > 0 && first.trial.valid && first.fitness > 0 &&
+         !first.extra.contains("fitness_confirm");
 }
 
 namespace {
 
 // The confirming trial of evaluate.h, for a first result worth confirming.
-sim::TrialResult confirmed(const Config& config, sim::Controller& controller, sim::TrialResult result) {
+gp::Score confirmed(const Config& config, sim::Controller& controller, gp::Score result) {
   if (!confirmation_pending(config, result)) return result;
   Config finer = config;
   finer.physics.substeps *= config.fitness.confirm_finer;
-  const sim::TrialResult confirm = run_and_score(finer, controller, nullptr, {});
+  const gp::Score confirm = run_and_score(finer, controller, nullptr, {});
   result.extra["fitness_first"] = result.fitness;
   result.extra["fitness_confirm"] = confirm.fitness;
-  if (!confirm.valid) {
-    result.valid = false;
+  if (!confirm.trial.valid) {
+    result.trial.valid = false;
     result.fitness = 0;
-    for (const auto& flag : confirm.flags) result.flags.push_back("confirm:" + flag);
+    for (const auto& flag : confirm.trial.flags) result.trial.flags.push_back("confirm:" + flag);
   } else {
     result.fitness = std::min(result.fitness, confirm.fitness);
   }
   return result;
 }
 
-sim::TrialResult first_genome_trial(const Config& config, gp::GenomeController& controller, sim::FrameSink* sink,
-                                    sim::TrialOptions options) {
+gp::Score first_genome_trial(const Config& config, gp::GenomeController& controller, sim::FrameSink* sink,
+                             sim::TrialOptions options) {
   return run_and_score(config, controller, sink, options,
                        [&](sim::TrialResult& r) { r.nonfinite_outputs = controller.nonfinite_count(); });
 }
@@ -105,24 +106,24 @@ gp::TerminalBinding terminal_binding(const Config& config) {
           .time_per_step = config.genome.time == "seconds" ? 1.0 / config.trial.control_hz : 1.0};
 }
 
-sim::TrialResult scored_trial(const Config& config, sim::Controller& controller, sim::FrameSink* sink,
-                              sim::TrialOptions options) {
+gp::Score scored_trial(const Config& config, sim::Controller& controller, sim::FrameSink* sink,
+                       sim::TrialOptions options) {
   return confirmed(config, controller, run_and_score(config, controller, sink, options));
 }
 
-sim::TrialResult scored_trial(const Config& config, const gp::Genome& genome, sim::FrameSink* sink,
-                              sim::TrialOptions options) {
+gp::Score scored_trial(const Config& config, const gp::Genome& genome, sim::FrameSink* sink,
+                       sim::TrialOptions options) {
   gp::GenomeController controller(genome, terminal_binding(config));
-  sim::TrialResult first = first_genome_trial(config, controller, sink, options);
+  gp::Score first = first_genome_trial(config, controller, sink, options);
   return confirmed(config, controller, std::move(first));
 }
 
-sim::TrialResult first_trial(const Config& config, const gp::Genome& genome, sim::TrialOptions options) {
+gp::Score first_trial(const Config& config, const gp::Genome& genome, sim::TrialOptions options) {
   gp::GenomeController controller(genome, terminal_binding(config));
   return first_genome_trial(config, controller, nullptr, options);
 }
 
-sim::TrialResult confirm(const Config& config, const gp::Genome& genome, const sim::TrialResult& first) {
+gp::Score confirm(const Config& config, const gp::Genome& genome, const gp::Score& first) {
   gp::GenomeController controller(genome, terminal_binding(config));
   return confirmed(config, controller, first);
 }
@@ -130,8 +131,8 @@ sim::TrialResult confirm(const Config& config, const gp::Genome& genome, const s
 gp::Evaluator genome_evaluator(const Config& config) {
   gp::Evaluator e;
   e.first = [config](const gp::Genome& g) { return first_trial(config, g); };
-  e.pending = [config](const sim::TrialResult& r) { return confirmation_pending(config, r); };
-  e.confirm = [config](const gp::Genome& g, const sim::TrialResult& first) { return confirm(config, g, first); };
+  e.pending = [config](const gp::Score& r) { return confirmation_pending(config, r); };
+  e.confirm = [config](const gp::Genome& g, const gp::Score& first) { return confirm(config, g, first); };
   e.confirm_top = config.fitness.confirm_top;
   return e;
 }

@@ -10,9 +10,9 @@
 // "Validity").
 //
 // With fitness.confirm_finer = F > 0, a valid trial that scored above 0 is run again with F times the
-// physics sub-steps (the confirming trial) and the result is the first trial's with
-//   fitness = the lower of the two fitnesses; valid = both valid, flags of an invalid confirming trial
-//   added as "confirm:FLAG"; extra["fitness_first"], extra["fitness_confirm"] = the two fitnesses.
+// physics sub-steps (the confirming trial) and the score is the first trial's with
+//   fitness = the lower of the two fitnesses; trial.valid = both valid, flags of an invalid confirming
+//   trial added as "confirm:FLAG"; extra["fitness_first"], extra["fitness_confirm"] = the two fitnesses.
 // Evolution selects the luckiest of thousands of trials, so a gait whose speed depends on the step size
 // (chaotic bang-bang gaits, integrator artefacts) would otherwise win on a number the physics does not
 // give it (docs/TASKS.md "Confirming trial"). The sink sees the first trial only.
@@ -20,6 +20,7 @@
 #include "gp/evaluator.h"
 #include "gp/genome.h"
 #include "gp/genome_controller.h"
+#include "gp/score.h"
 #include "sim/controller.h"
 #include "sim/trial.h"
 
@@ -30,19 +31,20 @@ gp::TerminalBinding terminal_binding(const Config& config);
 
 // Any controller (hand-designed gaits and postures, tests). Its desired angles must depend on (t, j) only:
 // the confirming trial asks it again.
-sim::TrialResult scored_trial(const Config& config, sim::Controller& controller, sim::FrameSink* sink = nullptr,
-                              sim::TrialOptions options = {});
-// A genome: its controller, and the count of its non-finite outputs (in the first trial) in the result.
-sim::TrialResult scored_trial(const Config& config, const gp::Genome& genome, sim::FrameSink* sink = nullptr,
-                              sim::TrialOptions options = {});
+gp::Score scored_trial(const Config& config, sim::Controller& controller, sim::FrameSink* sink = nullptr,
+                       sim::TrialOptions options = {});
+// A genome: its controller, and the count of its non-finite outputs (in the first trial) in
+// trial.nonfinite_outputs.
+gp::Score scored_trial(const Config& config, const gp::Genome& genome, sim::FrameSink* sink = nullptr,
+                       sim::TrialOptions options = {});
 
 // The two halves of scored_trial(genome), for evolution's lazy confirmation (gp::Evaluator):
 // the first trial, scored;
-sim::TrialResult first_trial(const Config& config, const gp::Genome& genome, sim::TrialOptions options = {});
+gp::Score first_trial(const Config& config, const gp::Genome& genome, sim::TrialOptions options = {});
 // whether `first` still waits for its confirming trial (a valid trial scoring above 0, not yet confirmed);
-bool confirmation_pending(const Config& config, const sim::TrialResult& first);
+bool confirmation_pending(const Config& config, const gp::Score& first);
 // the result of scored_trial(genome) given the first trial's result.
-sim::TrialResult confirm(const Config& config, const gp::Genome& genome, const sim::TrialResult& first);
+gp::Score confirm(const Config& config, const gp::Genome& genome, const gp::Score& first);
 
 // gp::Engine's scoring of genomes by the config: scored_trial(), confirmed down to fitness.confirm_top.
 gp::Evaluator genome_evaluator(const Config& config);

@@ -11,8 +11,8 @@ namespace snakebot::tasks {
 class Forward : public Task {
  public:
   explicit Forward(const Config& config) : Task(config), body_length_(config.body.length()) {}
-  void score(sim::TrialResult& r) const override {
-    r.fitness = per_two_body_lengths(body_length_, std::abs(measured_displacement(r)[1]));
+  gp::Score score(const sim::TrialResult& trial) const override {
+    return {trial, per_two_body_lengths(body_length_, std::abs(measured_displacement(trial)[1]))};
   }
 
  private:

@@ -19,12 +19,13 @@ void HeadElevation::watch(const sim::Frame& f) {
   ++count_;
 }
 
-void HeadElevation::score(sim::TrialResult& r) const {
+gp::Score HeadElevation::score(const sim::TrialResult& trial) const {
   const double elevation = count_ > 0 ? sum_ / count_ : 0;
-  r.fitness = std::max(0.0, 100.0 * (elevation - drift_weight_ * r.distance) / target_);
+  gp::Score r{trial, std::max(0.0, 100.0 * (elevation - drift_weight_ * trial.distance) / target_)};
   r.extra["head_elevation_diameters"] = elevation / (2 * radius_);
   r.extra["head_elevation_pct_length"] = 100.0 * elevation / body_length_;
-  r.extra["head_drift"] = r.distance;
+  r.extra["head_drift"] = trial.distance;
+  return r;
 }
 
 }  // namespace snakebot::tasks

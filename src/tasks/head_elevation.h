@@ -18,7 +18,7 @@ class HeadElevation : public Task {
  public:
   explicit HeadElevation(const Config& config);
   void watch(const sim::Frame& f) override;
-  void score(sim::TrialResult& r) const override;
+  gp::Score score(const sim::TrialResult& trial) const override;
 
  private:
   int first_step_;  // the first frame of the averaging window

@@ -1,11 +1,12 @@
 #pragma once
 // A task is a fitness definition (seed Section 3, docs/TASKS.md): it watches the trial's frames and then
-// scores the trial. One per file: any_direction, forward, tunnel, head_elevation; make_task picks the one
-// named by config.fitness.task.
+// scores what the simulator measured (gp::Score: the trial, its fitness and the task's figures). One per
+// file: any_direction, forward, tunnel, head_elevation; make_task picks the one named by config.fitness.task.
 #include <memory>
 #include <optional>
 
 #include "core/config.h"
+#include "gp/score.h"
 #include "sim/trial.h"
 
 namespace snakebot::tasks {
@@ -15,9 +16,9 @@ class Task : public sim::FrameSink {
   explicit Task(const Config& config);
   // Notes the centre of mass where the measured part of the trial begins, then shows the frame to watch().
   void frame(const sim::Frame& f) final;
-  // Sets r.fitness (and any figures of the task in r.extra) for a valid trial whose frames this task saw.
-  // Invalid trials are not scored: their fitness stays 0.
-  virtual void score(sim::TrialResult& r) const = 0;
+  // Scores a valid trial whose frames this task saw: its fitness and the task's figures (extra). Invalid
+  // trials are not scored: their fitness is 0, without figures (tasks/evaluate.cpp).
+  virtual gp::Score score(const sim::TrialResult& trial) const = 0;
 
  protected:
   // Most tasks need only the trial's summary; those that need the path override this.

@@ -8,9 +8,9 @@ Tunnel::Tunnel(const Config& config)
     : Task(config), body_length_(config.body.length()), control_dt_(config.trial.control_dt()),
       tunnel_(sim::worlds::tunnel_geometry(config)) {}
 
-void Tunnel::score(sim::TrialResult& r) const {
-  r.fitness = per_two_body_lengths(body_length_, std::abs(measured_displacement(r)[1]));
-  if (com_.size() < 2) return;
+gp::Score Tunnel::score(const sim::TrialResult& trial) const {
+  gp::Score r{trial, per_two_body_lengths(body_length_, std::abs(measured_displacement(trial)[1]))};
+  if (com_.size() < 2) return r;
   const std::size_t last = com_.size() - 1;
   std::size_t exit = last + 1;  // none
   bool over_wall = false;
@@ -28,6 +28,7 @@ void Tunnel::score(sim::TrialResult& r) const {
   }
   if (exit <= last) r.extra["tunnel_exit_s"] = exit * control_dt_;
   r.extra["tunnel_over_wall"] = over_wall ? 1.0 : 0.0;
+  return r;
 }
 
 }  // namespace snakebot::tasks

@@ -21,7 +21,7 @@ class Tunnel : public Task {
  public:
   explicit Tunnel(const Config& config);
   void watch(const sim::Frame& f) override { com_.push_back(f.com); }
-  void score(sim::TrialResult& r) const override;
+  gp::Score score(const sim::TrialResult& trial) const override;
 
  private:
   double body_length_, control_dt_;

@@ -20,9 +20,9 @@ gp::Genome constant_genome(double c) {
 }
 
 gp::Individual member(double c, double fitness) {
-  sim::TrialResult r;
+  gp::Score r;
   r.fitness = fitness;
-  r.valid = true;
+  r.trial.valid = true;
   const gp::Genome g = constant_genome(c);
   return {g, gp::canonical(g), r};
 }

@@ -10,14 +10,14 @@
 #include "core/error.h"
 #include "gp/checkpoint.h"
 #include "gp/genome_xml.h"
-#include "sim/trial_json.h"
+#include "gp/score_json.h"
 #include "tasks/evaluate.h"
 
 namespace snakebot::gp {
 namespace {
 
-// A short real trial, so that every field of TrialResult carries a realistic value.
-sim::TrialResult real_trial(const Genome& g) {
+// A short real trial, so that every field of Score and its TrialResult carries a realistic value.
+Score real_trial(const Genome& g) {
   const Config config = load_config({}, {"trial.steps=40"});
   return tasks::scored_trial(config, g);
 }
@@ -34,12 +34,12 @@ RunState sample_state() {
   s.cache[best.key] = best.result;
   s.best = best;
   s.best_generation = 1;
-  sim::TrialResult odd;
-  odd.valid = false;
-  odd.flags = {"launch", "explosion"};
-  odd.distance = std::numeric_limits<double>::quiet_NaN();  // JSON null
-  odd.com_end = {0.1, 1.0 / 3.0, 5e-324};
-  odd.nonfinite_outputs = 12;
+  Score odd;
+  odd.trial.valid = false;
+  odd.trial.flags = {"launch", "explosion"};
+  odd.trial.distance = std::numeric_limits<double>::quiet_NaN();  // JSON null
+  odd.trial.com_end = {0.1, 1.0 / 3.0, 5e-324};
+  odd.trial.nonfinite_outputs = 12;
   odd.extra = {{"tunnel_inside_velocity", 0.25}, {"undefined", std::numeric_limits<double>::quiet_NaN()}};
   s.cache[canonical(s.population[1])] = odd;
   GenerationStats row;
@@ -55,8 +55,8 @@ RunState sample_state() {
   return s;
 }
 
-void expect_same_result(const sim::TrialResult& a, const sim::TrialResult& b) {
-  EXPECT_EQ(sim::to_json(a).dump(), sim::to_json(b).dump());
+void expect_same_result(const Score& a, const Score& b) {
+  EXPECT_EQ(to_json(a).dump(), to_json(b).dump());
 }
 
 TEST(GpCheckpoint, RoundTripsTheWholeState) {
@@ -80,8 +80,8 @@ TEST(GpCheckpoint, RoundTripsTheWholeState) {
     ASSERT_TRUE(r.cache.contains(key));
     expect_same_result(r.cache.at(key), result);
   }
-  EXPECT_TRUE(std::isnan(r.cache.at(canonical(s.population[1])).distance));
-  EXPECT_EQ(r.cache.at(canonical(s.population[1])).com_end[2], 5e-324);
+  EXPECT_TRUE(std::isnan(r.cache.at(canonical(s.population[1])).trial.distance));
+  EXPECT_EQ(r.cache.at(canonical(s.population[1])).trial.com_end[2], 5e-324);
   // And the text is a fixed point: writing what was read gives the same file.
   EXPECT_EQ(checkpoint_json(c.config_toml, r), checkpoint_json(c.config_toml, s));
 }

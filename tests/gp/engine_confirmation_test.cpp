@@ -27,21 +27,23 @@ struct FakeScoring {
   Evaluator evaluator(double top) const {
     Evaluator e;
     e.first = [](const Genome& g) {
-      sim::TrialResult r;
+      Score r;
       r.fitness = static_cast<double>(g.h.nodes.size() * 3 + g.v.nodes.size()) + draw(g);
       return r;
     };
-    e.pending = [](const sim::TrialResult& r) { return r.valid && r.fitness > 0 && !r.extra.contains("fitness_confirm"); };
+    e.pending = [](const Score& r) {
+      return r.trial.valid && r.fitness > 0 && !r.extra.contains("fitness_confirm");
+    };
     auto count = confirms;
-    e.confirm = [count](const Genome& g, const sim::TrialResult& first) {
+    e.confirm = [count](const Genome& g, const Score& first) {
       ++*count;
-      sim::TrialResult r = first;
+      Score r = first;
       const double d = draw(g);
       r.extra["fitness_confirm"] = first.fitness * d;
       if (d < 0.05) {
-        r.valid = false;
+        r.trial.valid = false;
         r.fitness = 0;
-        r.flags.push_back("confirm:launch");
+        r.trial.flags.push_back("confirm:launch");
       } else {
         r.fitness = first.fitness * (d < 0.5 ? d : 1.0);
       }
@@ -59,14 +61,14 @@ std::vector<Genome> population(int n, std::uint64_t seed) {
   return initial_population(rng, gp);
 }
 
-std::vector<sim::TrialResult> best_first(const std::vector<Individual>& pop, std::size_t count) {
-  std::vector<sim::TrialResult> out;
+std::vector<Score> best_first(const std::vector<Individual>& pop, std::size_t count) {
+  std::vector<Score> out;
   for (std::size_t i : elites(pop, static_cast<int>(count))) out.push_back(pop[i].result);
   return out;
 }
 
-bool same(const sim::TrialResult& a, const sim::TrialResult& b) {
-  return a.fitness == b.fitness && a.valid == b.valid && a.flags == b.flags;
+bool same(const Score& a, const Score& b) {
+  return a.fitness == b.fitness && a.trial.valid == b.trial.valid && a.trial.flags == b.trial.flags;
 }
 
 TEST(GpConfirmation, ConfirmingEveryGenomeIsTheWholeScore) {

@@ -33,9 +33,9 @@ GpParams small_gp() {
 struct SizeFitness {
   double cap = 1e9;
   std::shared_ptr<std::atomic<int>> calls = std::make_shared<std::atomic<int>>(0);
-  sim::TrialResult operator()(const Genome& g) const {
+  Score operator()(const Genome& g) const {
     ++*calls;
-    sim::TrialResult r;
+    Score r;
     r.fitness = std::min(cap, static_cast<double>(g.h.nodes.size() + g.v.nodes.size()));
     return r;
   }
@@ -52,7 +52,7 @@ TEST(GpEngine, TargetStopsOnlyWhenExceeded) {
   GpParams gp = small_gp();
   const auto constant = [](double f) {
     return [f](const Genome&) {
-      sim::TrialResult r;
+      Score r;
       r.fitness = f;
       return r;
     };
@@ -68,9 +68,9 @@ TEST(GpEngine, TargetStopsOnlyWhenExceeded) {
 
   // An invalid trial never reaches the target, whatever its fitness.
   RunState invalid = run_to_end(gp, [](const Genome&) {
-    sim::TrialResult r;
+    Score r;
     r.fitness = 500;
-    r.valid = false;
+    r.trial.valid = false;
     return r;
   });
   EXPECT_EQ(invalid.stopped, StopReason::Stagnation);
@@ -185,7 +185,7 @@ TEST(GpEngine, ElitismKeepsTheBestFromFalling) {
   gp.generations = 8;
   // A rugged fake fitness: a hash of the genome, so offspring are usually worse than their parents.
   const RunState state = run_to_end(gp, [](const Genome& g) {
-    sim::TrialResult r;
+    Score r;
     r.fitness = static_cast<double>(std::hash<std::string>{}(canonical(g)) % 1000);
     return r;
   });

@@ -13,10 +13,10 @@
 namespace snakebot::gp {
 namespace {
 
-sim::TrialResult result(double fitness, bool valid = true) {
-  sim::TrialResult r;
+Score result(double fitness, bool valid = true) {
+  Score r;
   r.fitness = fitness;
-  r.valid = valid;
+  r.trial.valid = valid;
   return r;
 }
 

@@ -75,17 +75,17 @@ TEST(Damage, AFrozenJointHoldsStraightWhateverIsCommanded) {
   const gp::Genome g = gp::read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/sidewinding.xml");
   const auto limp = tasks::scored_trial(load_config({}, {"damage.spec=k:4", "trial.steps=60"}), g);
   const auto locked = tasks::scored_trial(load_config({}, {"damage.spec=k:4", "damage.mode=frozen", "trial.steps=60"}), g);
-  EXPECT_TRUE(limp.valid);
-  EXPECT_TRUE(locked.valid);
-  EXPECT_NE(limp.distance, locked.distance);
+  EXPECT_TRUE(limp.trial.valid);
+  EXPECT_TRUE(locked.trial.valid);
+  EXPECT_NE(limp.trial.distance, locked.trial.distance);
 }
 
 TEST(Damage, ABodyWithEveryJointDamagedCannotMove) {
   const gp::Genome g = gp::read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/sidewinding.xml");
   auto r = tasks::scored_trial(load_config({}, {"damage.spec=k:14", "trial.steps=60"}), g);
-  EXPECT_TRUE(r.valid);
-  EXPECT_LT(r.distance, 1e-3);
-  EXPECT_LT(r.max_com_rise, 1e-3);
+  EXPECT_TRUE(r.trial.valid);
+  EXPECT_LT(r.trial.distance, 1e-3);
+  EXPECT_LT(r.trial.max_com_rise, 1e-3);
 }
 
 }  // namespace

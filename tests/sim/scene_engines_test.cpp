@@ -186,15 +186,15 @@ TEST(MujocoTrial, IsBitIdenticalRunToRunAndInAnyThread) {
   const auto a = tasks::scored_trial(c, g);
   const auto b = tasks::scored_trial(c, g);
   EXPECT_EQ(a.fitness, b.fitness);
-  EXPECT_EQ(a.com_end, b.com_end);
-  sim::TrialResult threaded[2];
+  EXPECT_EQ(a.trial.com_end, b.trial.com_end);
+  gp::Score threaded[2];
   std::thread t0([&] { threaded[0] = tasks::scored_trial(c, g); });
   std::thread t1([&] { threaded[1] = tasks::scored_trial(c, g); });
   t0.join();
   t1.join();
   for (const auto& r : threaded) {
     EXPECT_EQ(r.fitness, a.fitness);
-    EXPECT_EQ(r.com_end, a.com_end);
+    EXPECT_EQ(r.trial.com_end, a.trial.com_end);
   }
 }
 

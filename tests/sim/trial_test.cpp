@@ -22,42 +22,44 @@ namespace {
 
 const std::string kGenomes = std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/";
 
-sim::TrialResult eval_file(const std::string& name, const std::vector<std::string>& sets = {}) {
+gp::Score eval_file(const std::string& name, const std::vector<std::string>& sets = {}) {
   return tasks::scored_trial(load_config({}, sets), gp::read_genome_file(kGenomes + name));
 }
 
-bool same(const sim::TrialResult& a, const sim::TrialResult& b) {
-  return a.fitness == b.fitness && a.distance == b.distance && a.heading_deg == b.heading_deg &&
-         a.com_end == b.com_end && a.valid == b.valid && a.flags == b.flags && a.max_com_rise == b.max_com_rise;
+bool same(const gp::Score& a, const gp::Score& b) {
+  const sim::TrialResult &x = a.trial, &y = b.trial;
+  return a.fitness == b.fitness && x.distance == y.distance && x.heading_deg == y.heading_deg &&
+         x.com_end == y.com_end && x.valid == y.valid && x.flags == y.flags && x.max_com_rise == y.max_com_rise;
 }
 
 TEST(Trial, MotionlessGenomeStaysPut) {
   auto r = eval_file("motionless.xml");
-  EXPECT_TRUE(r.valid);
-  double drift = std::hypot(r.com_end[0] - r.com_start[0], r.com_end[1] - r.com_start[1], r.com_end[2] - r.com_start[2]);
+  EXPECT_TRUE(r.trial.valid);
+  const sim::Vec3 &from = r.trial.com_start, &to = r.trial.com_end;
+  double drift = std::hypot(to[0] - from[0], to[1] - from[1], to[2] - from[2]);
   EXPECT_LT(drift, 1e-3);
   EXPECT_LT(r.fitness, 0.01);
 }
 
 TEST(Trial, SerpenoidSidewindsSideways) {
   auto r = eval_file("sidewinding.xml");
-  EXPECT_TRUE(r.valid) << r.flags.size();
-  EXPECT_GE(r.heading_deg, 60.0);
+  EXPECT_TRUE(r.trial.valid) << r.trial.flags.size();
+  EXPECT_GE(r.trial.heading_deg, 60.0);
   EXPECT_GT(r.fitness, 30.0);  // more than half a body length per 9 s
 }
 
 TEST(Trial, LateralUndulationMovesForward) {
   auto r = eval_file("forward.xml");
-  EXPECT_TRUE(r.valid);
-  EXPECT_LE(r.heading_deg, 30.0);
-  EXPECT_GT(r.distance, 0.2);
+  EXPECT_TRUE(r.trial.valid);
+  EXPECT_LE(r.trial.heading_deg, 30.0);
+  EXPECT_GT(r.trial.distance, 0.2);
 }
 
 TEST(Trial, FitnessIsNormalizedToTwoBodyLengths) {
   // The seed's definition: the whole trial, one trial (docs/TASKS.md).
   auto r = eval_file("sidewinding.xml", {"fitness.measure_from=0", "fitness.confirm_finer=0"});
-  EXPECT_DOUBLE_EQ(r.fitness, 100.0 * r.distance / 12.0);  // body length 15 x 0.4 = 6
-  EXPECT_DOUBLE_EQ(r.velocity, r.distance / 9.0);          // 180 steps x 50 ms
+  EXPECT_DOUBLE_EQ(r.fitness, 100.0 * r.trial.distance / 12.0);  // body length 15 x 0.4 = 6
+  EXPECT_DOUBLE_EQ(r.trial.velocity, r.trial.distance / 9.0);     // 180 steps x 50 ms
 }
 
 TEST(Trial, TheShippedEvolvedGaitSidewindsFasterThanTheSerpenoidAtEveryStepSize) {
@@ -66,9 +68,9 @@ TEST(Trial, TheShippedEvolvedGaitSidewindsFasterThanTheSerpenoidAtEveryStepSize)
   const auto evolved = eval_file("evolved_sidewinding.xml");
   const auto finer = eval_file("evolved_sidewinding.xml", {"physics.substeps=40", "fitness.confirm_finer=0"});
   const auto serpenoid = eval_file("sidewinding.xml");
-  ASSERT_TRUE(evolved.valid);
+  ASSERT_TRUE(evolved.trial.valid);
   EXPECT_NEAR(evolved.fitness, 87.06, 0.01);
-  EXPECT_GT(evolved.heading_deg, 60.0);
+  EXPECT_GT(evolved.trial.heading_deg, 60.0);
   EXPECT_NEAR(finer.fitness, evolved.fitness, 0.1 * evolved.fitness);
   EXPECT_GT(evolved.fitness, serpenoid.fitness);
 }
@@ -79,7 +81,7 @@ TEST(Trial, TwoEvaluationsAreBitIdentical) {
 
 TEST(Trial, ParallelThreadsGiveTheSequentialResult) {
   auto reference = eval_file("sidewinding.xml");
-  sim::TrialResult a, b;
+  gp::Score a, b;
   std::thread ta([&] { a = eval_file("sidewinding.xml"); });
   std::thread tb([&] { b = eval_file("sidewinding.xml"); });
   ta.join();
@@ -91,7 +93,7 @@ TEST(Trial, ParallelThreadsGiveTheSequentialResult) {
 TEST(Trial, SidewindingIsConvergedInTheStepSize) {
   auto coarse = eval_file("sidewinding.xml");
   auto fine = eval_file("sidewinding.xml", {"physics.substeps=40"});  // 4x finer than the default 10
-  ASSERT_TRUE(fine.valid);
+  ASSERT_TRUE(fine.trial.valid);
   EXPECT_LT(std::abs(fine.fitness - coarse.fitness) / fine.fitness, 0.15)
       << "default " << coarse.fitness << " vs 4x finer " << fine.fitness;
 }
@@ -118,8 +120,8 @@ TEST_P(WhippingControllers, CannotFly) {
   const Config config = load_config({}, {"fitness.confirm_finer=0", "physics.engine=\"" + engine + "\""});
   for (double c = 0.0; c <= 2.0; c += 0.25) {
     auto r = tasks::scored_trial(config, whip(c, scale, vertical));
-    EXPECT_FALSE(r.valid && r.fitness > 10.0) << "c=" << c << " fitness " << r.fitness;
-    EXPECT_LT(r.max_com_rise, 0.6) << "c=" << c;
+    EXPECT_FALSE(r.trial.valid && r.fitness > 10.0) << "c=" << c << " fitness " << r.fitness;
+    EXPECT_LT(r.trial.max_com_rise, 0.6) << "c=" << c;
   }
 }
 
@@ -134,10 +136,10 @@ TEST(Trial, LaunchesOfLightBodiesAreFlaggedAndScoreZero) {
   int launches = 0;
   for (double c = 0.0; c <= 2.0; c += 0.25) {
     auto r = tasks::scored_trial(light, whip(c, 1.0, true));
-    if (!r.valid) {
+    if (!r.trial.valid) {
       ++launches;
       EXPECT_EQ(r.fitness, 0.0);
-      EXPECT_EQ(r.flags, std::vector<std::string>{"launch"}) << "c=" << c;
+      EXPECT_EQ(r.trial.flags, std::vector<std::string>{"launch"}) << "c=" << c;
     }
   }
   EXPECT_GT(launches, 0);
@@ -156,14 +158,14 @@ TEST(Trial, NonFinitePhysicsIsAFlaggedResult) {
   auto r = sim::run_trial(load_config(), nan);
   EXPECT_FALSE(r.valid);
   EXPECT_EQ(r.flags, std::vector<std::string>{"nonfinite"});
-  EXPECT_EQ(r.fitness, 0.0);
+  EXPECT_EQ(tasks::scored_trial(load_config(), nan).fitness, 0.0);  // an invalid trial is not scored
 }
 
 TEST(Trial, ExplodingPhysicsIsAFlaggedResult) {
   // A speed bound below what the gait reaches stands in for an exploding simulation.
   auto r = eval_file("sidewinding.xml", {"validity.max_segment_speed=0.05"});
-  EXPECT_FALSE(r.valid);
-  EXPECT_EQ(r.flags, std::vector<std::string>{"explosion"});
+  EXPECT_FALSE(r.trial.valid);
+  EXPECT_EQ(r.trial.flags, std::vector<std::string>{"explosion"});
   EXPECT_EQ(r.fitness, 0.0);
 }
 

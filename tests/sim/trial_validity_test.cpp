@@ -27,8 +27,8 @@ sim::SerpenoidController bounding_wave() {
 TEST(TrialValidity, TheBoundingWaveIsALaunchOnFlatGround) {
   auto wave = bounding_wave();
   const auto r = tasks::scored_trial(load_config(), wave);
-  EXPECT_FALSE(r.valid);
-  EXPECT_EQ(r.flags, std::vector<std::string>{"launch"});
+  EXPECT_FALSE(r.trial.valid);
+  EXPECT_EQ(r.trial.flags, std::vector<std::string>{"launch"});
   EXPECT_EQ(r.fitness, 0.0);
 }
 
@@ -79,10 +79,10 @@ TEST(TrialValidity, InObstacleWorldsTheLaunchRuleIsJudgedOnFlatGround) {
   for (const char* world : {"world.name=boxes", "world.name=pen"}) {
     const auto flat = tasks::scored_trial(load_config({}, {world, "physics.substeps=10"}), g);
     const auto in_trial = tasks::scored_trial(load_config({}, {world, "physics.substeps=10", "validity.launch_world=trial"}), g);
-    EXPECT_TRUE(flat.valid) << world;
+    EXPECT_TRUE(flat.trial.valid) << world;
     EXPECT_GT(flat.fitness, 0.0) << world;
-    EXPECT_FALSE(in_trial.valid) << world;
-    EXPECT_EQ(in_trial.flags, std::vector<std::string>{"launch"}) << world;
+    EXPECT_FALSE(in_trial.trial.valid) << world;
+    EXPECT_EQ(in_trial.trial.flags, std::vector<std::string>{"launch"}) << world;
   }
 }
 
@@ -90,9 +90,9 @@ TEST(TrialValidity, AGaitThatLaunchesOnFlatGroundIsInvalidInEveryObstacleWorld) 
   for (const char* world : {"world.name=burial", "world.name=rugged"}) {
     auto wave = bounding_wave();
     const auto r = tasks::scored_trial(load_config({}, {world}), wave);
-    EXPECT_FALSE(r.valid) << world;
+    EXPECT_FALSE(r.trial.valid) << world;
     EXPECT_EQ(r.fitness, 0.0) << world;
-    EXPECT_EQ(r.flags, std::vector<std::string>{"flat:launch"}) << world;
+    EXPECT_EQ(r.trial.flags, std::vector<std::string>{"flat:launch"}) << world;
   }
 }
 
@@ -102,9 +102,9 @@ TEST(TrialValidity, AnInvalidConfirmingTrialIsFlaggedConfirmFlag) {
   const auto r = tasks::scored_trial(load_config({}, {"world.name=rugged", "world.seed=2", "physics.substeps=10",
                                                   "validity.launch_world=trial"}),
                                  gp::read_genome_file(kGenomes + "evolved_sidewinding.xml"));
-  EXPECT_FALSE(r.valid);
+  EXPECT_FALSE(r.trial.valid);
   EXPECT_EQ(r.fitness, 0.0);
-  EXPECT_EQ(r.flags, std::vector<std::string>{"confirm:launch"});
+  EXPECT_EQ(r.trial.flags, std::vector<std::string>{"confirm:launch"});
   EXPECT_GT(r.extra.at("fitness_first"), 0.0);
 }
 

@@ -19,14 +19,15 @@ const gp::Genome& sidewinder() {
   return g;
 }
 
-sim::TrialResult run(const std::vector<std::string>& sets, sim::FrameSink* sink = nullptr) {
+gp::Score run(const std::vector<std::string>& sets, sim::FrameSink* sink = nullptr) {
   return tasks::scored_trial(load_config({}, sets), sidewinder(), sink);
 }
 
-bool same(const sim::TrialResult& a, const sim::TrialResult& b) {
-  return a.fitness == b.fitness && a.distance == b.distance && a.heading_deg == b.heading_deg &&
-         a.com_start == b.com_start && a.com_end == b.com_end && a.valid == b.valid && a.flags == b.flags &&
-         a.max_com_rise == b.max_com_rise && a.max_airborne_s == b.max_airborne_s;
+bool same(const gp::Score& a, const gp::Score& b) {
+  const sim::TrialResult &x = a.trial, &y = b.trial;
+  return a.fitness == b.fitness && x.distance == y.distance && x.heading_deg == y.heading_deg &&
+         x.com_start == y.com_start && x.com_end == y.com_end && x.valid == y.valid && x.flags == y.flags &&
+         x.max_com_rise == y.max_com_rise && x.max_airborne_s == y.max_airborne_s;
 }
 
 // Keeps the obstacles and the last frame's box poses.
@@ -49,8 +50,8 @@ struct Scenery : sim::FrameSink {
 TEST(WorldTrial, EveryWorldRunsTheSidewinderToAValidResult) {
   for (const char* world : {"flat", "boxes", "burial", "rugged", "pen", "tunnel"}) {
     auto r = run({std::string("world.name=") + world, "trial.steps=60"});
-    EXPECT_TRUE(r.valid) << world << " " << (r.flags.empty() ? "" : r.flags[0]);
-    EXPECT_GT(r.distance, 0.05) << world;
+    EXPECT_TRUE(r.trial.valid) << world << " " << (r.trial.flags.empty() ? "" : r.trial.flags[0]);
+    EXPECT_GT(r.trial.distance, 0.05) << world;
     EXPECT_GT(r.fitness, 0.0) << world;
   }
 }
@@ -74,7 +75,7 @@ TEST(WorldTrial, BoxesPushedAroundAreBitIdenticalRunToRunAndAcrossThreads) {
   Scenery again, a, b;
   EXPECT_TRUE(same(reference, run(sets, &again)));
   EXPECT_EQ(first.last, again.last);
-  sim::TrialResult ra, rb;
+  gp::Score ra, rb;
   std::thread ta([&] { ra = run(sets, &a); });
   std::thread tb([&] { rb = run({"world.name=rugged", "trial.steps=80"}); });  // another world at the same time
   ta.join();

@@ -28,13 +28,13 @@ void expect_same(const std::vector<gp::Individual>& with, const std::vector<gp::
                  const std::string& what, int& invalid) {
   ASSERT_EQ(with.size(), without.size());
   for (std::size_t i = 0; i < with.size(); ++i) {
-    const sim::TrialResult &a = with[i].result, &b = without[i].result;
+    const gp::Score &a = with[i].result, &b = without[i].result;
     EXPECT_EQ(a.fitness, b.fitness) << what << " #" << i;
-    EXPECT_EQ(a.valid, b.valid) << what << " #" << i;
-    EXPECT_EQ(a.flags, b.flags) << what << " #" << i;
-    EXPECT_EQ(a.heading_deg, b.heading_deg) << what << " #" << i;
+    EXPECT_EQ(a.trial.valid, b.trial.valid) << what << " #" << i;
+    EXPECT_EQ(a.trial.flags, b.trial.flags) << what << " #" << i;
+    EXPECT_EQ(a.trial.heading_deg, b.trial.heading_deg) << what << " #" << i;
     EXPECT_EQ(a.extra, b.extra) << what << " #" << i;
-    invalid += !a.valid;
+    invalid += !a.trial.valid;
   }
 }
 

@@ -41,19 +41,16 @@ const std::string kWholeTrial = "fitness.measure_from=0";
 
 TEST(Tasks, AnyIsTheDisplacementPerTwoBodyLengths) {
   auto task = make_task(load_config({}, {kWholeTrial}));
-  auto r = moved({0, 2.8, 0.2}, {-3, 2.8 - 4, 0.2});  // 5 units
-  task->score(r);
+  const gp::Score r = task->score(moved({0, 2.8, 0.2}, {-3, 2.8 - 4, 0.2}));  // 5 units
   EXPECT_DOUBLE_EQ(r.fitness, 100.0 * 5 / 12);
   EXPECT_TRUE(r.extra.empty());
 }
 
 TEST(Tasks, ForwardCountsOnlyTheLongAxisEitherWay) {
   auto task = make_task(load_config({}, {"fitness.task=forward", kWholeTrial}));
-  auto ahead = moved({0, 2.8, 0.2}, {-3, 2.8 + 4, 0.2}), back = moved({0, 2.8, 0.2}, {3, 2.8 - 4, 0.2});
-  auto sideways = moved({0, 2.8, 0.2}, {6, 2.8, 0.2});
-  task->score(ahead);
-  task->score(back);
-  task->score(sideways);
+  const auto ahead = task->score(moved({0, 2.8, 0.2}, {-3, 2.8 + 4, 0.2}));
+  const auto back = task->score(moved({0, 2.8, 0.2}, {3, 2.8 - 4, 0.2}));
+  const auto sideways = task->score(moved({0, 2.8, 0.2}, {6, 2.8, 0.2}));
   EXPECT_DOUBLE_EQ(ahead.fitness, 100.0 * 4 / 12);
   EXPECT_DOUBLE_EQ(back.fitness, 100.0 * 4 / 12);
   EXPECT_DOUBLE_EQ(sideways.fitness, 0.0);
@@ -69,8 +66,7 @@ TEST(Tasks, TunnelGivesTheVelocityInsideAndAfter) {
     task->frame(frame(t, {0, y, 0.2}));
     y += t < 61 ? 0.1 : 0.02;
   }
-  auto r = moved({0, 2.8, 0.2}, {0, y - 0.02, 0.2});
-  task->score(r);
+  const auto r = task->score(moved({0, 2.8, 0.2}, {0, y - 0.02, 0.2}));
   EXPECT_DOUBLE_EQ(r.fitness, 100.0 * (y - 0.02 - 2.8) / 12);  // forward fitness
   EXPECT_NEAR(r.extra.at("tunnel_inside_velocity"), 2.0, 1e-9);
   EXPECT_NEAR(r.extra.at("tunnel_after_velocity"), 0.4, 1e-9);
@@ -85,9 +81,8 @@ TEST(Tasks, TunnelWithoutAnExitOrOverAWall) {
     stays->frame(frame(t, {0, 2.8 - 0.01 * t, 0.2}));
     climbs->frame(frame(t, {0.01 * t, 2.8, 0.2}));  // sideways through x = 0.6, the inner face of a wall
   }
-  auto r = moved({0, 2.8, 0.2}, {0, 2.8 - 1.8, 0.2}), q = moved({0, 2.8, 0.2}, {1.8, 2.8, 0.2});
-  stays->score(r);
-  climbs->score(q);
+  const auto r = stays->score(moved({0, 2.8, 0.2}, {0, 2.8 - 1.8, 0.2}));
+  const auto q = climbs->score(moved({0, 2.8, 0.2}, {1.8, 2.8, 0.2}));
   EXPECT_NEAR(r.extra.at("tunnel_inside_velocity"), 0.2, 1e-9);
   EXPECT_FALSE(r.extra.contains("tunnel_after_velocity"));
   EXPECT_FALSE(r.extra.contains("tunnel_exit_s"));
@@ -101,8 +96,7 @@ TEST(Tasks, TheMeasuredPartStartsAtMeasureFromAndIsScaledToTheWholeTrial) {
   for (const char* name : {"any", "forward"}) {
     auto task = make_task(load_config({}, {std::string("fitness.task=") + name, "fitness.measure_from=0.5"}));
     for (int t = 0; t <= 180; ++t) task->frame(frame(t, {0, t <= 90 ? 2.8 + 3.0 * t / 90 : 5.8 + 1.0 * (t - 90) / 90, 0.2}));
-    auto r = moved({0, 2.8, 0.2}, {0, 6.8, 0.2});
-    task->score(r);
+    const auto r = task->score(moved({0, 2.8, 0.2}, {0, 6.8, 0.2}));
     EXPECT_DOUBLE_EQ(r.fitness, 100.0 * 2 / 12) << name;
   }
 }
@@ -116,9 +110,8 @@ TEST(Tasks, AFixedPostureReachedEarlyScoresLittleWithTheDefaults) {
     whole->frame(f);
     measured->frame(f);
   }
-  auto a = moved({0, 2.8, 0.2}, {3, 2.8, 0.2}), b = a;
-  whole->score(a);
-  measured->score(b);
+  const auto trial = moved({0, 2.8, 0.2}, {3, 2.8, 0.2});
+  const auto a = whole->score(trial), b = measured->score(trial);
   EXPECT_DOUBLE_EQ(a.fitness, 25.0);
   EXPECT_DOUBLE_EQ(b.fitness, 0.0);
 }
@@ -129,8 +122,7 @@ TEST(Tasks, HeadScoresTheHeldElevationMinusTheDrift) {
   for (double drift : {0.0, 0.6, 2.0}) {
     auto task = make_task(load_config({}, {"fitness.task=head"}));
     for (int t = 0; t <= 180; ++t) task->frame(frame(t, {0, 2.8, 0.2}, t >= 145 ? 1.4 : 10.0));
-    auto r = moved({0, 2.8, 0.2}, {drift, 2.8, 0.2});
-    task->score(r);
+    const auto r = task->score(moved({0, 2.8, 0.2}, {drift, 2.8, 0.2}));
     EXPECT_NEAR(r.fitness, std::max(0.0, 100.0 * (1.2 - drift) / 1.2), 1e-9) << drift;
     EXPECT_NEAR(r.extra.at("head_elevation_diameters"), 3.0, 1e-9);
     EXPECT_NEAR(r.extra.at("head_elevation_pct_length"), 20.0, 1e-9);
@@ -151,13 +143,13 @@ TEST(Tasks, InvalidTrialsScoreZeroInEveryTask) {
            {}, {"fitness.task=forward"}, {"fitness.task=head"}, {"fitness.task=tunnel", "world.name=tunnel"}}) {
     NanAfter10 nan;
     auto r = scored_trial(load_config({}, sets), nan);
-    EXPECT_FALSE(r.valid);
+    EXPECT_FALSE(r.trial.valid);
     EXPECT_EQ(r.fitness, 0.0);
     EXPECT_TRUE(r.extra.empty());
   }
 }
 
-sim::TrialResult eval_file(const std::string& genome, const std::vector<std::string>& sets) {
+gp::Score eval_file(const std::string& genome, const std::vector<std::string>& sets) {
   return scored_trial(load_config({}, sets), gp::read_genome_file(kGenomes + genome));
 }
 
@@ -169,7 +161,7 @@ TEST(Tasks, TheConfirmingTrialKeepsTheLowerFitnessAndBothFigures) {
   EXPECT_EQ(confirmed.extra.at("fitness_first"), single.fitness);
   EXPECT_EQ(confirmed.extra.at("fitness_confirm"), finer.fitness);
   EXPECT_EQ(confirmed.fitness, std::min(single.fitness, finer.fitness));
-  EXPECT_EQ(confirmed.distance, single.distance);  // the result describes the first trial
+  EXPECT_EQ(confirmed.trial.distance, single.trial.distance);  // the result describes the first trial
   EXPECT_TRUE(single.extra.empty());
 }
 
@@ -187,11 +179,11 @@ TEST(Tasks, TheCoilThatWonUnderTheWholeTrialMeasureIsWorthLittleUnderTheDefaults
 
 TEST(Tasks, OnRealTrialsForwardPenalizesSidewindingAndHeadRewardsTheHandPosture) {
   const auto any = eval_file("sidewinding.xml", {}), forward = eval_file("sidewinding.xml", {"fitness.task=forward"});
-  EXPECT_EQ(forward.distance, any.distance);  // the same trial...
+  EXPECT_EQ(forward.trial.distance, any.trial.distance);  // the same trial...
   EXPECT_LT(forward.fitness, 0.5 * any.fitness);  // ...mostly sideways, so worth little forward
 
   const auto head = eval_file("head.xml", {"fitness.task=head"});
-  EXPECT_TRUE(head.valid);
+  EXPECT_TRUE(head.trial.valid);
   EXPECT_GT(head.extra.at("head_elevation_diameters"), 2.0);
   EXPECT_GT(head.fitness, 50.0);
   EXPECT_EQ(eval_file("sidewinding.xml", {"fitness.task=head"}).fitness, 0.0);  // it leaves its place
@@ -200,8 +192,8 @@ TEST(Tasks, OnRealTrialsForwardPenalizesSidewindingAndHeadRewardsTheHandPosture)
 TEST(Tasks, TheTunnelTaskReportsItsVelocitiesOnARealTrial) {
   const auto r = eval_file("sidewinding.xml",
                            {"world.name=tunnel", "fitness.task=tunnel", "trial.steps=60", kWholeTrial, "fitness.confirm_finer=0"});
-  ASSERT_TRUE(r.valid);
-  EXPECT_DOUBLE_EQ(r.fitness, 100.0 * std::abs(r.com_end[1] - r.com_start[1]) / 12);
+  ASSERT_TRUE(r.trial.valid);
+  EXPECT_DOUBLE_EQ(r.fitness, 100.0 * std::abs(r.trial.com_end[1] - r.trial.com_start[1]) / 12);
   EXPECT_GT(r.extra.at("tunnel_inside_velocity"), 0.0);
   EXPECT_EQ(r.extra.at("tunnel_over_wall"), 0.0);
 }
