@@ -1,28 +1,44 @@
 #!/usr/bin/env bash
-# Formats (or checks) the C++ that changed since a base commit with clang-format and the repository's
-# .clang-format, and nothing else: the tree as a whole is not formatted (.clang-format matches the code as
-# it is closely, not exactly), so only new and changed code is held to it.
-#   bash scripts/format.sh [--check] [--whole-files] [BASE]
+# Formats (or checks) C++ with clang-format and the repository's .clang-format. The whole tree was formatted
+# once (issue 13), so CI checks every file (--all --check); without --all only what changed since a base
+# commit is touched.
+#   bash scripts/format.sh [--check] [--all | --whole-files] [BASE]
 #     BASE           default: the merge base of HEAD with origin/main, or with main when there is no origin
 #     --check        change nothing; print what clang-format would change and exit 1 if anything
+#     --all          every tracked *.cpp and *.h (and untracked new ones), not only the changed ones
 #     --whole-files  format every changed file entirely, not only its changed lines
 # Changed = differing between BASE and the working tree (committed or not), plus untracked files, which are
 # all new. *.cpp and *.h only. Needs clang-format and git-clang-format (Debian package clang-format).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-check=0 whole=0 base=""
+check=0 whole=0 all=0 base=""
 for arg in "$@"; do
   case $arg in
     --check) check=1 ;;
+    --all) all=1 ;;
     --whole-files) whole=1 ;;
-    -*) echo "format: unknown option $arg (usage: scripts/format.sh [--check] [--whole-files] [BASE])" >&2; exit 2 ;;
+    -*) echo "format: unknown option $arg (usage: scripts/format.sh [--check] [--all | --whole-files] [BASE])" >&2; exit 2 ;;
     *) [[ -z $base ]] || { echo "format: one BASE only, not $base and $arg" >&2; exit 2; }; base=$arg ;;
   esac
 done
 for tool in clang-format git-clang-format; do
   command -v $tool >/dev/null || { echo "format: $tool is missing: apt-get install clang-format" >&2; exit 2; }
 done
+if ((all)); then
+  mapfile -t files < <(git ls-files -- '*.cpp' '*.h'; git ls-files --others --exclude-standard -- '*.cpp' '*.h')
+  if ((check)); then
+    status=0
+    for f in "${files[@]}"; do
+      if ! clang-format --style=file "$f" | diff -u --label "$f" --label "$f (formatted)" "$f" -; then status=1; fi
+    done
+    ((status)) && echo "format: the changes above are what scripts/format.sh --all would make" >&2 \
+      || echo "format: clean (${#files[@]} files)"
+    exit $status
+  fi
+  clang-format --style=file -i "${files[@]}"
+  exit 0
+fi
 if [[ -z $base ]]; then
   upstream=main
   git rev-parse -q --verify origin/main >/dev/null && upstream=origin/main

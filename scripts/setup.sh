@@ -22,7 +22,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   openmpi-bin libopenmpi-dev
   gnuplot-nox chromium
+  clang-format
 )
+# clang-format: scripts/format.sh, whose --all --check CI runs (.ci/run).
 # libqhull-dev: libmujoco-dev 2.2.2-3's CMake config names /usr/include/libqhull_r but does not depend on it.
 # The sanitized builds and the fuzz targets need clang and its runtime libraries (libFuzzer, the sanitizers).
 [[ -n $sanitize ]] && packages+=(clang libclang-rt-dev)
