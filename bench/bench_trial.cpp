@@ -10,9 +10,9 @@
 #include "core/config.h"
 #include "gp/genome_controller.h"
 #include "gp/genome_xml.h"
+#include "sim/physics_time.h"
 #include "sim/reference_gaits.h"
 #include "sim/trial.h"
-#include "sim/physics_time.h"
 
 namespace {
 
@@ -32,7 +32,8 @@ void run(benchmark::State& state, MakeController make, const Config& config = lo
     benchmark::DoNotOptimize(r.distance);
   }
   state.counters["ode_share"] = ode * 1e-9 / wall;
-  state.counters["trials_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["trials_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_TrialShippedGenome(benchmark::State& state) {
@@ -77,7 +78,8 @@ void BM_TrialConstantController(benchmark::State& state) {
 // each engine at its own step). The MuJoCo step is the 10 ms sub-step / mujoco.inner_steps.
 void BM_TrialEngine(benchmark::State& state, std::vector<std::string> sets) {
   gp::Genome g = gp::read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/sidewinding.xml");
-  run(state, [&] { return std::make_unique<gp::GenomeController>(g); }, load_config({}, sets));
+  run(
+      state, [&] { return std::make_unique<gp::GenomeController>(g); }, load_config({}, sets));
 }
 const std::vector<std::string> kMujoco = {"physics.engine=\"mujoco\""};
 std::vector<std::string> mujoco(std::vector<std::string> sets) {

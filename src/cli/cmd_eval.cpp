@@ -45,14 +45,15 @@ void run_eval(const EvalOptions& o) {
     nlohmann::ordered_json j = to_json(r);
     j["genome"] = o.genome;
     if (loop)
-      j["cs_loop"] = {{"up_diameters", loop->up_diameters}, {"along_diameters", loop->along_diameters}, {"ratio", loop->ratio}};
+      j["cs_loop"] = {
+          {"up_diameters", loop->up_diameters}, {"along_diameters", loop->along_diameters}, {"ratio", loop->ratio}};
     fmt::print("{}\n", j.dump(2));
     return;
   }
   // Which part of the trial each figure covers: the fitness the task's measured part, the rest the whole trial.
   fmt::print("{}: fitness {:.2f} ({})  distance {:.3f}  velocity {:.3f}/s (whole trial)  heading {:.1f} deg  {}{}{}\n",
-             o.genome, r.fitness, tasks::fitness_scope(config), r.trial.distance, r.trial.velocity,
-             r.trial.heading_deg, r.trial.valid ? "valid" : "INVALID",
+             o.genome, r.fitness, tasks::fitness_scope(config), r.trial.distance, r.trial.velocity, r.trial.heading_deg,
+             r.trial.valid ? "valid" : "INVALID",
              r.trial.flags.empty() ? "" : fmt::format(" [{}]", fmt::join(r.trial.flags, ", ")), extras(r));
   if (loop)
     fmt::print("  central segment's loop (second part of the trial): up {:.2f} d, along {:.2f} d, up/along {:.3f}\n",

@@ -56,9 +56,10 @@ void check_resume_options(const EvolveOptions& o) {
   for (const char* option :
        {"--preset", "--config", "--set", "--world", "--damage", "--task", "--seed", "--out", "--seed-genomes"})
     if (o.given(option))
-      throw UserError(fmt::format("--resume {}: {} cannot be combined with --resume (the run continues with the "
-                                  "configuration and population saved in its directory)",
-                                  o.resume, option));
+      throw UserError(
+          fmt::format("--resume {}: {} cannot be combined with --resume (the run continues with the "
+                      "configuration and population saved in its directory)",
+                      o.resume, option));
 }
 
 Config new_run_config(const EvolveOptions& o) {
@@ -87,22 +88,20 @@ void run_evolve(const EvolveOptions& o) {
 #endif
   if (!o.resume.empty()) check_resume_options(o);
   gp::RunState state;
-  const gp::RunDirectory run =
-      o.resume.empty()
-          ? gp::RunDirectory::start(o.out.empty() ? default_out_dir() : o.out, new_run_config(o), o.seed_genomes, state)
-          : gp::RunDirectory::resume(o.resume, state);
+  const gp::RunDirectory run = o.resume.empty() ? gp::RunDirectory::start(o.out.empty() ? default_out_dir() : o.out,
+                                                                          new_run_config(o), o.seed_genomes, state)
+                                                : gp::RunDirectory::resume(o.resume, state);
   const Config& config = run.config();
   const GpParams& gp = config.gp;
   if (!o.quiet)
     fmt::print(stderr, "evolve: {} {} at generation {}: population {}, generations up to {}, seed {}, {} threads\n",
-               o.resume.empty() ? "starting" : "resuming", run.dir(), state.generation, gp.population,
-               gp.generations, gp.seed, o.threads);
+               o.resume.empty() ? "starting" : "resuming", run.dir(), state.generation, gp.population, gp.generations,
+               gp.seed, o.threads);
 
   const StopSignal stop;
-  const bool finished =
-      experiment::evolve(run, state,
-                         {.threads = o.threads, .quiet = o.quiet, .label = "",
-                          .stop_requested = [&stop] { return stop.requested(); }});
+  const bool finished = experiment::evolve(
+      run, state,
+      {.threads = o.threads, .quiet = o.quiet, .label = "", .stop_requested = [&stop] { return stop.requested(); }});
   if (!finished) {
     fmt::print(stderr, "evolve: stopped after generation {}; continue with: snakebot evolve --resume {}\n",
                state.generation - 1, run.dir());

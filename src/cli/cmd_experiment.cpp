@@ -88,7 +88,8 @@ void run(Options& o) {
 
 void add_experiment_command(CLI::App& app) {
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("experiment", "Run one of the seed's experiments and summarise it (docs/EXPERIMENTS.md)");
+  CLI::App* cmd =
+      app.add_subcommand("experiment", "Run one of the seed's experiments and summarise it (docs/EXPERIMENTS.md)");
   o->command = cmd;
   auto& e = o->experiment;
   e.threads = static_cast<int>(tbb::info::default_concurrency());
@@ -98,7 +99,9 @@ void add_experiment_command(CLI::App& app) {
                   "gp.seed of the first run; run i uses seed + i (default 1); serpenoid optimizer: its first seed")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", e.out, "Experiment directory (default runs/experiment-NAME)");
-  cmd->add_option("--from", e.from, "robustness, adaptation, transfer (required), forward, tunnel (comparison): an experiment's directory");
+  cmd->add_option(
+      "--from", e.from,
+      "robustness, adaptation, transfer (required), forward, tunnel (comparison): an experiment's directory");
   cmd->add_option("--world-seeds", e.world_seeds, "robustness: worlds of each obstacle kind (world.seed 1..N)")
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--grid-levels", e.grid_levels, "serpenoid, sidewinding: values per serpenoid parameter")
@@ -106,7 +109,8 @@ void add_experiment_command(CLI::App& app) {
   cmd->add_option("--search", e.search, "serpenoid: grid (default), optimizer (NLopt) or both");
   cmd->add_option("--trials", o->trials,
                   "serpenoid optimizer: trials per seed (default one GP run's: gp.population x (gp.generations + 1))");
-  cmd->add_option("--optimizer-seeds", o->optimizer_seeds, "serpenoid optimizer: seeds --seed .. --seed + K - 1 (default 4)");
+  cmd->add_option("--optimizer-seeds", o->optimizer_seeds,
+                  "serpenoid optimizer: seeds --seed .. --seed + K - 1 (default 4)");
   cmd->add_option("--algorithm", o->algorithm, "serpenoid optimizer: crs2 (default), isres or esch (NLopt GN_*)");
   cmd->add_option("--threads", e.threads, "Parallel trials (default: all cores); results do not depend on it")
       ->check(CLI::Range(1, 4096));

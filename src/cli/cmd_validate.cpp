@@ -19,8 +19,8 @@ void add_validate_command(CLI::App& app) {
   cmd->callback([files] {
     for (const std::string& file : *files) {
       const gp::Genome g = gp::read_genome_file(file);
-      fmt::print("{}: valid (GenH {} nodes depth {}, GenV {} nodes depth {})\n", file, g.h.nodes.size(),
-                 gp::depth(g.h), g.v.nodes.size(), gp::depth(g.v));
+      fmt::print("{}: valid (GenH {} nodes depth {}, GenV {} nodes depth {})\n", file, g.h.nodes.size(), gp::depth(g.h),
+                 g.v.nodes.size(), gp::depth(g.v));
     }
   });
 }

@@ -18,7 +18,8 @@ void IslandOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--migrants", settings.migrants,
                  "With --islands: each island sends its best N genomes to each neighbour (default 2)")
       ->check(CLI::NonNegativeNumber);
-  cmd.add_option("--topology", topology, "With --islands: who receives an island's migrants: ring or all (default ring)")
+  cmd.add_option("--topology", topology,
+                 "With --islands: who receives an island's migrants: ring or all (default ring)")
       ->check(CLI::IsMember({"ring", "all"}));
   for (const char* flag : kSettingFlags) cmd.get_option(flag)->needs(cmd.get_option("--islands"));
 }

@@ -2,14 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <toml++/toml.h>
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
 #include <sstream>
 #include <stdexcept>
-#include <toml++/toml.h>
-
 
 #include "core/damage_spec.h"
 #include "core/error.h"
@@ -94,8 +93,7 @@ Field choice_field(std::string path, Section Config::*section, std::string Secti
     if (!v) throw UserError(fmt::format("{}: {}: expected a string, got {}", where, path, describe(n)));
     bool ok = false;
     for (const auto& a : allowed) ok = ok || a == *v;
-    if (!ok)
-      throw UserError(fmt::format("{}: {}: \"{}\" is not one of {}", where, path, *v, fmt::join(allowed, ", ")));
+    if (!ok) throw UserError(fmt::format("{}: {}: \"{}\" is not one of {}", where, path, *v, fmt::join(allowed, ", ")));
     member(c, section, m) = *v;
   };
   f.get = [=](const Config& c) { return fmt::format("\"{}\"", c.*section.*m); };
@@ -236,15 +234,15 @@ toml::table parse_toml(const std::string& text, const std::string& where) {
   try {
     return toml::parse(text, where);
   } catch (const toml::parse_error& e) {
-    throw UserError(fmt::format("{}:{}:{}: {}", where, e.source().begin.line, e.source().begin.column,
-                                e.description()));
+    throw UserError(
+        fmt::format("{}:{}:{}: {}", where, e.source().begin.line, e.source().begin.column, e.description()));
   }
 }
 
 // Keys that only one engine reads (docs/MODEL.md "MuJoCo"): a value other than the default under the other
 // engine would be silently ignored, so it is an error instead.
 const std::vector<std::string>& ode_only_keys() {
-  static const std::vector<std::string> keys = {"physics.erp",       "physics.cfm",      "physics.solver",
+  static const std::vector<std::string> keys = {"physics.erp",       "physics.cfm",     "physics.solver",
                                                 "contact.stiffness", "contact.damping", "contact.max_contacts"};
   return keys;
 }
@@ -264,13 +262,15 @@ void check_engine_keys(const Config& c, const Sources& sources) {
     const bool ode_only = std::find(ode_only_keys().begin(), ode_only_keys().end(), f.path) != ode_only_keys().end();
     const bool mujoco_only = f.path.rfind("mujoco.", 0) == 0;
     if (c.physics.engine == "mujoco" && ode_only && differs(f.path))
-      throw UserError(fmt::format("{}: {}: {} is an ODE setting; physics.engine \"mujoco\" cannot honour it "
-                                  "(its contacts are set by mujoco.*)",
-                                  sources.at(f.path), f.path, f.get(c)));
+      throw UserError(
+          fmt::format("{}: {}: {} is an ODE setting; physics.engine \"mujoco\" cannot honour it "
+                      "(its contacts are set by mujoco.*)",
+                      sources.at(f.path), f.path, f.get(c)));
     if (c.physics.engine == "ode" && mujoco_only && differs(f.path))
-      throw UserError(fmt::format("{}: {}: {} is a MuJoCo setting; physics.engine \"ode\" cannot honour it "
-                                  "(set physics.engine = \"mujoco\")",
-                                  sources.at(f.path), f.path, f.get(c)));
+      throw UserError(
+          fmt::format("{}: {}: {} is a MuJoCo setting; physics.engine \"ode\" cannot honour it "
+                      "(set physics.engine = \"mujoco\")",
+                      sources.at(f.path), f.path, f.get(c)));
   }
 }
 
@@ -285,31 +285,33 @@ void check_consistency(const Config& c, const std::string& where, const Sources&
                                                         {"mujoco.servo_timeconst", c.mujoco.servo_timeconst}};
     for (const auto& [key, tc] : constants) {
       if (tc < 2 * step)
-        throw UserError(fmt::format("{}: {}: {} s is below two MuJoCo steps ({} s); MuJoCo cannot honour it "
-                                    "(raise mujoco.inner_steps or physics.substeps)",
-                                    sources.at(key), key, tc, 2 * step));
+        throw UserError(
+            fmt::format("{}: {}: {} s is below two MuJoCo steps ({} s); MuJoCo cannot honour it "
+                        "(raise mujoco.inner_steps or physics.substeps)",
+                        sources.at(key), key, tc, 2 * step));
     }
   }
   if (c.mujoco.solimp_dmin > c.mujoco.solimp_dmax)
     throw UserError(fmt::format("{}: mujoco.solimp_dmin ({}) exceeds mujoco.solimp_dmax ({})", where,
                                 c.mujoco.solimp_dmin, c.mujoco.solimp_dmax));
   if (c.gp.init_min_depth > c.gp.init_max_depth)
-    throw UserError(fmt::format("{}: gp.init_min_depth ({}) exceeds gp.init_max_depth ({})", where,
-                                c.gp.init_min_depth, c.gp.init_max_depth));
+    throw UserError(fmt::format("{}: gp.init_min_depth ({}) exceeds gp.init_max_depth ({})", where, c.gp.init_min_depth,
+                                c.gp.init_max_depth));
   if (c.gp.init_max_depth > c.gp.max_depth)
-    throw UserError(fmt::format("{}: gp.init_max_depth ({}) exceeds gp.max_depth ({})", where,
-                                c.gp.init_max_depth, c.gp.max_depth));
+    throw UserError(fmt::format("{}: gp.init_max_depth ({}) exceeds gp.max_depth ({})", where, c.gp.init_max_depth,
+                                c.gp.max_depth));
   if (c.gp.elite >= c.gp.population)
-    throw UserError(fmt::format("{}: gp.elite ({}) must be below gp.population ({})", where, c.gp.elite,
-                                c.gp.population));
+    throw UserError(
+        fmt::format("{}: gp.elite ({}) must be below gp.population ({})", where, c.gp.elite, c.gp.population));
   const long long worst_nodes = 2LL * c.gp.population * c.gp.max_nodes;
   if (worst_nodes > kMaxPopulationNodes)
-    throw UserError(fmt::format("{}: gp.population ({}) x gp.max_nodes ({}) x 2 expressions = {} nodes is above the "
-                                "limit of {} (docs/HARDENING.md)",
-                                where, c.gp.population, c.gp.max_nodes, worst_nodes, kMaxPopulationNodes));
+    throw UserError(
+        fmt::format("{}: gp.population ({}) x gp.max_nodes ({}) x 2 expressions = {} nodes is above the "
+                    "limit of {} (docs/HARDENING.md)",
+                    where, c.gp.population, c.gp.max_nodes, worst_nodes, kMaxPopulationNodes));
   if (c.world.rugged_min_diameters > c.world.rugged_max_diameters)
-    throw UserError(fmt::format("{}: world.rugged_min_diameters ({}) exceeds world.rugged_max_diameters ({})",
-                                where, c.world.rugged_min_diameters, c.world.rugged_max_diameters));
+    throw UserError(fmt::format("{}: world.rugged_min_diameters ({}) exceeds world.rugged_max_diameters ({})", where,
+                                c.world.rugged_min_diameters, c.world.rugged_max_diameters));
   try {
     damaged_joints(c.damage.spec, c.body.segments - 1);
   } catch (const UserError& e) {
@@ -317,8 +319,9 @@ void check_consistency(const Config& c, const std::string& where, const Sources&
   }
   // The tunnel task measures the velocity inside and after the tunnel: without one it means nothing.
   if (c.fitness.task == "tunnel" && c.world.name != "tunnel")
-    throw UserError(fmt::format("{}: fitness.task \"tunnel\" needs world.name \"tunnel\" (e.g. --world tunnel), not \"{}\"",
-                                sources.at("fitness.task"), c.world.name));
+    throw UserError(
+        fmt::format("{}: fitness.task \"tunnel\" needs world.name \"tunnel\" (e.g. --world tunnel), not \"{}\"",
+                    sources.at("fitness.task"), c.world.name));
 }
 
 }  // namespace
@@ -343,8 +346,7 @@ Config load_config_texts(const std::vector<ConfigText>& texts, const std::vector
   for (const auto& ov : overrides) {
     std::string where = fmt::format("--set {}", ov);
     auto eq = ov.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw UserError(fmt::format("{}: expected section.key=value", where));
+    if (eq == std::string::npos || eq == 0) throw UserError(fmt::format("{}: expected section.key=value", where));
     std::string path = ov.substr(0, eq), value = ov.substr(eq + 1);
     const Field* f = find_field(path);
     if (!f) throw UserError(fmt::format("{}: {}: unknown key", where, path));
@@ -376,7 +378,9 @@ Config config_from_toml(const std::string& text, const std::string& where) {
 }
 
 std::string to_toml(const Config& config) {
-  std::string out = "# Every configuration value this run used (snakebot " "0.1.0).\n";
+  std::string out =
+      "# Every configuration value this run used (snakebot "
+      "0.1.0).\n";
   std::string section;
   for (const auto& f : fields()) {
     auto dot = f.path.find('.');
@@ -390,8 +394,6 @@ std::string to_toml(const Config& config) {
   return out;
 }
 
-double mujoco_step_seconds(const Config& c) {
-  return c.trial.control_dt() / c.physics.substeps / c.mujoco.inner_steps;
-}
+double mujoco_step_seconds(const Config& c) { return c.trial.control_dt() / c.physics.substeps / c.mujoco.inner_steps; }
 
 }  // namespace snakebot

@@ -8,14 +8,14 @@
 
 namespace snakebot {
 
-struct BodyParams {       // seed Table 2: the Snakebot's morphology
+struct BodyParams {  // seed Table 2: the Snakebot's morphology
   int segments{};
   double radius{};
   double segment_mass{};
   double length() const { return segments * 2.0 * radius; }  // end to end, spheres touching
 };
 
-struct ActuatorParams {   // seed Table 2: dAMotorEuler actuators and joint stops
+struct ActuatorParams {  // seed Table 2: dAMotorEuler actuators and joint stops
   double max_force{};
   double stop_deg{};
   double gain{};
@@ -41,26 +41,26 @@ struct PhysicsParams {
 // The MuJoCo engine's own settings (physics.engine = "mujoco"; docs/MODEL.md "MuJoCo"). Chosen by the
 // physical criteria of that section, never by how gaits score.
 struct MujocoParams {
-  int inner_steps{};          // MuJoCo steps per physics sub-step (its step = sub-step / inner_steps)
-  double servo_gain{};        // N*m*s/rad: the velocity servo's torque per rad/s of error, before the max_force clamp
-  std::string servo;          // "constraint": ODE's AMotor, a velocity constraint bounded by max_force |
-                              // "explicit": torque computed before each step | "actuator": MuJoCo velocity actuators
-  std::string integrator;     // "euler" | "implicit" | "rk4"
-  std::string solver;         // "newton" | "cg" | "pgs"
+  int inner_steps{};       // MuJoCo steps per physics sub-step (its step = sub-step / inner_steps)
+  double servo_gain{};     // N*m*s/rad: the velocity servo's torque per rad/s of error, before the max_force clamp
+  std::string servo;       // "constraint": ODE's AMotor, a velocity constraint bounded by max_force |
+                           // "explicit": torque computed before each step | "actuator": MuJoCo velocity actuators
+  std::string integrator;  // "euler" | "implicit" | "rk4"
+  std::string solver;      // "newton" | "cg" | "pgs"
   int iterations{};
   double tolerance{};
-  std::string cone;           // "pyramidal" | "elliptic"
-  double impratio{};          // friction-to-normal impedance ratio
-  double contact_timeconst{}; // s: solref of contacts (at least two MuJoCo steps: MuJoCo's safety bound)
+  std::string cone;            // "pyramidal" | "elliptic"
+  double impratio{};           // friction-to-normal impedance ratio
+  double contact_timeconst{};  // s: solref of contacts (at least two MuJoCo steps: MuJoCo's safety bound)
   double contact_dampratio{};
-  double solimp_dmin{};       // solimp of contacts and joint limits
+  double solimp_dmin{};  // solimp of contacts and joint limits
   double solimp_dmax{};
-  double solimp_width{};      // units
-  double limit_timeconst{};   // s: solref of the joint stops (at least two MuJoCo steps)
-  double servo_timeconst{};   // s: solref of the constraint servo (servo = "constraint"; at least two MuJoCo steps)
+  double solimp_width{};     // units
+  double limit_timeconst{};  // s: solref of the joint stops (at least two MuJoCo steps)
+  double servo_timeconst{};  // s: solref of the constraint servo (servo = "constraint"; at least two MuJoCo steps)
 };
 
-struct TrialParams {      // seed Table 1 / Fig. 2
+struct TrialParams {  // seed Table 1 / Fig. 2
   int steps{};
   double control_hz{};
   double control_dt() const { return 1.0 / control_hz; }
@@ -79,18 +79,18 @@ struct ValidityParams {
 // The arena around the body: ground plus obstacles (docs/WORLDS.md). Sizes are in segment diameters,
 // extents in body lengths, so that the worlds scale with the body.
 struct WorldParams {
-  std::string name;              // flat, boxes, burial, rugged, pen, tunnel
-  long long seed{};              // the same seed builds the same world
-  int box_count{};               // boxes, burial: dynamic boxes (seed: 80)
-  double box_size_diameters{};   // edge of a box
-  double box_mass{};             // kg per box
-  double settle_s{};             // dynamic boxes settle this long, the body held still, before the trial
-  double pile_gap_diameters{};   // boxes: clear gap between the body's axis and each pile
-  int pile_width_boxes{};        // boxes: columns of a pile's bottom layer
-  int burial_width_boxes{};      // burial: columns of the bottom layer over the body
-  int rugged_count{};            // rugged: obstacles (seed: 200)
-  std::string rugged_obstacles;  // rugged: "static" (fixed to the ground) or "dynamic" (boxes the body can push)
-  double rugged_min_diameters{}; // rugged: obstacle edge, uniform in [min, max] (seed: 0.1 .. 1)
+  std::string name;               // flat, boxes, burial, rugged, pen, tunnel
+  long long seed{};               // the same seed builds the same world
+  int box_count{};                // boxes, burial: dynamic boxes (seed: 80)
+  double box_size_diameters{};    // edge of a box
+  double box_mass{};              // kg per box
+  double settle_s{};              // dynamic boxes settle this long, the body held still, before the trial
+  double pile_gap_diameters{};    // boxes: clear gap between the body's axis and each pile
+  int pile_width_boxes{};         // boxes: columns of a pile's bottom layer
+  int burial_width_boxes{};       // burial: columns of the bottom layer over the body
+  int rugged_count{};             // rugged: obstacles (seed: 200)
+  std::string rugged_obstacles;   // rugged: "static" (fixed to the ground) or "dynamic" (boxes the body can push)
+  double rugged_min_diameters{};  // rugged: obstacle edge, uniform in [min, max] (seed: 0.1 .. 1)
   double rugged_max_diameters{};
   double rugged_half_extent_bodies{};  // rugged: the square they are scattered over, around the start
   double wall_thickness_diameters{};   // pen, tunnel
@@ -117,16 +117,16 @@ struct GenomeParams {
 };
 
 struct FitnessParams {
-  std::string task;                 // any, forward, tunnel, head (docs/TASKS.md)
-  double measure_from{};            // any/forward/tunnel: displacement counted from this fraction of the trial
-  int confirm_finer{};              // the confirming trial's sub-steps = this x physics.substeps; 0 = none
-  double confirm_top{};             // evolution: the share of a generation, from the best, confirmed exactly
-  double head_window{};             // head: the final fraction of the trial the elevation is averaged over
-  double head_target_diameters{};   // head: the elevation that scores 100 (seed: ~3 diameters)
-  double head_drift_weight{};       // head: fitness lost per unit of centre-of-mass drift, relative to elevation
+  std::string task;                // any, forward, tunnel, head (docs/TASKS.md)
+  double measure_from{};           // any/forward/tunnel: displacement counted from this fraction of the trial
+  int confirm_finer{};             // the confirming trial's sub-steps = this x physics.substeps; 0 = none
+  double confirm_top{};            // evolution: the share of a generation, from the best, confirmed exactly
+  double head_window{};            // head: the final fraction of the trial the elevation is averaged over
+  double head_target_diameters{};  // head: the elevation that scores 100 (seed: ~3 diameters)
+  double head_drift_weight{};      // head: fitness lost per unit of centre-of-mass drift, relative to elevation
 };
 
-struct GpParams {         // seed Table 1
+struct GpParams {  // seed Table 1
   int population{};
   int generations{};
   int stagnation{};

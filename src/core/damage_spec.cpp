@@ -40,8 +40,7 @@ std::vector<int> damaged_joints(const std::string& spec, int joints) {
   while (true) {
     const std::size_t comma = spec.find(',', begin);
     const int j = parse_count(spec.substr(begin, comma - begin), spec);
-    if (j >= joints)
-      throw UserError(fmt::format("joint {} is out of range: the body has joints 0..{}", j, joints - 1));
+    if (j >= joints) throw UserError(fmt::format("joint {} is out of range: the body has joints 0..{}", j, joints - 1));
     if (std::find(out.begin(), out.end(), j) != out.end())
       throw UserError(fmt::format("joint {} is listed twice in \"{}\"", j, spec));
     out.push_back(j);

@@ -87,8 +87,8 @@ std::optional<std::string> try_read_file(const std::string& path) {
   if (f == nullptr) return std::nullopt;
   const auto too_big = [&] {
     std::fclose(f);
-    return UserError(fmt::format("{}: cannot read: larger than {} MiB, the limit for an input file", path,
-                                 kMaxInputBytes >> 20));
+    return UserError(
+        fmt::format("{}: cannot read: larger than {} MiB, the limit for an input file", path, kMaxInputBytes >> 20));
   };
   // A regular file says its size before anything is read; a pipe or device (/dev/zero) is stopped at the limit.
   struct stat st {};

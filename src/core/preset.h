@@ -1,7 +1,7 @@
 #pragma once
 // Named experiment settings (`evolve --preset NAME`, and the configuration of each evolving `snakebot
-// experiment`): TOML files configs/presets/NAME.toml compiled into the binary (CMakeLists.txt embed_text). A preset is applied as --set overrides ahead of the user's own,
-// so the order of precedence is: defaults < preset < --set.
+// experiment`): TOML files configs/presets/NAME.toml compiled into the binary (CMakeLists.txt embed_text). A preset is
+// applied as --set overrides ahead of the user's own, so the order of precedence is: defaults < preset < --set.
 #include <string>
 #include <vector>
 

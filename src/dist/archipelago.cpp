@@ -67,9 +67,9 @@ std::vector<MigrationRecord> migrate(const World& w, const IslandSettings& s, co
   for (int from : sources(s.topology, w.rank, w.islands)) {
     const Unpacked message = unpack(incoming[static_cast<std::size_t>(from)], static_cast<std::size_t>(s.migrants));
     if (message.surplus > 0)
-      records.push_back({state.generation, from, w.rank, false,
-                         fmt::format("{} texts beyond --migrants {} in the message: not read", message.surplus,
-                                     s.migrants)});
+      records.push_back(
+          {state.generation, from, w.rank, false,
+           fmt::format("{} texts beyond --migrants {} in the message: not read", message.surplus, s.migrants)});
     for (const std::string& xml : message.texts) {
       MigrationRecord m{state.generation, from, w.rank, false, ""};
       if (std::optional<gp::Genome> g = receive_migrant(xml, gp, m.reason)) {
@@ -158,11 +158,11 @@ std::string summary_line(const GpParams& gp, const ArchipelagoRecord& record, co
   long long trials = 0;
   for (const ArchipelagoRow& a : record.history) trials += a.evaluations;
   const IslandReport& b = reports[best];
-  return fmt::format("evolve: {} islands stopped after generation {} ({}); best fitness {:.2f} ({}, heading {:.1f} deg) "
-                     "from island {} generation {} in {}/best.xml; {} trials",
-                     record.islands, record.history.back().generation, gp::describe(*record.stopped, gp),
-                     b.best_fitness, b.best_valid ? "valid" : "invalid", b.best_heading_deg, best, b.best_generation,
-                     dir, trials);
+  return fmt::format(
+      "evolve: {} islands stopped after generation {} ({}); best fitness {:.2f} ({}, heading {:.1f} deg) "
+      "from island {} generation {} in {}/best.xml; {} trials",
+      record.islands, record.history.back().generation, gp::describe(*record.stopped, gp), b.best_fitness,
+      b.best_valid ? "valid" : "invalid", b.best_heading_deg, best, b.best_generation, dir, trials);
 }
 
 // SNAKEBOT_TEST_ABORT_BEFORE_COMMIT=G ends the job the way a dead node does (MPI_Abort) at the worst
@@ -182,12 +182,16 @@ void run_islands(const World& w, const ArchipelagoDirectory& dir, ArchipelagoRec
   for (;;) {
     MigrationCost cost;
     std::vector<MigrationRecord> arrivals;
-    const bool migrating = w.islands > 1 && state.generation > 0 && state.generation % record.settings.migration_interval == 0;
+    const bool migrating =
+        w.islands > 1 && state.generation > 0 && state.generation % record.settings.migration_interval == 0;
     if (migrating) arrivals = migrate(w, record.settings, config.gp, engine, state, cost);
 
     std::vector<gp::Individual> evaluated;
     engine.run(
-        state, [&evaluated](const gp::RunState&, std::span<const gp::Individual> pop) { evaluated.assign(pop.begin(), pop.end()); },
+        state,
+        [&evaluated](const gp::RunState&, std::span<const gp::Individual> pop) {
+          evaluated.assign(pop.begin(), pop.end());
+        },
         [] { return true; });  // one generation: migration and the collective decision come between two
     if (migrating) {
       gp::GenerationStats& row = state.history.back();
@@ -200,7 +204,8 @@ void run_islands(const World& w, const ArchipelagoDirectory& dir, ArchipelagoRec
     for (const std::string& text : allgather(to_text(report(config, w.rank, state, evaluated, arrivals))))
       reports.push_back(island_report_from_text(text));
     record.history.push_back(combine(reports));
-    for (const IslandReport& r : reports) record.migrations.insert(record.migrations.end(), r.arrivals.begin(), r.arrivals.end());
+    for (const IslandReport& r : reports)
+      record.migrations.insert(record.migrations.end(), r.arrivals.begin(), r.arrivals.end());
     record.stopped = archipelago_stop(config.gp, reports, record.history);
     if (record.stopped && !state.stopped) {
       // Stopped by another island or by the global stagnation rule: leave the state as the engine leaves a
@@ -258,10 +263,11 @@ void evolve_islands(const Config& config, const IslandSettings& settings, std::v
   if (w.rank != 0) dir.emplace(ArchipelagoDirectory::attach(out, config));
   gp::RunState state = gp::new_run(island_gp(config.gp, w.rank), std::move(seeds));
   if (w.rank == 0 && !run.quiet)
-    fmt::print(stderr, "evolve: starting {} islands in {}: population {} each, generations up to {}, seed {}, "
+    fmt::print(stderr,
+               "evolve: starting {} islands in {}: population {} each, generations up to {}, seed {}, "
                "migration every {} generations of {} genomes ({}), {} threads per island\n",
-               w.islands, out, config.gp.population, config.gp.generations, config.gp.seed,
-               settings.migration_interval, settings.migrants, name(settings.topology), run.threads);
+               w.islands, out, config.gp.population, config.gp.generations, config.gp.seed, settings.migration_interval,
+               settings.migrants, name(settings.topology), run.threads);
   run_or_abort(w, *dir, record, state, run);
 }
 
@@ -278,7 +284,8 @@ void resume_islands(const std::string& path, const IslandRun& run) {
                                   record.islands));
     const std::string checkpoint = dir->checkpoint_path(w.rank, record.slot());
     gp::Checkpoint c = gp::read_checkpoint(checkpoint);
-    if (to_toml(config_from_toml(c.config_toml, checkpoint)) != to_toml(dir->config()))  // as values (run_directory.cpp)
+    if (to_toml(config_from_toml(c.config_toml, checkpoint)) !=
+        to_toml(dir->config()))  // as values (run_directory.cpp)
       throw UserError(fmt::format("{}/config.toml: differs from the configuration saved in {}", path, checkpoint));
     if (c.state.history.size() != record.history.size())
       throw UserError(fmt::format("{}: holds generation {}, archipelago.json generation {}", checkpoint,

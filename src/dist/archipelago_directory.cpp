@@ -40,8 +40,8 @@ ArchipelagoRecord parse_record(const std::string& text, const std::string& sourc
   try {
     const Json j = Json::parse(text);
     if (j.value("format", "") != kFormat || j.value("version", 0) != kVersion)
-      throw UserError(fmt::format("{}: not a snakebot island run record (format {} version {})", source, kFormat,
-                                  kVersion));
+      throw UserError(
+          fmt::format("{}: not a snakebot island run record (format {} version {})", source, kFormat, kVersion));
     ArchipelagoRecord r;
     r.islands = j.at("islands").get<int>();
     r.settings = island_settings_from_json(j.at("settings"), source);
@@ -59,14 +59,16 @@ ArchipelagoRecord parse_record(const std::string& text, const std::string& sourc
 std::string migration_log(const std::vector<MigrationRecord>& migrations) {
   std::string out = "generation\tfrom\tto\tresult\treason\n";
   for (const MigrationRecord& m : migrations)
-    out += fmt::format("{}\t{}\t{}\t{}\t{}\n", m.generation, m.from, m.to, m.accepted ? "accepted" : "rejected",
-                       m.reason);
+    out +=
+        fmt::format("{}\t{}\t{}\t{}\t{}\n", m.generation, m.from, m.to, m.accepted ? "accepted" : "rejected", m.reason);
   return out;
 }
 
 }  // namespace
 
-std::string ArchipelagoDirectory::island_dir(int island) const { return fmt::format("{}/islands/island_{}", dir_, island); }
+std::string ArchipelagoDirectory::island_dir(int island) const {
+  return fmt::format("{}/islands/island_{}", dir_, island);
+}
 
 std::string ArchipelagoDirectory::checkpoint_path(int island, int slot) const {
   return island_path(island, fmt::format("checkpoint_{}.json", slot));
@@ -76,8 +78,8 @@ ArchipelagoDirectory ArchipelagoDirectory::create(const std::string& dir, const 
                                                   const ArchipelagoRecord& record) {
   ArchipelagoDirectory run(dir, config);
   if (fs::exists(dir + "/" + kRecord) || fs::exists(dir + "/checkpoint.json"))
-    throw UserError(fmt::format("{}: already holds a run; continue it with --resume {} or choose another --out", dir,
-                                dir));
+    throw UserError(
+        fmt::format("{}: already holds a run; continue it with --resume {} or choose another --out", dir, dir));
   for (int r = 0; r < record.islands; ++r) {
     std::error_code ec;
     fs::create_directories(run.island_dir(r), ec);

@@ -71,8 +71,8 @@ std::string combined_history_csv(const std::vector<ArchipelagoRow>& rows) {
   for (std::size_t r = 0; r < islands; ++r) out += fmt::format(",island_{}_best", r);
   out += ",seconds\n";
   for (const ArchipelagoRow& a : rows) {
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{}", a.generation, a.best, a.mean, a.median, a.worst,
-                       a.best_island, a.best_valid ? 1 : 0, a.best_heading_deg, a.evaluations, a.cache_hits);
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{}", a.generation, a.best, a.mean, a.median, a.worst, a.best_island,
+                       a.best_valid ? 1 : 0, a.best_heading_deg, a.evaluations, a.cache_hits);
     for (double b : a.island_best) out += fmt::format(",{}", b);
     out += fmt::format(",{:.3f}\n", a.seconds);
   }
@@ -80,10 +80,18 @@ std::string combined_history_csv(const std::vector<ArchipelagoRow>& rows) {
 }
 
 nlohmann::ordered_json to_json(const ArchipelagoRow& a) {
-  return {{"generation", a.generation}, {"best", a.best}, {"mean", a.mean}, {"median", a.median},
-          {"worst", a.worst}, {"best_island", a.best_island}, {"best_valid", a.best_valid},
-          {"best_heading_deg", a.best_heading_deg}, {"evaluations", a.evaluations},
-          {"cache_hits", a.cache_hits}, {"island_best", a.island_best}, {"seconds", a.seconds}};
+  return {{"generation", a.generation},
+          {"best", a.best},
+          {"mean", a.mean},
+          {"median", a.median},
+          {"worst", a.worst},
+          {"best_island", a.best_island},
+          {"best_valid", a.best_valid},
+          {"best_heading_deg", a.best_heading_deg},
+          {"evaluations", a.evaluations},
+          {"cache_hits", a.cache_hits},
+          {"island_best", a.island_best},
+          {"seconds", a.seconds}};
 }
 
 ArchipelagoRow archipelago_row_from_json(const nlohmann::ordered_json& j) {

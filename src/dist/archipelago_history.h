@@ -17,9 +17,9 @@ struct ArchipelagoRow {
   int best_island = 0;                               // whose generation best is `best`
   bool best_valid = false;
   double best_heading_deg = 0;
-  int evaluations = 0, cache_hits = 0;               // summed over the islands
-  std::vector<double> island_best;                   // each island's generation best
-  double seconds = 0;                                // the slowest island's: the ranks wait for it
+  int evaluations = 0, cache_hits = 0;  // summed over the islands
+  std::vector<double> island_best;      // each island's generation best
+  double seconds = 0;                   // the slowest island's: the ranks wait for it
   bool operator==(const ArchipelagoRow&) const = default;
 };
 

@@ -16,9 +16,10 @@ void run(const IslandCommand& command) {
   const IslandRun how{command.threads, command.quiet};
   if (!command.resume.empty()) {
     if (!command.settings_given.empty())
-      throw UserError(fmt::format("--resume {}: {} cannot be combined with --resume (the run continues with the "
-                                  "island settings saved in its archipelago.json)",
-                                  command.resume, command.settings_given.front()));
+      throw UserError(
+          fmt::format("--resume {}: {} cannot be combined with --resume (the run continues with the "
+                      "island settings saved in its archipelago.json)",
+                      command.resume, command.settings_given.front()));
     resume_islands(command.resume, how);
     return;
   }

@@ -13,15 +13,13 @@ using Json = nlohmann::ordered_json;
 // JSON has no NaN: nlohmann writes it as null (e.g. the heading of a snake that did not move).
 double number(const Json& j) { return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>(); }
 
-
-
 }  // namespace
 
 std::string to_text(const IslandReport& r) {
   Json arrivals = Json::array();
   for (const MigrationRecord& m : r.arrivals)
-    arrivals.push_back({{"generation", m.generation}, {"from", m.from}, {"to", m.to}, {"accepted", m.accepted},
-                        {"reason", m.reason}});
+    arrivals.push_back(
+        {{"generation", m.generation}, {"from", m.from}, {"to", m.to}, {"accepted", m.accepted}, {"reason", m.reason}});
   const Json j = {{"row", gp::to_json(r.row)},
                   {"fitness", r.fitness},
                   {"best_valid", r.best_valid},

@@ -19,10 +19,10 @@ struct IslandReport {
   double best_fitness = 0;
   double best_heading_deg = 0;
   int best_generation = 0;
-  std::string best_xml;         // genome XML with its <meta> (island, generation, fitness)
+  std::string best_xml;                   // genome XML with its <meta> (island, generation, fitness)
   std::optional<gp::StopReason> stopped;  // a rule the island's engine fired (target, generation limit)
   std::vector<MigrationRecord> arrivals;
-  std::string history_csv;      // the island's whole history so far
+  std::string history_csv;  // the island's whole history so far
 };
 
 std::string to_text(const IslandReport& r);

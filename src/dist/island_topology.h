@@ -9,7 +9,7 @@ namespace snakebot::dist {
 
 enum class Topology { Ring, All };
 
-std::string_view name(Topology topology);                  // "ring", "all"
+std::string_view name(Topology topology);  // "ring", "all"
 std::optional<Topology> topology_named(std::string_view name);
 
 // The islands that island `rank` of `islands` sends its emigrants to, ascending; empty for a lone island.

@@ -90,13 +90,12 @@ std::vector<std::string> exchange(const std::vector<std::string>& to) {
     send_counts[r] = static_cast<int>(to[r].size());
     send += to[r];
   }
-  check(MPI_Alltoall(send_counts.data(), 1, MPI_INT, recv_counts.data(), 1, MPI_INT, MPI_COMM_WORLD),
-        "MPI_Alltoall");
+  check(MPI_Alltoall(send_counts.data(), 1, MPI_INT, recv_counts.data(), 1, MPI_INT, MPI_COMM_WORLD), "MPI_Alltoall");
   const std::vector<int> send_displs = displacements(send_counts), recv_displs = displacements(recv_counts);
   std::vector<char> buffer(static_cast<std::size_t>(recv_displs.back() + recv_counts.back()) + 1);
   send.push_back('\0');  // a valid pointer even when nothing is sent
-  check(MPI_Alltoallv(send.data(), send_counts.data(), send_displs.data(), MPI_CHAR, buffer.data(),
-                      recv_counts.data(), recv_displs.data(), MPI_CHAR, MPI_COMM_WORLD),
+  check(MPI_Alltoallv(send.data(), send_counts.data(), send_displs.data(), MPI_CHAR, buffer.data(), recv_counts.data(),
+                      recv_displs.data(), MPI_CHAR, MPI_COMM_WORLD),
         "MPI_Alltoallv");
   return split(buffer, recv_counts);
 }

@@ -59,16 +59,17 @@ void adaptation_experiment(const ExperimentOptions& o, const Config& config, Sum
   if (healthy <= 0) throw UserError(fmt::format("--from {}: none of its gaits moves on the healthy body", o.from));
 
   const int count = o.runs.value_or(4);
-  s.paragraph(fmt::format("{} healthy gaits from {} (best healthy fitness {:.3f} under this configuration) seed "
-                          "generation 0 of every run, with {} random genomes; {} runs per damage level (gp.seed "
-                          "{} ..). Recovery = best damaged fitness / best healthy fitness; its mean over the runs "
-                          "per generation is recovery.svg and recovery_kN.csv.",
-                          gaits.size(), o.from, healthy, config.gp.population - static_cast<int>(gaits.size()),
-                          count, o.seed));
+  s.paragraph(
+      fmt::format("{} healthy gaits from {} (best healthy fitness {:.3f} under this configuration) seed "
+                  "generation 0 of every run, with {} random genomes; {} runs per damage level (gp.seed "
+                  "{} ..). Recovery = best damaged fitness / best healthy fitness; its mean over the runs "
+                  "per generation is recovery.svg and recovery_kN.csv.",
+                  gaits.size(), o.from, healthy, config.gp.population - static_cast<int>(gaits.size()), count, o.seed));
   s.figure({"best healthy fitness", fixed(healthy, 3), "not given as a number", "the best of the seeded gaits"});
   s.figure({"its velocity (units/s)", fixed(healthy_velocity, 4), "not given as a number",
             "whole trial, centre of mass: the seed's measure"});
-  Table t{"adaptation", "Recovery per damage level",
+  Table t{"adaptation",
+          "Recovery per damage level",
           {"damaged_joints", "joints", "recovery_gen0_pct", "recovery_final_pct", "sd", "generation_reaching_100",
            "velocity_recovery_final_pct", "seed"},
           {}};
@@ -99,7 +100,8 @@ void adaptation_experiment(const ExperimentOptions& o, const Config& config, Sum
     write_file_atomically(path, csv_table({"generation", "best"}, rows));
     curves.push_back(path);
     labels.push_back(fmt::format("{} damaged", k));
-    const std::string joints = fmt::format("{}", fmt::join(damaged_joints(damaged.damage.spec, damaged.body.segments - 1), " "));
+    const std::string joints =
+        fmt::format("{}", fmt::join(damaged_joints(damaged.damage.spec, damaged.body.segments - 1), " "));
     const std::string reached_text =
         reached == curve.end() ? "not reached" : fmt::format("{}", reached - curve.begin());
     t.rows.push_back({fmt::format("{}", k), joints, fixed(curve.front(), 1), fixed(final_stats.mean, 1),
@@ -107,7 +109,8 @@ void adaptation_experiment(const ExperimentOptions& o, const Config& config, Sum
                       velocity_stats.n > 0 ? fixed(velocity_stats.mean, 1) : "n/a", paper::kRecovery[level]});
     s.figure({fmt::format("recovery with {} damaged joint{} (%)", k, k > 1 ? "s" : ""), mean_sd_range(final_stats, 1),
               paper::kRecovery[level],
-              fmt::format("by fitness (ours); generation 0: {:.1f} %; mean reaches 100 %: {}", curve.front(), reached_text)});
+              fmt::format("by fitness (ours); generation 0: {:.1f} %; mean reaches 100 %: {}", curve.front(),
+                          reached_text)});
     s.figure({fmt::format("velocity recovery with {} damaged joint{} (%)", k, k > 1 ? "s" : ""),
               velocity_stats.n > 0 ? mean_sd_range(velocity_stats, 1) : "n/a", paper::kRecovery[level],
               "the seed's measure: whole-trial velocity of each run's best / of the fittest healthy gait"});

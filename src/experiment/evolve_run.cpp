@@ -14,13 +14,13 @@ bool evolve(const gp::RunDirectory& run, gp::RunState& state, const EvolveRunOpt
   const Config& config = run.config();
   bool finished = false;
   {
-    gp::Engine engine(config.gp, tasks::genome_evaluator(config),
-                      options.threads);
+    gp::Engine engine(config.gp, tasks::genome_evaluator(config), options.threads);
     finished = engine.run(
         state,
         [&](const gp::RunState& s, std::span<const gp::Individual> evaluated) {
           run.record(s, evaluated);
-          if (!options.quiet) fmt::print(stderr, "{}{}\n", options.label, gp::progress_line(gp::progress_of(config.gp, s)));
+          if (!options.quiet)
+            fmt::print(stderr, "{}{}\n", options.label, gp::progress_line(gp::progress_of(config.gp, s)));
         },
         options.stop_requested);
   }

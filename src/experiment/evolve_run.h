@@ -11,8 +11,8 @@ namespace snakebot::experiment {
 
 struct EvolveRunOptions {
   int threads = 1;
-  bool quiet = false;          // no progress lines on stderr
-  std::string label;           // put before every progress line, e.g. "run 3/10 "
+  bool quiet = false;  // no progress lines on stderr
+  std::string label;   // put before every progress line, e.g. "run 3/10 "
   std::function<bool()> stop_requested = [] { return false; };
 };
 

@@ -17,7 +17,6 @@
 namespace snakebot::experiment {
 namespace {
 
-
 std::vector<double> column(const std::vector<RunRecord>& runs, double RunRecord::*field) {
   std::vector<double> v;
   for (const auto& r : runs) v.push_back(r.*field);
@@ -35,9 +34,12 @@ Table runs_table(const std::vector<RunRecord>& runs, const std::string& experime
   std::set<std::string> extras;
   for (const auto& r : runs)
     for (const auto& [k, v] : r.extra) extras.insert(k);
-  Table t{"runs", "Runs", {"run", "seed", "best_fitness", "best_generation", "generations", "stop", "heading_deg",
-                           "sidewinding", "joint_spread_rad", "cs_loop_up_d", "cs_loop_along_d", "cs_loop_ratio",
-                           "valid", "fitness_fine_step", "seconds"}, {}};
+  Table t{
+      "runs",
+      "Runs",
+      {"run", "seed", "best_fitness", "best_generation", "generations", "stop", "heading_deg", "sidewinding",
+       "joint_spread_rad", "cs_loop_up_d", "cs_loop_along_d", "cs_loop_ratio", "valid", "fitness_fine_step", "seconds"},
+      {}};
   t.columns.insert(t.columns.end(), extras.begin(), extras.end());
   for (const auto& r : runs) {
     std::vector<std::string> row = {std::filesystem::relative(r.dir, experiment_dir).string(),
@@ -123,15 +125,16 @@ Series evolve_series(const ExperimentOptions& o, const Config& config, Summary& 
     valid += r.valid;
     seconds += r.seconds;
   }
-  s.paragraph(fmt::format("{} independent GP runs (gp.seed {} .. {}), task `{}`, world `{}`; population {}, up to {} "
-                          "generations. Convergence of every run: convergence.svg; each run's own report: "
-                          "runs/run_NN/report.html.",
-                          count, o.seed, o.seed + count - 1, config.fitness.task, config.world.name,
-                          config.gp.population, config.gp.generations));
+  s.paragraph(
+      fmt::format("{} independent GP runs (gp.seed {} .. {}), task `{}`, world `{}`; population {}, up to {} "
+                  "generations. Convergence of every run: convergence.svg; each run's own report: "
+                  "runs/run_NN/report.html.",
+                  count, o.seed, o.seed + count - 1, config.fitness.task, config.world.name, config.gp.population,
+                  config.gp.generations));
   s.figure({"runs", fmt::format("{}", count), paper_runs, ""});
-  s.figure({"best fitness per run", mean_sd_range(series.best),
-            fmt::format("not given as a number ({})", paper_convergence),
-            fmt::format("mean +- sd (min .. max); 100 = two body lengths per trial; {}", tasks::fitness_scope(config))});
+  s.figure(
+      {"best fitness per run", mean_sd_range(series.best), fmt::format("not given as a number ({})", paper_convergence),
+       fmt::format("mean +- sd (min .. max); 100 = two body lengths per trial; {}", tasks::fitness_scope(config))});
   s.figure({fmt::format("best fitness at {} physics sub-steps", fine_step_config(config).physics.substeps),
             mean_sd_range(fine), "not in the seed",
             "the same gaits re-evaluated; a large drop means an integrator artefact"});
@@ -159,22 +162,26 @@ void sidewinding_experiment(const ExperimentOptions& o, const Config& config, Su
   std::vector<double> loop_ratio, loop_up;
   for (const auto& r : runs) loop_ratio.push_back(r.cs_loop.ratio), loop_up.push_back(r.cs_loop.up_diameters);
   s.figure({"central segment's loop around the centre of mass, up / along", mean_sd_range(stats_of(loop_ratio), 3),
-            "\"circle-like\" (Fig. 4a)", "second half of the trial; ~1 = a circle, ~0 = a flat loop (runs.csv cs_loop_*)"});
-  s.figure({"central segment's loop, height (diameters)", mean_sd_range(stats_of(loop_up), 2), "not given as a number (Fig. 4a)",
-            "max - min of its height relative to the centre of mass"});
+            "\"circle-like\" (Fig. 4a)",
+            "second half of the trial; ~1 = a circle, ~0 = a flat loop (runs.csv cs_loop_*)"});
+  s.figure({"central segment's loop, height (diameters)", mean_sd_range(stats_of(loop_up), 2),
+            "not given as a number (Fig. 4a)", "max - min of its height relative to the centre of mass"});
   const SerpenoidSearch serpenoid = tune_serpenoid(config, o.grid_levels, o.threads, o.out + "/serpenoid");
   const double tuned = serpenoid.tuned_score();
   const Stats& best = series.best;
   s.figure({"tuned serpenoid fitness (best human design)", fixed(tuned), paper::kSerpenoid,
             fmt::format("grid of {} points, serpenoid/best.xml", serpenoid.grid.size())});
-  s.figure({"evolved mean best / tuned serpenoid", tuned > 0 ? fixed(best.mean / tuned, 3) : "n/a", paper::kSerpenoid, ""});
-  s.figure({"evolved max best / tuned serpenoid", tuned > 0 ? fixed(best.max / tuned, 3) : "n/a", paper::kSerpenoid, ""});
+  s.figure(
+      {"evolved mean best / tuned serpenoid", tuned > 0 ? fixed(best.mean / tuned, 3) : "n/a", paper::kSerpenoid, ""});
+  s.figure(
+      {"evolved max best / tuned serpenoid", tuned > 0 ? fixed(best.max / tuned, 3) : "n/a", paper::kSerpenoid, ""});
   s.table(runs_table(runs, o.out));
 }
 
 void forward_experiment(const ExperimentOptions& o, const Config& config, Summary& s) {
   const Series series = evolve_series(o, config, s, "Fig. 5", "10");
-  s.figure({"heading_deg of the best gaits", mean_sd_range(series.heading, 1), "forward (~0)", "0 = along the long axis"});
+  s.figure(
+      {"heading_deg of the best gaits", mean_sd_range(series.heading, 1), "forward (~0)", "0 = along the long axis"});
   compare_with_sidewinding(o, series.best, paper::kForward, s);
   s.table(runs_table(series.runs, o.out));
 }
@@ -186,7 +193,8 @@ void tunnel_experiment(const ExperimentOptions& o, const Config& config, Summary
   const Stats after = stats_of(extra_column(runs, "tunnel_after_velocity"));
   int over = 0;
   for (double v : extra_column(runs, "tunnel_over_wall")) over += v > 0;
-  s.figure({"velocity inside the tunnel (units/s)", mean_sd_range(inside, 3), "fast (Fig. 6b)", "tunnel_inside_velocity"});
+  s.figure(
+      {"velocity inside the tunnel (units/s)", mean_sd_range(inside, 3), "fast (Fig. 6b)", "tunnel_inside_velocity"});
   s.figure({"velocity after clearing it (units/s)", mean_sd_range(after, 3), paper::kTunnelAfter,
             fmt::format("tunnel_after_velocity, {} of {} runs left the tunnel", after.n, series.count)});
   s.figure({"after / inside", after.n > 0 && inside.mean > 0 ? fixed(after.mean / inside.mean, 3) : "n/a",
@@ -202,7 +210,8 @@ void head_experiment(const ExperimentOptions& o, const Config& config, Summary& 
   const Stats diam = stats_of(extra_column(runs, "head_elevation_diameters"));
   const Stats pct = stats_of(extra_column(runs, "head_elevation_pct_length"));
   const Stats drift = stats_of(extra_column(runs, "head_drift"));
-  s.figure({"head elevation, best run (diameters)", fixed(diam.max), paper::kHeadDiameters, "mean over the final 20 %"});
+  s.figure(
+      {"head elevation, best run (diameters)", fixed(diam.max), paper::kHeadDiameters, "mean over the final 20 %"});
   s.figure({"head elevation per run (diameters)", mean_sd_range(diam), paper::kHeadDiameters, ""});
   s.figure({"head elevation, best run (% of length)", fixed(pct.max, 1), paper::kHeadPercent, ""});
   s.figure({"centre-of-mass drift (units)", mean_sd_range(drift, 3), "\"standstill\"", "head_drift"});

@@ -46,9 +46,10 @@ void check_options(const Experiment& e, const ExperimentOptions& o) {
     throw UserError(fmt::format("experiment {}: --runs does not apply (it runs no evolution)", o.name));
   if (o.runs && *o.runs < 1) throw UserError(fmt::format("--runs {}: must be at least 1", *o.runs));
   if (e.from == FromDir::Required && o.from.empty())
-    throw UserError(fmt::format("experiment {}: needs --from DIR, the directory of a sidewinding experiment "
-                                "(or of genomes)",
-                                o.name));
+    throw UserError(
+        fmt::format("experiment {}: needs --from DIR, the directory of a sidewinding experiment "
+                    "(or of genomes)",
+                    o.name));
   if (!o.from.empty() && e.from == FromDir::Refused)
     throw UserError(fmt::format("experiment {}: --from does not apply", o.name));
   if (!o.from.empty()) gaits_from(o.from);  // a bad --from is refused before anything is written
@@ -59,8 +60,8 @@ void check_options(const Experiment& e, const ExperimentOptions& o) {
         throw UserError(fmt::format("experiment {}: --set {}: the experiment sets {} itself", o.name, set, key));
   for (const auto& flag : o.scenario) {
     if (std::find(e.owned_keys.begin(), e.owned_keys.end(), flag.path) != e.owned_keys.end())
-      throw UserError(fmt::format("experiment {}: {} cannot be given, the experiment sets {} itself", o.name,
-                                  flag.flag, flag.path));
+      throw UserError(fmt::format("experiment {}: {} cannot be given, the experiment sets {} itself", o.name, flag.flag,
+                                  flag.path));
   }
 }
 
@@ -108,9 +109,10 @@ void claim_directory(const ExperimentOptions& o, const Config& config, const std
       saved["config"] = settings["config"];
     }
     if (!same_config || saved != settings)
-      throw UserError(fmt::format("{}: holds {} experiment with other settings; the same command continues it, "
-                                  "anything else needs another --out",
-                                  o.out, saved.value("experiment", std::string("an"))));
+      throw UserError(
+          fmt::format("{}: holds {} experiment with other settings; the same command continues it, "
+                      "anything else needs another --out",
+                      o.out, saved.value("experiment", std::string("an"))));
     return;
   }
   const auto adoptable = [&] {
@@ -163,8 +165,8 @@ const std::vector<std::string>& experiment_names() {
 const Experiment& experiment_named(const std::string& name) {
   for (const Experiment& e : experiments())
     if (e.name == name) return e;
-  throw UserError(fmt::format("experiment {}: unknown experiment (known: {})", name,
-                              fmt::join(experiment_names(), ", ")));
+  throw UserError(
+      fmt::format("experiment {}: unknown experiment (known: {})", name, fmt::join(experiment_names(), ", ")));
 }
 
 const std::vector<std::string>& search_modes() {
@@ -186,9 +188,10 @@ void run_experiment(const ExperimentOptions& o) {
 
   summary.command(o.command_line);
   if (e.evolves) summary.command(fmt::format("snakebot report {}/runs/run_01   # one run's report again", o.out));
-  summary.paragraph("Everything here is computed from the files of this directory by the command under "
-                    "\"Reproduce\"; the same command on a finished directory rewrites this summary, and on an "
-                    "interrupted one continues the runs. docs/EXPERIMENTS.md says what each figure means.");
+  summary.paragraph(
+      "Everything here is computed from the files of this directory by the command under "
+      "\"Reproduce\"; the same command on a finished directory rewrites this summary, and on an "
+      "interrupted one continues the runs. docs/EXPERIMENTS.md says what each figure means.");
   summary.write(o.out);
 }
 

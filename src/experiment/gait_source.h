@@ -11,9 +11,9 @@
 namespace snakebot::experiment {
 
 struct Gait {
-  std::string name;                    // "run_03", or the file's stem
+  std::string name;  // "run_03", or the file's stem
   std::string genome_path;
-  std::optional<std::string> config;   // the run's config.toml, when the gait comes from a run
+  std::optional<std::string> config;  // the run's config.toml, when the gait comes from a run
 };
 
 // Throws snakebot::UserError when DIR is missing or holds none of the above.

@@ -103,7 +103,8 @@ Maximization maximize(const std::function<double(const std::vector<double>&)>& o
     }
     if (run.error) std::rethrow_exception(run.error);
     if (record.values.size() == before)
-      throw std::logic_error(fmt::format("maximize: NLopt {} stopped without evaluating", nlopt_algorithm_name(algorithm)));
+      throw std::logic_error(
+          fmt::format("maximize: NLopt {} stopped without evaluating", nlopt_algorithm_name(algorithm)));
     x = record.points[record.best];
   }
   return record;

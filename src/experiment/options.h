@@ -10,23 +10,24 @@
 namespace snakebot::experiment {
 
 struct ExperimentOptions {
-  std::string name;                        // sidewinding, forward, tunnel, head, robustness, adaptation, serpenoid
-  std::optional<int> runs;                 // evolving runs (per damage level for adaptation); default per experiment
-  long long seed = 1;                      // run i (0-based) uses gp.seed = seed + i
-  std::string out;                         // the experiment directory
-  std::string from;                        // robustness/adaptation: where the healthy gaits come from; forward/tunnel: the sidewinding baseline
-  int world_seeds = 3;                     // robustness: worlds built per obstacle world (world.seed 1..N)
-  int grid_levels = 3;                     // serpenoid: values per parameter
-  std::string search = "grid";             // serpenoid: grid, optimizer (NLopt) or both
-  std::optional<int> trials;               // serpenoid optimizer: trials per seed (default: one GP run's)
-  std::optional<int> optimizer_seeds;      // serpenoid optimizer: seeds `seed` .. seed + K - 1 (default 4)
-  std::optional<std::string> algorithm;    // serpenoid optimizer: crs2, isres or esch (experiment/maximize.h)
+  std::string name;         // sidewinding, forward, tunnel, head, robustness, adaptation, serpenoid
+  std::optional<int> runs;  // evolving runs (per damage level for adaptation); default per experiment
+  long long seed = 1;       // run i (0-based) uses gp.seed = seed + i
+  std::string out;          // the experiment directory
+  std::string
+      from;  // robustness/adaptation: where the healthy gaits come from; forward/tunnel: the sidewinding baseline
+  int world_seeds = 3;                   // robustness: worlds built per obstacle world (world.seed 1..N)
+  int grid_levels = 3;                   // serpenoid: values per parameter
+  std::string search = "grid";           // serpenoid: grid, optimizer (NLopt) or both
+  std::optional<int> trials;             // serpenoid optimizer: trials per seed (default: one GP run's)
+  std::optional<int> optimizer_seeds;    // serpenoid optimizer: seeds `seed` .. seed + K - 1 (default 4)
+  std::optional<std::string> algorithm;  // serpenoid optimizer: crs2, isres or esch (experiment/maximize.h)
   int threads = 1;
   bool quiet = false;
-  std::vector<std::string> config_files;   // --config
-  std::vector<std::string> overrides;      // --set
-  std::vector<FlagValue> scenario;         // --world/--damage/--task
-  std::string command_line;                // as typed, for "Reproduce"
+  std::vector<std::string> config_files;  // --config
+  std::vector<std::string> overrides;     // --set
+  std::vector<FlagValue> scenario;        // --world/--damage/--task
+  std::string command_line;               // as typed, for "Reproduce"
   std::function<bool()> stop_requested = [] { return false; };
 };
 

@@ -44,12 +44,14 @@ void paper_experiment(const ExperimentOptions& o, const Config&, Summary& s) {
     run_experiment(section_options(o, section));
     write_paper_page(o.out);
   }
-  s.paragraph("The seed's Section 3 at the budget of each experiment's defaults (Table 1) unless --set says "
-              "otherwise: sidewinding (10 runs), robustness (its gaits, 3 worlds of each kind), adaptation (k = 1, 2, 4, "
-              "8, 4 runs each), forward, tunnel and head (4 runs each), the serpenoid grid. Each section is its own "
-              "experiment directory; paper.html sets them beside the seed.");
+  s.paragraph(
+      "The seed's Section 3 at the budget of each experiment's defaults (Table 1) unless --set says "
+      "otherwise: sidewinding (10 runs), robustness (its gaits, 3 worlds of each kind), adaptation (k = 1, 2, 4, "
+      "8, 4 runs each), forward, tunnel and head (4 runs each), the serpenoid grid. Each section is its own "
+      "experiment directory; paper.html sets them beside the seed.");
   for (const Verdict& v : paper_verdicts(o.out))
-    s.figure({v.section, v.ours.empty() ? "n/a" : v.ours, v.claim, fmt::format("{} ({})", outcome_name(v.outcome), v.rule)});
+    s.figure(
+        {v.section, v.ours.empty() ? "n/a" : v.ours, v.claim, fmt::format("{} ({})", outcome_name(v.outcome), v.rule)});
 }
 
 }  // namespace snakebot::experiment

@@ -24,10 +24,10 @@ namespace {
 namespace html = report::html;
 
 struct SectionText {
-  const char* name;     // DIR/NAME
-  const char* heading;  // as the paper numbers it
-  const char* claim;    // what the paper does and says there
-  const char* plot;     // the section's plot (DIR/NAME/...svg), or ""
+  const char* name;                       // DIR/NAME
+  const char* heading;                    // as the paper numbers it
+  const char* claim;                      // what the paper does and says there
+  const char* plot;                       // the section's plot (DIR/NAME/...svg), or ""
   std::vector<std::string> gait_figures;  // which of the seed's gait figures to show for its best gait
 };
 
@@ -79,20 +79,25 @@ std::optional<nlohmann::json> read_summary(const std::string& dir, const std::st
 }
 
 std::string badge(Outcome o) {
-  const char* cls = o == Outcome::Reproduced ? "ok" : o == Outcome::Partly ? "partly" : o == Outcome::Not ? "bad" : "pending";
+  const char* cls = o == Outcome::Reproduced ? "ok"
+                    : o == Outcome::Partly   ? "partly"
+                    : o == Outcome::Not      ? "bad"
+                                             : "pending";
   return fmt::format("<span class=\"badge {}\">{}</span>", cls, outcome_name(o));
 }
 
 std::string verdict_table(const std::vector<Verdict>& verdicts) {
   std::string rows;
   for (const Verdict& v : verdicts) {
-    rows += fmt::format("<tr class=\"verdict\" data-outcome=\"{}\"><td>{}</td><td>{}</td><td class=\"num\">{}</td><td>{}<br>"
-                        "<span class=\"hint\">{}</span></td></tr>\n",
-                        outcome_name(v.outcome), html::escape(v.section), html::escape(v.claim),
-                        html::escape(v.ours.empty() ? "—" : v.ours), badge(v.outcome), html::escape(v.rule));
+    rows += fmt::format(
+        "<tr class=\"verdict\" data-outcome=\"{}\"><td>{}</td><td>{}</td><td class=\"num\">{}</td><td>{}<br>"
+        "<span class=\"hint\">{}</span></td></tr>\n",
+        outcome_name(v.outcome), html::escape(v.section), html::escape(v.claim),
+        html::escape(v.ours.empty() ? "—" : v.ours), badge(v.outcome), html::escape(v.rule));
   }
   if (rows.empty()) return "";
-  return "<table class=\"facts verdicts\">\n<tr><th>section</th><th>the seed</th><th>ours</th><th>verdict (our rule)</th></tr>\n" +
+  return "<table class=\"facts verdicts\">\n<tr><th>section</th><th>the seed</th><th>ours</th><th>verdict (our "
+         "rule)</th></tr>\n" +
          rows + "</table>\n";
 }
 
@@ -102,7 +107,8 @@ std::string figures_table(const nlohmann::json& summary) {
     rows += fmt::format("<tr><th>{}</th><td class=\"num\">{}</td><td>{}</td><td class=\"hint\">{}</td></tr>\n",
                         html::escape(f.at("name").get<std::string>()), html::escape(f.at("ours").get<std::string>()),
                         html::escape(f.at("seed").get<std::string>()), html::escape(f.at("note").get<std::string>()));
-  return "<table class=\"facts figures-table\">\n<tr><th>figure</th><th>ours</th><th>the seed</th><th>note</th></tr>\n" +
+  return "<table class=\"facts figures-table\">\n<tr><th>figure</th><th>ours</th><th>the "
+         "seed</th><th>note</th></tr>\n" +
          rows + "</table>\n";
 }
 
@@ -154,30 +160,34 @@ std::string best_gait_block(const std::string& dir, const SectionText& s, const 
   const std::optional<std::string> run = best_run(dir, s, summary);
   if (!run || !fs::exists(*run + "/best.xml")) return "";
   const Config config = load_config({*run + "/config.toml"});
-  const report::Recording recording = report::record_trial(config, gp::read_genome_file(*run + "/best.xml"), *run + "/best.xml");
+  const report::Recording recording =
+      report::record_trial(config, gp::read_genome_file(*run + "/best.xml"), *run + "/best.xml");
   std::string figures;
   for (const report::Figure& f : report::gait_figures(recording)) {
     if (std::find(s.gait_figures.begin(), s.gait_figures.end(), f.name) == s.gait_figures.end()) continue;
     figures += figure(fmt::format("figure-{}-{}", s.name, f.name), unique_svg(f.svg, s.name), f.caption);
   }
   const std::string relative = fs::relative(*run, dir).generic_string();
-  return fmt::format("<h3>The best gait: {}</h3>\n<p><a class=\"replay\" href=\"{}/replay/report.html\">Open its 3D replay</a> · "
-                     "<a href=\"{}/best.xml\">best.xml</a> · <a href=\"{}/report.html\">its run's report</a></p>\n"
-                     "<div class=\"figures\">\n{}</div>\n",
-                     html::escape(relative), html::escape(relative), html::escape(relative), html::escape(relative), figures);
+  return fmt::format(
+      "<h3>The best gait: {}</h3>\n<p><a class=\"replay\" href=\"{}/replay/report.html\">Open its 3D replay</a> · "
+      "<a href=\"{}/best.xml\">best.xml</a> · <a href=\"{}/report.html\">its run's report</a></p>\n"
+      "<div class=\"figures\">\n{}</div>\n",
+      html::escape(relative), html::escape(relative), html::escape(relative), html::escape(relative), figures);
 }
 
 std::string section_html(const std::string& dir, const SectionText& s, const std::vector<Verdict>& verdicts) {
-  std::string body = fmt::format("<section id=\"section-{}\" class=\"paper-section\">\n<h2>{}</h2>\n<p class=\"claim\">{}</p>\n",
-                                 s.name, html::escape(s.heading), html::escape(s.claim));
+  std::string body =
+      fmt::format("<section id=\"section-{}\" class=\"paper-section\">\n<h2>{}</h2>\n<p class=\"claim\">{}</p>\n",
+                  s.name, html::escape(s.heading), html::escape(s.claim));
   std::vector<Verdict> mine;  // this section's: "3.1 tunnel" for tunnel
   for (const Verdict& v : verdicts)
     if (v.section.ends_with(std::string(" ") + s.name)) mine.push_back(v);
   body += verdict_table(mine);
   const std::optional<nlohmann::json> summary = read_summary(dir, s.name);
   if (!summary) {
-    body += "<p class=\"pending\">Not run yet: <code>snakebot experiment paper</code> with the same --out runs (or "
-            "continues) it.</p>\n</section>\n";
+    body +=
+        "<p class=\"pending\">Not run yet: <code>snakebot experiment paper</code> with the same --out runs (or "
+        "continues) it.</p>\n</section>\n";
     return body;
   }
   try {
@@ -191,16 +201,17 @@ std::string section_html(const std::string& dir, const SectionText& s, const std
       body += "<div class=\"figures\">\n" +
               figure(fmt::format("figure-{}-plot", s.name), unique_svg(*svg, fmt::format("{}-plot", s.name)),
                      fmt::format("{}/{} (the seed's Fig. {})", s.name, s.plot,
-                                 std::string(s.name) == "adaptation" ? "12a" : "3a, 5a, 6a"))
-              + "</div>\n";
+                                 std::string(s.name) == "adaptation" ? "12a" : "3a, 5a, 6a")) +
+              "</div>\n";
   }
   try {
     body += best_gait_block(dir, s, *summary);
   } catch (const nlohmann::json::exception& e) {
     throw UserError(fmt::format("{}/{}/summary.json: not a summary with a runs table: {}", dir, s.name, e.what()));
   }
-  body += fmt::format("<p class=\"hint\">All of this section: <a href=\"{0}/summary.md\">{0}/summary.md</a>.</p>\n</section>\n",
-                      s.name);
+  body += fmt::format(
+      "<p class=\"hint\">All of this section: <a href=\"{0}/summary.md\">{0}/summary.md</a>.</p>\n</section>\n",
+      s.name);
   return body;
 }
 
@@ -210,11 +221,12 @@ std::string paper_page_html(const std::string& dir) {
   const std::vector<Verdict> verdicts = paper_verdicts(dir);
   int done = 0;
   for (const SectionText& s : section_texts()) done += fs::exists(fmt::format("{}/{}/summary.json", dir, s.name));
-  std::string sections = "<section id=\"verdicts\">\n<h2>The seed's claims, and ours</h2>\n"
-                         "<p>Each claim of the seed's Section 3 with our figure and a plain verdict. The thresholds are "
-                         "ours (the seed states its claims in words or single numbers); docs/RESULTS.md lists them and "
-                         "docs/MODEL.md every place where our model departs from the seed's.</p>\n" +
-                         verdict_table(verdicts) + "</section>\n";
+  std::string sections =
+      "<section id=\"verdicts\">\n<h2>The seed's claims, and ours</h2>\n"
+      "<p>Each claim of the seed's Section 3 with our figure and a plain verdict. The thresholds are "
+      "ours (the seed states its claims in words or single numbers); docs/RESULTS.md lists them and "
+      "docs/MODEL.md every place where our model departs from the seed's.</p>\n" +
+      verdict_table(verdicts) + "</section>\n";
   for (const SectionText& s : section_texts()) sections += section_html(dir, s, verdicts);
   std::string page = embedded::paper_page_html;
   std::string subtitle = fmt::format("{} of {} sections finished", done, section_texts().size());

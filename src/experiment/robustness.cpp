@@ -72,7 +72,8 @@ void robustness_experiment(const ExperimentOptions& o, const Config&, Summary& s
   Table t{"robustness",
           "Kept per gait: velocity (the seed's measure, whole trial) and fitness (ours, guarded), % of flat "
           "ground, mean over the world seeds",
-          {"gait", "flat_velocity", "flat_fitness"}, {}};
+          {"gait", "flat_velocity", "flat_fitness"},
+          {}};
   for (const auto& w : kWorlds) t.columns.push_back(w + "_pct");
   t.columns.push_back("mean_pct");
   for (const auto& w : kWorlds) t.columns.push_back(w + "_fitness_pct");
@@ -88,8 +89,8 @@ void robustness_experiment(const ExperimentOptions& o, const Config&, Summary& s
       continue;
     }
     ++moving;
-    const auto kept = [&](const std::vector<double>& in_world, double on_flat, std::vector<std::vector<double>>& by_world,
-                          std::vector<double>& by_gait) {
+    const auto kept = [&](const std::vector<double>& in_world, double on_flat,
+                          std::vector<std::vector<double>>& by_world, std::vector<double>& by_gait) {
       double gait_sum = 0;
       for (std::size_t w = 0; w < kWorlds.size(); ++w) {
         const double pct = 100.0 * in_world[w] / o.world_seeds / on_flat;
@@ -106,13 +107,14 @@ void robustness_experiment(const ExperimentOptions& o, const Config&, Summary& s
   }
   if (moving == 0) throw UserError(fmt::format("--from {}: none of its gaits moves on flat ground", o.from));
 
-  s.paragraph(fmt::format("{} gaits from {}, each evaluated on flat ground and in {} worlds of each obstacle kind "
-                          "(world.seed 1 .. {}), under its own run's configuration. Velocity kept (the seed's "
-                          "measure) = the centre of mass's velocity over the whole trial in the world / on flat "
-                          "ground; fitness kept (ours) = the guarded any-direction fitness (second half of the "
-                          "trial, confirming trial) in the world / on flat ground. In these worlds the launch "
-                          "rule is judged on flat ground (docs/MODEL.md \"Validity\").",
-                          gaits.size(), o.from, o.world_seeds, o.world_seeds));
+  s.paragraph(
+      fmt::format("{} gaits from {}, each evaluated on flat ground and in {} worlds of each obstacle kind "
+                  "(world.seed 1 .. {}), under its own run's configuration. Velocity kept (the seed's "
+                  "measure) = the centre of mass's velocity over the whole trial in the world / on flat "
+                  "ground; fitness kept (ours) = the guarded any-direction fitness (second half of the "
+                  "trial, confirming trial) in the world / on flat ground. In these worlds the launch "
+                  "rule is judged on flat ground (docs/MODEL.md \"Validity\").",
+                  gaits.size(), o.from, o.world_seeds, o.world_seeds));
   s.figure({"gaits (moving on flat ground)", fmt::format("{} ({})", gaits.size(), moving), "10", ""});
   for (std::size_t w = 0; w < kWorlds.size(); ++w)
     s.figure({fmt::format("velocity kept in {} (%)", kWorlds[w]), mean_sd_range(stats_of(per_world[w]), 1),
@@ -122,8 +124,8 @@ void robustness_experiment(const ExperimentOptions& o, const Config&, Summary& s
   for (std::size_t w = 0; w < kWorlds.size(); ++w)
     s.figure({fmt::format("fitness kept in {} (%)", kWorlds[w]), mean_sd_range(stats_of(per_world_fitness[w]), 1),
               "not in the seed", "ours: the guarded fitness (second half, confirming trial)"});
-  s.figure({"fitness kept, mean of the four worlds (%)", mean_sd_range(stats_of(per_gait_fitness), 1), "not in the seed",
-            "ours: the guarded fitness (second half, confirming trial)"});
+  s.figure({"fitness kept, mean of the four worlds (%)", mean_sd_range(stats_of(per_gait_fitness), 1),
+            "not in the seed", "ours: the guarded fitness (second half, confirming trial)"});
   s.table(t);
 }
 

@@ -141,7 +141,9 @@ std::vector<RunRecord> run_series(const RunSeries& series, const ExperimentOptio
         throw UserError(fmt::format("{}: holds a run of another configuration; choose another --out", dir));
       if (!options.quiet) fmt::print(stderr, "experiment: {}in {}\n", run_label, dir);
       if (!evolve(run, state,
-                  {.threads = options.threads, .quiet = options.quiet, .label = run_label,
+                  {.threads = options.threads,
+                   .quiet = options.quiet,
+                   .label = run_label,
                    .stop_requested = options.stop_requested}))
         throw Interrupted{};
     }

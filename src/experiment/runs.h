@@ -19,20 +19,20 @@ inline constexpr double kUnisonSpread = 0.05;      // rad: joints commanded with
 struct RunRecord {
   std::string dir;
   long long seed = 0;
-  double best = 0;                 // best.json fitness
+  double best = 0;  // best.json fitness
   int best_generation = 0;
-  int generations = 0;             // generations evaluated (history.csv rows)
-  std::string stop;                // why it ended (termination rule)
+  int generations = 0;  // generations evaluated (history.csv rows)
+  std::string stop;     // why it ended (termination rule)
   double heading_deg = 0;
   bool valid = false;
   double distance = 0;
-  double velocity = 0;             // best.json: the centre of mass's velocity over the whole trial (the seed's measure)
+  double velocity = 0;  // best.json: the centre of mass's velocity over the whole trial (the seed's measure)
   std::map<std::string, double> extra;  // the task's figures of the best
-  double fine_step_fitness = 0;    // the best re-evaluated at fine_step_config's sub-steps
-  double joint_spread_rad = 0;     // how differently the best commands its joints (joint_spread)
-  report::LoopShape cs_loop;       // the central segment's loop around the centre of mass (seed Fig. 4a)
+  double fine_step_fitness = 0;         // the best re-evaluated at fine_step_config's sub-steps
+  double joint_spread_rad = 0;          // how differently the best commands its joints (joint_spread)
+  report::LoopShape cs_loop;            // the central segment's loop around the centre of mass (seed Fig. 4a)
   std::vector<double> best_per_generation;
-  double seconds = 0;              // wall time of its generations (history.csv)
+  double seconds = 0;  // wall time of its generations (history.csv)
 };
 
 // The run directories of a series: BASE/run_01 .. run_NN.

@@ -41,8 +41,10 @@ double SerpenoidSearch::tuned_score() const {
 const std::vector<SerpenoidRange>& serpenoid_ranges() {
   // Wide enough that the tuned gait is not on an edge (issue 12): the old grid's best sat at amp_v 0.6,
   // omega_t 0.4 and omega_s 1.2, its upper bounds. Amplitudes stop below the joints' +-50 deg (0.87 rad).
-  static const std::vector<SerpenoidRange> ranges = {{"amp_h", 0.1, 0.8},   {"amp_v", 0.1, 0.8},
-                                                     {"omega_t", 0.1, 0.7}, {"omega_s", 0.4, 2.0},
+  static const std::vector<SerpenoidRange> ranges = {{"amp_h", 0.1, 0.8},
+                                                     {"amp_v", 0.1, 0.8},
+                                                     {"omega_t", 0.1, 0.7},
+                                                     {"omega_s", 0.4, 2.0},
                                                      {"phase", 0, std::numbers::pi}};
   return ranges;
 }
@@ -72,9 +74,9 @@ std::vector<std::string> on_grid_edge(const sim::SerpenoidParams& p, int levels)
 std::string serpenoid_genome_xml(const sim::SerpenoidParams& p) {
   // {} prints a double in its shortest round-trip form, so the genome holds exactly these parameters; the
   // phase is written as a multiple of Pi because the schema keeps constants within [-2, 2].
-  const std::string wave = fmt::format(
-      "<add><mul><const value=\"{}\"/><time/></mul><mul><const value=\"{}\"/><segment_ID/></mul></add>", p.omega_t,
-      p.omega_s);
+  const std::string wave =
+      fmt::format("<add><mul><const value=\"{}\"/><time/></mul><mul><const value=\"{}\"/><segment_ID/></mul></add>",
+                  p.omega_t, p.omega_s);
   return fmt::format(
       "<genome>\n  <GenH><mul><const value=\"{}\"/><sin>{}</sin></mul></GenH>\n"
       "  <GenV><mul><const value=\"{}\"/><sin><add>{}<mul><const value=\"{}\"/><Pi/></mul></add></sin></mul></GenV>\n"
@@ -141,11 +143,12 @@ SerpenoidSearch tune_serpenoid(const Config& config, int levels, int threads, co
   for (const auto& p : search.grid)
     rows.push_back({fmt::format("{}", p.params.amp_h), fmt::format("{}", p.params.amp_v),
                     fmt::format("{}", p.params.omega_t), fmt::format("{}", p.params.omega_s),
-                    fmt::format("{}", p.params.phase), fmt::format("{}", p.fitness), fmt::format("{:.2f}", p.heading_deg),
-                    p.valid ? "1" : "0", p.fine_step_fitness < 0 ? "" : fmt::format("{}", p.fine_step_fitness)});
+                    fmt::format("{}", p.params.phase), fmt::format("{}", p.fitness),
+                    fmt::format("{:.2f}", p.heading_deg), p.valid ? "1" : "0",
+                    p.fine_step_fitness < 0 ? "" : fmt::format("{}", p.fine_step_fitness)});
   write_file_atomically(dir + "/grid.csv", csv_table({"amp_h", "amp_v", "omega_t", "omega_s", "phase", "fitness",
-                                                          "heading_deg", "valid", "fitness_fine_step"},
-                                                         rows));
+                                                      "heading_deg", "valid", "fitness_fine_step"},
+                                                     rows));
   write_serpenoid_genome(dir + "/best.xml", genomes[search.tuned], search.grid[search.tuned]);
   return search;
 }
@@ -154,8 +157,8 @@ void add_serpenoid_figures(const SerpenoidSearch& search, Summary& summary) {
   const SerpenoidPoint& t = search.grid[search.tuned];
   int valid = 0;
   for (const auto& p : search.grid) valid += p.valid;
-  summary.figure({"grid points (valid)", fmt::format("{} ({})", search.grid.size(), valid), paper::kSerpenoid,
-                  "grid.csv"});
+  summary.figure(
+      {"grid points (valid)", fmt::format("{} ({})", search.grid.size(), valid), paper::kSerpenoid, "grid.csv"});
   summary.figure({"tuned serpenoid fitness", fixed(t.fitness), paper::kSerpenoid,
                   "best of the 10 fittest by min(fitness, fitness at the fine step); best.xml"});
   summary.figure({"tuned serpenoid fitness at the fine step", fixed(t.fine_step_fitness), paper::kSerpenoid,
@@ -163,8 +166,9 @@ void add_serpenoid_figures(const SerpenoidSearch& search, Summary& summary) {
   summary.figure({"tuned serpenoid heading_deg", fixed(t.heading_deg, 1), paper::kSerpenoid, "90 = sidewinding"});
   summary.figure({"tuned serpenoid parameters", serpenoid_params_text(t.params), paper::kSerpenoid, ""});
   const std::vector<std::string> edges = on_grid_edge(t.params, search.levels);
-  summary.figure({"tuned serpenoid on the grid's edge in", edges.empty() ? "none" : fmt::format("{}", fmt::join(edges, ", ")),
-                  paper::kSerpenoid, "an edge means a better gait may lie outside the grid (widen it)"});
+  summary.figure({"tuned serpenoid on the grid's edge in",
+                  edges.empty() ? "none" : fmt::format("{}", fmt::join(edges, ", ")), paper::kSerpenoid,
+                  "an edge means a better gait may lie outside the grid (widen it)"});
 }
 
 void serpenoid_experiment(const ExperimentOptions& o, const Config& config, Summary& s) {
@@ -173,11 +177,12 @@ void serpenoid_experiment(const ExperimentOptions& o, const Config& config, Summ
   if (grid) {
     const SerpenoidSearch search = tune_serpenoid(config, o.grid_levels, o.threads, o.out);
     grid_tuned = search.tuned_score();
-    s.paragraph(fmt::format("The compound serpenoid GenH = amp_h sin(omega_t time + omega_s segment_ID), GenV = amp_v "
-                            "sin(omega_t time + omega_s segment_ID + phase) on a grid of {} values per parameter "
-                            "({} gaits), task `{}`. Every point is in grid.csv; the tuned gait in best.xml "
-                            "(`snakebot replay best.xml --out replay` shows it).",
-                            o.grid_levels, search.grid.size(), config.fitness.task));
+    s.paragraph(
+        fmt::format("The compound serpenoid GenH = amp_h sin(omega_t time + omega_s segment_ID), GenV = amp_v "
+                    "sin(omega_t time + omega_s segment_ID + phase) on a grid of {} values per parameter "
+                    "({} gaits), task `{}`. Every point is in grid.csv; the tuned gait in best.xml "
+                    "(`snakebot replay best.xml --out replay` shows it).",
+                    o.grid_levels, search.grid.size(), config.fitness.task));
     add_serpenoid_figures(search, s);
   }
   if (!runs_optimizer(o)) return;

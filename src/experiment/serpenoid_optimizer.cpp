@@ -52,9 +52,9 @@ OptimizerSeedRun run_seed(const Config& config, const OptimizerSettings& setting
   };
   const Maximization m =
       maximize(objective, box, settings.trials, static_cast<unsigned long>(seed), settings.algorithm);
-  if (static_cast<int>(m.best) + 1 != run.best_trial) throw std::logic_error("serpenoid optimizer: best trial mismatch");
-  run.best.fine_step_fitness =
-      tasks::scored_trial(fine_step_config(config), serpenoid_genome(run.best.params)).fitness;
+  if (static_cast<int>(m.best) + 1 != run.best_trial)
+    throw std::logic_error("serpenoid optimizer: best trial mismatch");
+  run.best.fine_step_fitness = tasks::scored_trial(fine_step_config(config), serpenoid_genome(run.best.params)).fitness;
   return run;
 }
 
@@ -68,7 +68,11 @@ std::vector<SerpenoidRange> optimizer_bounds(const Config& config) {
   // servo's 10 rad/s cap at amplitude 0.5, beyond what the motors follow); omega_s to 2 rad/joint, the
   // schema's bound (pi would alias); phase over [0, pi]: the other half mirrors the direction of travel.
   const double stop = std::min(2.0, config.actuator.stop_deg * std::numbers::pi / 180);
-  return {{"amp_h", 0, stop}, {"amp_v", 0, stop}, {"omega_t", 0.05, 1.0}, {"omega_s", 0.2, 2.0}, {"phase", 0, std::numbers::pi}};
+  return {{"amp_h", 0, stop},
+          {"amp_v", 0, stop},
+          {"omega_t", 0.05, 1.0},
+          {"omega_s", 0.2, 2.0},
+          {"phase", 0, std::numbers::pi}};
 }
 
 std::vector<std::string> on_bound(const sim::SerpenoidParams& p, const std::vector<SerpenoidRange>& bounds) {
@@ -146,8 +150,9 @@ void add_optimizer_figures(const OptimizerSearch& search, Summary& summary) {
                           fmt::format("{}", b.params.phase), edges_text(on_bound(b.params, search.bounds))});
   }
   const SerpenoidPoint& t = search.runs[search.tuned].best;
-  summary.figure({"optimizer", fmt::format("NLopt {}, {} seeds ({} .. {}) x {} trials", nlopt_algorithm_name(s.algorithm),
-                                           s.seeds, s.first_seed, s.first_seed + s.seeds - 1, s.trials),
+  summary.figure({"optimizer",
+                  fmt::format("NLopt {}, {} seeds ({} .. {}) x {} trials", nlopt_algorithm_name(s.algorithm), s.seeds,
+                              s.first_seed, s.first_seed + s.seeds - 1, s.trials),
                   paper::kSerpenoid, "ours; the box: " + bounds_text(search.bounds)});
   summary.figure({"optimizer best fitness per seed", mean_sd_range(stats_of(bests)), paper::kSerpenoid,
                   "each seed's fittest trial; optimizer_seeds.csv, optimizer_curve.csv"});
@@ -158,7 +163,8 @@ void add_optimizer_figures(const OptimizerSearch& search, Summary& summary) {
                               search.runs[search.tuned].seed)});
   summary.figure({"optimizer tuned serpenoid fitness at the fine step", fixed(t.fine_step_fitness), paper::kSerpenoid,
                   "40 physics sub-steps (or 4x the run's, if finer)"});
-  summary.figure({"optimizer tuned serpenoid heading_deg", fixed(t.heading_deg, 1), paper::kSerpenoid, "90 = sidewinding"});
+  summary.figure(
+      {"optimizer tuned serpenoid heading_deg", fixed(t.heading_deg, 1), paper::kSerpenoid, "90 = sidewinding"});
   summary.figure({"optimizer tuned serpenoid parameters", serpenoid_params_text(t.params), paper::kSerpenoid, ""});
   summary.figure({"optimizer tuned serpenoid on a bound in", edges_text(on_bound(t.params, search.bounds)),
                   paper::kSerpenoid, "within 1 % of the box's width of a bound: a better gait may lie beyond it"});

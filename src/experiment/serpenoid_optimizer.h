@@ -19,8 +19,8 @@ namespace snakebot::experiment {
 inline constexpr int kDefaultOptimizerSeeds = 4;
 
 struct OptimizerSettings {
-  int trials = 0;                                    // evaluations per optimizer seed
-  int seeds = kDefaultOptimizerSeeds;                // optimizer seeds first_seed .. first_seed + seeds - 1
+  int trials = 0;                      // evaluations per optimizer seed
+  int seeds = kDefaultOptimizerSeeds;  // optimizer seeds first_seed .. first_seed + seeds - 1
   long long first_seed = 1;
   GlobalAlgorithm algorithm = kDefaultGlobalAlgorithm;
 };

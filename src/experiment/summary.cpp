@@ -17,9 +17,12 @@ namespace {
 std::string md_cell(std::string text) {
   std::string out;
   for (char c : text) {
-    if (c == '|') out += "\\|";
-    else if (c == '\n') out += ' ';
-    else out += c;
+    if (c == '|')
+      out += "\\|";
+    else if (c == '\n')
+      out += ' ';
+    else
+      out += c;
   }
   return out;
 }
@@ -90,10 +93,12 @@ std::string Summary::figures_csv() const {
 }
 
 std::string Summary::json() const {
-  nlohmann::ordered_json j = {{"title", title_}, {"figures", nlohmann::json::array()}, {"tables", nlohmann::json::object()}};
+  nlohmann::ordered_json j = {
+      {"title", title_}, {"figures", nlohmann::json::array()}, {"tables", nlohmann::json::object()}};
   for (const Figure& f : figures_)
     j["figures"].push_back({{"name", f.name}, {"ours", f.ours}, {"seed", f.seed}, {"note", f.note}});
-  for (const Table& t : tables_) j["tables"][t.name] = {{"caption", t.caption}, {"columns", t.columns}, {"rows", t.rows}};
+  for (const Table& t : tables_)
+    j["tables"][t.name] = {{"caption", t.caption}, {"columns", t.columns}, {"rows", t.rows}};
   return j.dump(1) + "\n";
 }
 

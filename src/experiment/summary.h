@@ -1,24 +1,24 @@
 #pragma once
-// DIR/summary.md, DIR/summary.csv and DIR/summary.json of an experiment (docs/EXPERIMENTS.md): the figures, each with the
-// seed's figure on the same row; tables of the runs behind them (also written as DIR/NAME.csv); the
-// commands that reproduce them. Everything is built in memory and written atomically at the end.
+// DIR/summary.md, DIR/summary.csv and DIR/summary.json of an experiment (docs/EXPERIMENTS.md): the figures, each with
+// the seed's figure on the same row; tables of the runs behind them (also written as DIR/NAME.csv); the commands that
+// reproduce them. Everything is built in memory and written atomically at the end.
 #include <string>
 #include <vector>
 
 namespace snakebot::experiment {
 
 struct Figure {
-  std::string name;   // "best fitness, mean of 10 runs"
-  std::string ours;   // "42.17 +- 5.02"
-  std::string seed;   // the seed's figure, or "not given"
-  std::string note;   // how ours was computed, where it differs
+  std::string name;  // "best fitness, mean of 10 runs"
+  std::string ours;  // "42.17 +- 5.02"
+  std::string seed;  // the seed's figure, or "not given"
+  std::string note;  // how ours was computed, where it differs
 };
 
 struct Table {
-  std::string name;                              // DIR/NAME.csv
+  std::string name;  // DIR/NAME.csv
   std::string caption;
   std::vector<std::string> columns;
-  std::vector<std::vector<std::string>> rows;    // as many cells as columns
+  std::vector<std::vector<std::string>> rows;  // as many cells as columns
 };
 
 class Summary {
@@ -55,7 +55,7 @@ struct Stats {
   double mean = 0, sd = 0, min = 0, max = 0;  // sd: sample standard deviation (0 for n < 2)
 };
 Stats stats_of(const std::vector<double>& values);
-std::string mean_sd(const Stats& s, int decimals = 2);       // "42.17 +- 5.02"
-std::string mean_sd_range(const Stats& s, int decimals = 2); // "42.17 +- 5.02 (31.00 .. 50.12)"
+std::string mean_sd(const Stats& s, int decimals = 2);        // "42.17 +- 5.02"
+std::string mean_sd_range(const Stats& s, int decimals = 2);  // "42.17 +- 5.02 (31.00 .. 50.12)"
 
 }  // namespace snakebot::experiment

@@ -62,15 +62,16 @@ void transfer_experiment(const ExperimentOptions& o, const Config&, Summary& s) 
     jobs.push_back({i, false, engine_config(o, gaits[i], other_engine(home.physics.engine))});
   }
   std::vector<std::function<sim::TrialResult()>> trials;
-  for (const auto& j : jobs) trials.push_back([&j, &genomes] { return tasks::scored_trial(j.config, genomes[j.gait]); });
+  for (const auto& j : jobs)
+    trials.push_back([&j, &genomes] { return tasks::scored_trial(j.config, genomes[j.gait]); });
   const auto results = run_trials(trials, o.threads);
 
   Table t{"transfer",
           "Each gait in the engine it was evolved in (home) and in the other: guarded fitness (ours: second half, "
           "confirming trial), whole-trial velocity, heading, kind; kept = other / home fitness",
           {"gait", "home", "home_fitness", "other_fitness", "kept_pct", "home_velocity", "other_velocity",
-           "home_heading_deg", "other_heading_deg", "heading_change_deg", "home_kind", "other_kind",
-           "joint_spread_rad", "lower_of_both"},
+           "home_heading_deg", "other_heading_deg", "heading_change_deg", "home_kind", "other_kind", "joint_spread_rad",
+           "lower_of_both"},
           {}};
   std::vector<double> kept;
   std::vector<double> heading_change;
@@ -114,16 +115,18 @@ void transfer_experiment(const ExperimentOptions& o, const Config&, Summary& s) 
       "property of the body; one that does not is an artefact of its simulator. \"lower of both\" is the "
       "fitness a run would see if every trial were confirmed in the other engine as well.",
       gaits.size(), o.from, count("ode"), count("mujoco")));
-  s.figure({fmt::format("gaits (moving in their own engine: fitness >= {:g})", kMovingFitness), fmt::format("{} ({})", gaits.size(), scored),
-            "the seed evolves and judges in ODE only", ""});
+  s.figure({fmt::format("gaits (moving in their own engine: fitness >= {:g})", kMovingFitness),
+            fmt::format("{} ({})", gaits.size(), scored), "the seed evolves and judges in ODE only", ""});
   s.figure({"fitness kept in the other engine (%)", mean_sd_range(stats_of(kept), 1), "not measured (ODE only)",
             "other / home guarded fitness, over the moving gaits"});
-  s.figure({"heading change (deg, absolute)", heading_change.empty() ? "n/a" : mean_sd_range(stats_of(heading_change), 1),
-            "not measured (ODE only)", "over the moving gaits valid in both engines"});
+  s.figure({"heading change (deg, absolute)",
+            heading_change.empty() ? "n/a" : mean_sd_range(stats_of(heading_change), 1), "not measured (ODE only)",
+            "over the moving gaits valid in both engines"});
   s.figure({"same kind in both engines", fmt::format("{}/{}", same_kind, scored), "not measured (ODE only)",
             "kinds: sidewinding, rolling arc, not sideways (heading < 60 deg), invalid (with its rule)"});
-  s.figure({"sidewinders that still sidewind in the other engine", fmt::format("{}/{}", still_sidewinding, home_sidewinders),
-            "not measured (ODE only)", "heading >= 60 deg and not a rolling arc, in both"});
+  s.figure({"sidewinders that still sidewind in the other engine",
+            fmt::format("{}/{}", still_sidewinding, home_sidewinders), "not measured (ODE only)",
+            "heading >= 60 deg and not a rolling arc, in both"});
   s.table(t);
 }
 

@@ -16,7 +16,6 @@
 namespace snakebot::experiment {
 namespace {
 
-
 // One table of a section's summary.json, its cells by column name.
 class SummaryTable {
  public:
@@ -48,7 +47,8 @@ class SummaryTable {
 };
 
 // DIR/NAME/summary.json's table, or nullopt when the section has not finished (no summary.json).
-std::optional<SummaryTable> section_table(const std::string& dir, const std::string& section, const std::string& table) {
+std::optional<SummaryTable> section_table(const std::string& dir, const std::string& section,
+                                          const std::string& table) {
   const std::string path = fmt::format("{}/{}/summary.json", dir, section);
   const std::optional<std::string> text = try_read_file(path);
   if (!text) return std::nullopt;
@@ -104,9 +104,10 @@ std::vector<Verdict> paper_verdicts(const std::string& dir) {
 
   {
     Verdict v{"3.1 sidewinding", "sidewinding emerges in every run: 10/10 (Sec. 3.1)", "", "", Outcome::NotRun};
-    v.rule = fmt::format("runs whose best sidewinds (heading >= 60 deg), is not a rolling arc (joint spread >= {} rad) "
-                         "and keeps >= 50 % of its fitness at the fine step: >= 90 % of the runs reproduced, >= 50 % partly",
-                         kUnisonSpread);
+    v.rule = fmt::format(
+        "runs whose best sidewinds (heading >= 60 deg), is not a rolling arc (joint spread >= {} rad) "
+        "and keeps >= 50 % of its fitness at the fine step: >= 90 % of the runs reproduced, >= 50 % partly",
+        kUnisonSpread);
     if (sidewinding && sidewinding->size() > 0) {
       int count = 0;
       for (std::size_t i = 0; i < sidewinding->size(); ++i) {
@@ -122,10 +123,13 @@ std::vector<Verdict> paper_verdicts(const std::string& dir) {
     out.push_back(v);
   }
   {
-    Verdict v{"3.1 sidewinding", "the central segment moves on a \"circle-like\" loop around the centre of mass: a "
-              "rolling helix (Fig. 4a)", "", "", Outcome::NotRun};
-    v.rule = "mean over the runs' best of the loop's height / length in the plane of travel (second half of the "
-             "trial): >= 0.6 reproduced, >= 0.3 partly (a circle is 1)";
+    Verdict v{"3.1 sidewinding",
+              "the central segment moves on a \"circle-like\" loop around the centre of mass: a "
+              "rolling helix (Fig. 4a)",
+              "", "", Outcome::NotRun};
+    v.rule =
+        "mean over the runs' best of the loop's height / length in the plane of travel (second half of the "
+        "trial): >= 0.6 reproduced, >= 0.3 partly (a circle is 1)";
     if (sidewinding && sidewinding->size() > 0 && sidewinding->has("cs_loop_ratio")) {
       const double ratio = mean_of(*sidewinding, "cs_loop_ratio");
       v.ours = fixed(ratio, 2);
@@ -153,14 +157,17 @@ std::vector<Verdict> paper_verdicts(const std::string& dir) {
       const double t = mean_of(*tunnel, "best_fitness");
       const bool superior = t > forward_mean, comparable = t / side_mean >= 0.5;
       v.ours = fmt::format("tunnel {}, forward {}, sidewinding {}", fixed(t), fixed(forward_mean), fixed(side_mean));
-      v.outcome = superior && comparable ? Outcome::Reproduced : superior || comparable ? Outcome::Partly : Outcome::Not;
+      v.outcome = superior && comparable   ? Outcome::Reproduced
+                  : superior || comparable ? Outcome::Partly
+                                           : Outcome::Not;
     }
     out.push_back(v);
   }
   {
     Verdict v{"3.1 tunnel", paper::kTunnelAfter, "", "", Outcome::NotRun};
-    v.rule = "among the runs whose best leaves the tunnel, mean velocity after / inside: <= 0.5 reproduced, < 1 "
-             "partly; no run leaving it: not reproduced";
+    v.rule =
+        "among the runs whose best leaves the tunnel, mean velocity after / inside: <= 0.5 reproduced, < 1 "
+        "partly; no run leaving it: not reproduced";
     if (tunnel && tunnel->size() > 0 && tunnel->has("tunnel_inside_velocity")) {
       double inside = 0, after = 0;
       int left = 0;
@@ -207,9 +214,10 @@ std::vector<Verdict> paper_verdicts(const std::string& dir) {
     const int k = paper::kDamageLevels[level];
     Verdict v{"3.3 adaptation", fmt::format("recovery with {} damaged: {} (Fig. 12a)", k, paper::kRecovery[level]), "",
               "", Outcome::NotRun};
-    v.rule = fmt::format("mean final recovery of the velocity (the seed's measure: each run's best / the fittest healthy "
-                         "gait; by fitness where a summary has no velocity column): >= {} % reproduced, >= {} % partly",
-                         seed_recovery[level] - 10, seed_recovery[level] / 2);
+    v.rule = fmt::format(
+        "mean final recovery of the velocity (the seed's measure: each run's best / the fittest healthy "
+        "gait; by fitness where a summary has no velocity column): >= {} % reproduced, >= {} % partly",
+        seed_recovery[level] - 10, seed_recovery[level] / 2);
     if (adaptation) {
       for (std::size_t i = 0; i < adaptation->size(); ++i) {
         if (adaptation->text(i, "damaged_joints") != fmt::format("{}", k)) continue;
@@ -223,7 +231,8 @@ std::vector<Verdict> paper_verdicts(const std::string& dir) {
         v.outcome = grade_at_least(r, seed_recovery[level] - 10, seed_recovery[level] / 2);
         if (k == 1) {
           const std::string reached = adaptation->text(i, "generation_reaching_100");
-          v.ours += fmt::format("; the mean reaches 100 %: {}", reached == "not reached" ? reached : "generation " + reached);
+          v.ours +=
+              fmt::format("; the mean reaches 100 %: {}", reached == "not reached" ? reached : "generation " + reached);
         }
       }
     }

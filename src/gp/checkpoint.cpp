@@ -4,12 +4,12 @@
 
 #include <cmath>
 #include <limits>
-#include <set>
 #include <nlohmann/json.hpp>
+#include <set>
 
-#include "core/limits.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "core/limits.h"
 #include "gp/genome_xml.h"
 #include "gp/score_json.h"
 
@@ -31,7 +31,8 @@ std::string checkpoint_json(const std::string& config_toml, const RunState& s) {
   j["rng"] = s.rng.state();
   j["stale"] = s.stale;
   if (s.best)
-    j["best"] = {{"generation", s.best_generation}, {"genome", genome_to_xml(s.best->genome)},
+    j["best"] = {{"generation", s.best_generation},
+                 {"genome", genome_to_xml(s.best->genome)},
                  {"result", to_json(s.best->result)}};
   else
     j["best"] = nullptr;
@@ -50,10 +51,11 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
   };
   try {
     const Json j = Json::parse(text);
-    if (!j.is_object() || j.value("format", "") != kFormat) throw unusable(fmt::format("\"format\" is not \"{}\"", kFormat));
+    if (!j.is_object() || j.value("format", "") != kFormat)
+      throw unusable(fmt::format("\"format\" is not \"{}\"", kFormat));
     if (j.at("version").get<int>() != kCheckpointVersion)
-      throw unusable(fmt::format("version {} (this snakebot reads version {})", j.at("version").dump(),
-                                 kCheckpointVersion));
+      throw unusable(
+          fmt::format("version {} (this snakebot reads version {})", j.at("version").dump(), kCheckpointVersion));
     Checkpoint c;
     c.config_toml = j.at("config_toml").get<std::string>();
     RunState& s = c.state;
@@ -66,7 +68,8 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
     }
     s.rng = Rng::from_state(j.at("rng").get<std::string>());
     s.stale = j.at("stale").get<int>();
-    if (s.stale < 0 || s.stale > s.generation + 1) throw unusable(fmt::format("\"stale\" {} is outside [0, generation + 1]", s.stale));
+    if (s.stale < 0 || s.stale > s.generation + 1)
+      throw unusable(fmt::format("\"stale\" {} is outside [0, generation + 1]", s.stale));
     if (!j.at("best").is_null()) {
       const Json& b = j.at("best");
       Individual best;
@@ -82,7 +85,8 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& source) 
     if (!pop.is_array() || pop.size() > static_cast<std::size_t>(kMaxPopulation))
       throw unusable(fmt::format("\"population\" must be an array of at most {} genomes", kMaxPopulation));
     for (std::size_t i = 0; i < pop.size(); ++i)
-      s.population.push_back(parse_genome_xml(pop.at(i).get<std::string>(), fmt::format("{} (population[{}])", source, i)));
+      s.population.push_back(
+          parse_genome_xml(pop.at(i).get<std::string>(), fmt::format("{} (population[{}])", source, i)));
     for (const Json& row : j.at("history")) s.history.push_back(generation_stats_from_json(row));
     for (const Json& entry : j.at("cache"))
       s.cache.emplace(entry.at("key").get<std::string>(), score_from_json(entry.at("result")));

@@ -25,12 +25,12 @@ namespace snakebot::gp {
 using FitnessCache = std::map<std::string, Score>;
 
 struct RunState {
-  int generation = 0;               // index of `population`: 0 = the initial one
-  std::vector<Genome> population;   // to be evaluated next; once `stopped`, the last evaluated one
+  int generation = 0;              // index of `population`: 0 = the initial one
+  std::vector<Genome> population;  // to be evaluated next; once `stopped`, the last evaluated one
   Rng rng;
-  std::optional<Individual> best;   // best so far over all generations
-  int best_generation = -1;         // where `best` was first met
-  int stale = 0;                    // generations since `best` last improved
+  std::optional<Individual> best;  // best so far over all generations
+  int best_generation = -1;        // where `best` was first met
+  int stale = 0;                   // generations since `best` last improved
   FitnessCache cache;
   std::vector<GenerationStats> history;
   std::optional<StopReason> stopped;  // set when a termination rule fired: the run is over

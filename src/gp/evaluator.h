@@ -29,8 +29,8 @@ struct Evaluator {
   Evaluator() = default;
   // A single trial that is the whole score (tests, fakes).
   template <class F>
-    requires std::is_invocable_r_v<Score, F, const Genome&>
-  Evaluator(F whole) : first(std::move(whole)) {}  // NOLINT(google-explicit-constructor)
+  requires std::is_invocable_r_v<Score, F, const Genome&> Evaluator(F whole)
+      : first(std::move(whole)) {}  // NOLINT(google-explicit-constructor)
 };
 
 }  // namespace snakebot::gp

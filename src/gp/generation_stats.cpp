@@ -37,10 +37,18 @@ GenerationStats summarize(int generation, std::span<const Individual> pop, std::
 }
 
 nlohmann::ordered_json to_json(const GenerationStats& s) {
-  return {{"generation", s.generation}, {"best", s.best}, {"mean", s.mean}, {"median", s.median},
-          {"worst", s.worst}, {"best_size", s.best_size}, {"mean_size", s.mean_size},
-          {"evaluations", s.evaluations}, {"cache_hits", s.cache_hits}, {"best_valid", s.best_valid},
-          {"best_heading_deg", s.best_heading_deg}, {"seconds", s.seconds}};
+  return {{"generation", s.generation},
+          {"best", s.best},
+          {"mean", s.mean},
+          {"median", s.median},
+          {"worst", s.worst},
+          {"best_size", s.best_size},
+          {"mean_size", s.mean_size},
+          {"evaluations", s.evaluations},
+          {"cache_hits", s.cache_hits},
+          {"best_valid", s.best_valid},
+          {"best_heading_deg", s.best_heading_deg},
+          {"seconds", s.seconds}};
 }
 
 GenerationStats generation_stats_from_json(const nlohmann::ordered_json& j) {
@@ -69,8 +77,8 @@ std::string history_csv(const std::vector<GenerationStats>& history) {
       "seconds\n";
   for (const GenerationStats& s : history)
     out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{:.3f}\n", s.generation, s.best, s.mean, s.median, s.worst,
-                       s.best_size, s.mean_size, s.evaluations, s.cache_hits, s.best_valid ? 1 : 0,
-                       s.best_heading_deg, s.seconds);
+                       s.best_size, s.mean_size, s.evaluations, s.cache_hits, s.best_valid ? 1 : 0, s.best_heading_deg,
+                       s.seconds);
   return out;
 }
 

@@ -14,9 +14,9 @@ struct GenerationStats {
   double best = 0, mean = 0, median = 0, worst = 0;  // fitness over the population (invalid counts as 0)
   int best_size = 0;                                 // nodes of GenH + GenV of the generation's best
   double mean_size = 0;
-  int evaluations = 0;                               // trials simulated for this generation
-  int cache_hits = 0;                                // members whose genome was already simulated
-  double seconds = 0;                                // wall time of the generation (evaluation + breeding)
+  int evaluations = 0;  // trials simulated for this generation
+  int cache_hits = 0;   // members whose genome was already simulated
+  double seconds = 0;   // wall time of the generation (evaluation + breeding)
   bool best_valid = false;
   double best_heading_deg = 0;
   bool operator==(const GenerationStats&) const = default;

@@ -13,8 +13,8 @@ namespace snakebot::gp {
 
 enum class Op : std::uint8_t { Sin, Cos, Add, Sub, Mul, Div, Time, SegmentId, Pi, Const, Adf };
 
-int arity(Op op);                                    // 0, 1 or 2
-std::string_view tag(Op op);                         // XML element name: "sin", "add", "segment_ID", "ADF"...
+int arity(Op op);             // 0, 1 or 2
+std::string_view tag(Op op);  // XML element name: "sin", "add", "segment_ID", "ADF"...
 std::optional<Op> op_from_tag(std::string_view tag);
 
 struct Node {

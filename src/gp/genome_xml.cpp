@@ -11,15 +11,15 @@
 
 #include <charconv>
 #include <climits>
-#include <cstring>
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
 
-#include "core/limits.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "core/limits.h"
 #include "genome_xsd.h"
 
 namespace snakebot::gp {
@@ -77,8 +77,7 @@ void collect_error(void* ctx, xmlErrorPtr err) {
 // handler per thread, so concurrent reads do not interfere).
 class CaptureErrors {
  public:
-  explicit CaptureErrors(FirstError& first)
-      : previous_(xmlStructuredError), previous_ctx_(xmlStructuredErrorContext) {
+  explicit CaptureErrors(FirstError& first) : previous_(xmlStructuredError), previous_ctx_(xmlStructuredErrorContext) {
     xmlSetStructuredErrorFunc(&first, collect_error);
   }
   ~CaptureErrors() { xmlSetStructuredErrorFunc(previous_ctx_, previous_); }
@@ -135,8 +134,7 @@ double parse_const(xmlNode* node, const std::string& source) {
   xmlFree(raw);
   const auto first = text.find_first_not_of(" \t\r\n");
   const auto last = text.find_last_not_of(" \t\r\n");
-  std::string_view digits =
-      first == std::string::npos ? "" : std::string_view(text).substr(first, last - first + 1);
+  std::string_view digits = first == std::string::npos ? "" : std::string_view(text).substr(first, last - first + 1);
   if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
   double value = 0.0;
   const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
@@ -165,8 +163,7 @@ Expr read_expr(xmlNode* gene_element, Gene gene, const std::string& source) {
     const Pending p = todo.back();
     todo.pop_back();
     if (p.depth > kMaxExprDepth) {
-      fail(source, line_of(p.node),
-           fmt::format("{} is deeper than {} levels", name_of(gene_element), kMaxExprDepth));
+      fail(source, line_of(p.node), fmt::format("{} is deeper than {} levels", name_of(gene_element), kMaxExprDepth));
     }
     const std::optional<Op> op = op_from_tag(name_of(p.node));
     if (!op) fail(source, line_of(p.node), fmt::format("element '{}': not an operation", name_of(p.node)));
@@ -183,8 +180,7 @@ Expr read_expr(xmlNode* gene_element, Gene gene, const std::string& source) {
   }
   // The schema already guarantees this; checking the result keeps the reader's contract independent of it.
   if (!well_formed(e, gene)) {
-    fail(source, line_of(gene_element),
-         fmt::format("{} is not a well-formed expression", name_of(gene_element)));
+    fail(source, line_of(gene_element), fmt::format("{} is not a well-formed expression", name_of(gene_element)));
   }
   return e;
 }
@@ -213,7 +209,8 @@ Genome parse_genome_xml(const std::string& text, const std::string& source_name)
   // libxml2 returns no document and no error for an empty buffer.
   if (text.empty()) fail(source_name, 0, "empty file, expected a <genome> document");
   if (text.size() > kMaxGenomeBytes)
-    fail(source_name, 0, fmt::format("{} bytes, above the limit of {} MiB for a genome", text.size(), kMaxGenomeBytes >> 20));
+    fail(source_name, 0,
+         fmt::format("{} bytes, above the limit of {} MiB for a genome", text.size(), kMaxGenomeBytes >> 20));
 
   FirstError err;
   CaptureErrors capture(err);

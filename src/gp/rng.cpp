@@ -61,8 +61,8 @@ Rng Rng::from_state(const std::string& text) {
   unsigned long long w[4];
   int used = 0;
   if (text.rfind(prefix, 0) != 0 ||
-      std::sscanf(text.c_str() + prefix.size(), "%16llx %16llx %16llx %16llx%n", &w[0], &w[1], &w[2], &w[3],
-                  &used) != 4 ||
+      std::sscanf(text.c_str() + prefix.size(), "%16llx %16llx %16llx %16llx%n", &w[0], &w[1], &w[2], &w[3], &used) !=
+          4 ||
       prefix.size() + static_cast<std::size_t>(used) != text.size() || (w[0] | w[1] | w[2] | w[3]) == 0)
     throw std::invalid_argument(fmt::format("not an RNG state: '{}'", text));
   for (int k = 0; k < 4; ++k) rng.s_[k] = w[k];

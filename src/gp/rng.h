@@ -13,10 +13,10 @@ class Rng {
  public:
   explicit Rng(std::uint64_t seed = 0);
 
-  std::uint64_t next();                        // 64 uniform bits
-  double uniform01();                          // uniform in [0, 1), 53-bit resolution
+  std::uint64_t next();  // 64 uniform bits
+  double uniform01();    // uniform in [0, 1), 53-bit resolution
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform01(); }
-  std::uint64_t below(std::uint64_t n);        // uniform integer in [0, n), unbiased; n > 0
+  std::uint64_t below(std::uint64_t n);              // uniform integer in [0, n), unbiased; n > 0
   bool chance(double p) { return uniform01() < p; }  // true with probability p
 
   // The complete state as text ("xoshiro256** " + four hex words), for checkpoints; from_state reads it

@@ -48,9 +48,10 @@ RunDirectory::RunDirectory(std::string dir, Config config) : dir_(std::move(dir)
 RunDirectory RunDirectory::create(const std::string& dir, const Config& config) {
   RunDirectory run(dir, config);
   if (fs::exists(run.path(kCheckpoint)))
-    throw UserError(fmt::format("{}: already holds a run (checkpoint.json); continue it with --resume {} or "
-                                "choose another --out",
-                                dir, dir));
+    throw UserError(
+        fmt::format("{}: already holds a run (checkpoint.json); continue it with --resume {} or "
+                    "choose another --out",
+                    dir, dir));
   std::error_code ec;
   fs::create_directories(run.path(kGenerations), ec);
   if (ec) throw UserError(fmt::format("{}: cannot create: {}", run.path(kGenerations), ec.message()));
@@ -70,17 +71,19 @@ RunDirectory RunDirectory::start(const std::string& dir, const Config& config, c
 RunDirectory RunDirectory::resume(const std::string& dir, RunState& state) {
   const std::string checkpoint_path = dir + "/" + kCheckpoint;
   if (!fs::exists(checkpoint_path))
-    throw UserError(fmt::format("{}: no checkpoint.json, nothing to resume (a run writes it after its first "
-                                "generation)",
-                                dir));
+    throw UserError(
+        fmt::format("{}: no checkpoint.json, nothing to resume (a run writes it after its first "
+                    "generation)",
+                    dir));
   Checkpoint c = read_checkpoint(checkpoint_path);
   Config config = load_config({dir + "/" + kConfig});
   // Compared as values: a checkpoint written before a config key existed reads that key's default, so a
   // run (a campaign's) continues across versions that only add options.
   if (to_toml(config) != to_toml(config_from_toml(c.config_toml, checkpoint_path)))
-    throw UserError(fmt::format("{}/{}: differs from the configuration saved in {}; a run resumes with its own "
-                                "configuration",
-                                dir, kConfig, checkpoint_path));
+    throw UserError(
+        fmt::format("{}/{}: differs from the configuration saved in {}; a run resumes with its own "
+                    "configuration",
+                    dir, kConfig, checkpoint_path));
   if (c.state.stopped)
     throw UserError(fmt::format("{}: the run already finished at generation {} ({}); nothing to resume", dir,
                                 c.state.generation, describe(*c.state.stopped, config.gp)));

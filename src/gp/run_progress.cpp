@@ -27,9 +27,8 @@ std::string progress_line(const Progress& p) {
   const double eta = p.stopped ? 0.0 : remaining * p.elapsed / static_cast<double>(p.generations_done);
   const double rate = p.seconds > 0 ? p.evaluations / p.seconds : 0.0;
   return fmt::format("gen {:>3}/{}  best {:.2f}{}{}  {}  trials {} new + {} cached  {:.1f}/s{}  elapsed {}  eta <= {}",
-                     p.generation, p.generations, p.best, p.best_valid ? "" : " (invalid)", p.best_where,
-                     p.population, p.evaluations, p.cache_hits, rate, p.rate_where, clock_text(p.elapsed),
-                     clock_text(eta));
+                     p.generation, p.generations, p.best, p.best_valid ? "" : " (invalid)", p.best_where, p.population,
+                     p.evaluations, p.cache_hits, rate, p.rate_where, clock_text(p.elapsed), clock_text(eta));
 }
 
 Progress progress_of(const GpParams& gp, const RunState& state) {

@@ -12,18 +12,18 @@ namespace snakebot::gp {
 // What the progress line shows of the generation just evaluated.
 struct Progress {
   int generation = 0;
-  int generations = 0;          // gp.generations, the limit
-  double best = 0;              // the generation's best fitness
+  int generations = 0;  // gp.generations, the limit
+  double best = 0;      // the generation's best fitness
   bool best_valid = false;
-  std::string best_where;       // after the best, e.g. " (island 2)"; empty for one population
-  std::string population;       // e.g. "mean 12.30", or "islands 40.00 45.21"
-  int evaluations = 0;          // trials simulated for the generation
+  std::string best_where;  // after the best, e.g. " (island 2)"; empty for one population
+  std::string population;  // e.g. "mean 12.30", or "islands 40.00 45.21"
+  int evaluations = 0;     // trials simulated for the generation
   int cache_hits = 0;
-  double seconds = 0;           // the generation's wall time
-  std::string rate_where;       // after trials/s, e.g. " over 2 ranks"
-  double elapsed = 0;           // wall time of every generation so far, this one included
-  int generations_done = 1;     // rows of the history so far, this one included
-  bool stopped = false;         // a termination rule fired
+  double seconds = 0;        // the generation's wall time
+  std::string rate_where;    // after trials/s, e.g. " over 2 ranks"
+  double elapsed = 0;        // wall time of every generation so far, this one included
+  int generations_done = 1;  // rows of the history so far, this one included
+  bool stopped = false;      // a termination rule fired
 };
 
 // "gen  3/30  best 45.21  mean 12.30  trials 180 new + 20 cached  9.8/s  elapsed 1:02  eta <= 8:40".

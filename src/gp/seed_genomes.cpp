@@ -30,8 +30,8 @@ std::vector<Genome> load_seed_genomes(const std::string& dir, const GpParams& gp
       const Expr& e = g.gene(gene);
       const char* label = gene == Gene::H ? "GenH" : "GenV";
       if (depth(e) > gp.max_depth)
-        throw UserError(fmt::format("{}: {} is {} deep, above gp.max_depth ({})", file.string(), label, depth(e),
-                                    gp.max_depth));
+        throw UserError(
+            fmt::format("{}: {} is {} deep, above gp.max_depth ({})", file.string(), label, depth(e), gp.max_depth));
       if (e.nodes.size() > static_cast<std::size_t>(gp.max_nodes))
         throw UserError(fmt::format("{}: {} has {} nodes, above gp.max_nodes ({})", file.string(), label,
                                     e.nodes.size(), gp.max_nodes));

@@ -18,7 +18,7 @@ enum class StopReason { Target, Generations, Stagnation };
 //   Stagnation:  the best has not improved for gp.stagnation generations (`stale` counts them).
 std::optional<StopReason> termination(const GpParams& gp, int generation, const Score& best, int stale);
 
-std::string_view name(StopReason reason);                  // "target", "generations", "stagnation"
+std::string_view name(StopReason reason);  // "target", "generations", "stagnation"
 std::optional<StopReason> stop_reason_named(std::string_view name);
 std::string describe(StopReason reason, const GpParams& gp);  // e.g. "no improvement for 16 generations"
 

@@ -14,9 +14,9 @@ enum class Method { Grow, Full };
 
 struct TreeSpec {
   Method method = Method::Grow;
-  int depth = 1;              // Full: every leaf at this depth; Grow: no leaf deeper (a lone terminal is 1)
-  int max_nodes = 1;          // never more nodes than this (see below); at least 1
-  bool function_root = false; // Koza's initial trees start with a function, so none is a lone terminal
+  int depth = 1;               // Full: every leaf at this depth; Grow: no leaf deeper (a lone terminal is 1)
+  int max_nodes = 1;           // never more nodes than this (see below); at least 1
+  bool function_root = false;  // Koza's initial trees start with a function, so none is a lone terminal
 };
 
 // One random tree of type `gene`. Nodes are drawn in prefix order; a function is only drawn while the tree

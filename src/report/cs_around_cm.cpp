@@ -25,7 +25,8 @@ void draw_panel(svg::Document& doc, const svg::PlotArea& a, const Panel& p, cons
   doc.add(svg::text(a.x(0) + 6, a.y(0) - 6, "cm", R"(font-size="12" fill="#1d2330")"));
   std::vector<Point> pixels;
   for (const auto& [u, v] : p.path) pixels.emplace_back(a.x(u), a.y(v));
-  doc.add(svg::polyline(pixels, fmt::format(R"(class="cs-path" data-panel="{}" stroke="#2f6f9f" stroke-width="1.4")", name)));
+  doc.add(svg::polyline(pixels,
+                        fmt::format(R"(class="cs-path" data-panel="{}" stroke="#2f6f9f" stroke-width="1.4")", name)));
   for (std::size_t i : marks)
     doc.add(svg::circle(pixels[i].first, pixels[i].second, 2.6,
                         fmt::format(R"(class="cs-mark" data-step="{}" fill="#2f6f9f")", r.frames[i].step)));
@@ -56,9 +57,8 @@ std::string cs_around_cm_svg(const Recording& r, const FigureOptions& options) {
   const double scale = svg::fit_scale({side.bounds, top.bounds}, 330, 380);
   const double w1 = side.bounds.width() * scale, w2 = top.bounds.width() * scale;
   const double h = std::max(side.bounds.height(), top.bounds.height()) * scale;
-  const std::vector<std::string> legend{
-      fmt::format("Relative to the centre of mass (cm): open circle start, red end, dots every {} steps.",
-                  options.com_every)};
+  const std::vector<std::string> legend{fmt::format(
+      "Relative to the centre of mass (cm): open circle start, red end, dots every {} steps.", options.com_every)};
   const double plot_bottom = parts::kTop + 20 + h + parts::kBottom;
   svg::Document doc("cs_around_cm", parts::kLeft + w1 + gap + parts::kLeft + w2 + parts::kRight,
                     plot_bottom + parts::kLegendLine * static_cast<double>(legend.size()));
@@ -67,7 +67,8 @@ std::string cs_around_cm_svg(const Recording& r, const FigureOptions& options) {
   const double panel_top = parts::kTop + 20;
   const svg::PlotArea left(side.bounds, parts::kLeft, panel_top, scale);
   const svg::PlotArea right(top.bounds, parts::kLeft + w1 + gap + parts::kLeft, panel_top, scale);
-  doc.add(svg::text(left.left(), panel_top - 6, "in the vertical plane of travel", R"(font-size="12" font-weight="bold")"));
+  doc.add(
+      svg::text(left.left(), panel_top - 6, "in the vertical plane of travel", R"(font-size="12" font-weight="bold")"));
   doc.add(svg::text(right.left(), panel_top - 6, "from above", R"(font-size="12" font-weight="bold")"));
   const std::vector<std::size_t> marks = parts::frames_every(r, options.com_every, false);
   draw_panel(doc, left, side, r, marks, "side");

@@ -122,8 +122,8 @@ void draw_legend(svg::Document& doc, double top, const std::vector<std::string>&
                       R"(class="legend" font-size="12" fill="#5b6474")"));
 }
 
-void draw_body(Sheet& sheet, const Recording& r, std::size_t index, const Project& project,
-               const sim::Vec3& depth, double opacity, const std::string& cls) {
+void draw_body(Sheet& sheet, const Recording& r, std::size_t index, const Project& project, const sim::Vec3& depth,
+               double opacity, const std::string& cls) {
   const sim::Frame& f = r.frames[index];
   std::vector<int> order(f.position.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);

@@ -15,7 +15,7 @@ namespace snakebot::report::parts {
 // Pixel margins around a plot area (room for the title, the tick labels and the axis labels).
 inline constexpr double kLeft = 60, kTop = 52, kRight = 18, kBottom = 48;
 inline constexpr double kMaxPlotWidth = 600, kMaxPlotHeight = 460;
-inline constexpr double kMinWidth = 560;     // so that titles and legends fit beside a narrow plot
+inline constexpr double kMinWidth = 560;  // so that titles and legends fit beside a narrow plot
 inline constexpr double kLegendLine = 16;
 
 // A world point seen in a figure's plane: (horizontal, vertical) in world units.
@@ -47,8 +47,8 @@ void draw_legend(svg::Document& doc, double top, const std::vector<std::string>&
 
 // Every segment of frame `index` as a circle of the body's radius, farthest first along `depth`
 // (a world direction pointing away from the viewer), in a group of class `cls`.
-void draw_body(Sheet& sheet, const Recording& r, std::size_t index, const Project& project,
-               const sim::Vec3& depth, double opacity, const std::string& cls);
+void draw_body(Sheet& sheet, const Recording& r, std::size_t index, const Project& project, const sim::Vec3& depth,
+               double opacity, const std::string& cls);
 
 // Outlines of the obstacles (static boxes, and moving boxes at frame `index`) in the projection:
 // the convex hull of each box's projected corners.

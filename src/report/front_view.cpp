@@ -42,8 +42,9 @@ std::string front_view_svg(const Recording& r, const FigureOptions& options) {
               : "Seen along +Y, the body's initial axis (it did not travel); the ground is at height 0."});
   sheet.doc.title(parts::figure_title(r, "front view"), parts::result_line(r));
   const svg::PlotArea& a = sheet.area;
-  sheet.doc.add(fmt::format(R"(<rect class="ground" x="{:.2f}" y="{:.2f}" width="{:.2f}" height="{:.2f}" fill="#ece6d6"/>)",
-                            a.left(), a.y(0), a.width(), a.y(bounds.y0) - a.y(0)));
+  sheet.doc.add(
+      fmt::format(R"(<rect class="ground" x="{:.2f}" y="{:.2f}" width="{:.2f}" height="{:.2f}" fill="#ece6d6"/>)",
+                  a.left(), a.y(0), a.width(), a.y(bounds.y0) - a.y(0)));
   sheet.doc.add(svg::line(a.left(), a.y(0), a.left() + a.width(), a.y(0), R"(stroke="#7d6a4d" stroke-width="1.5")"));
   parts::draw_obstacles(sheet, r, r.frames.size() - 1, project);
   for (std::size_t k = 0; k < snapshots.size(); ++k) {

@@ -28,10 +28,10 @@ std::string ground_contacts_svg(const Recording& r, const FigureOptions& options
   bounds.pad(2 * r.radius);
 
   const sim::Vec3& start = r.frames.front().com;
-  parts::Sheet sheet = parts::make_sheet(
-      "ground_contacts", bounds, {"x", start[0]}, {"y", start[1]}, r.diameter(),
-      {"A dot for every segment touching the ground in a control step: light early, dark late.",
-       fmt::format("Rings: centre of mass every {} steps.", options.com_every)});
+  parts::Sheet sheet =
+      parts::make_sheet("ground_contacts", bounds, {"x", start[0]}, {"y", start[1]}, r.diameter(),
+                        {"A dot for every segment touching the ground in a control step: light early, dark late.",
+                         fmt::format("Rings: centre of mass every {} steps.", options.com_every)});
   sheet.doc.title(parts::figure_title(r, "traces of ground contacts"), parts::result_line(r));
   parts::draw_obstacles(sheet, r, r.frames.size() - 1, from_above);
   const svg::PlotArea& a = sheet.area;

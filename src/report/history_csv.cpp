@@ -64,8 +64,8 @@ History read_history_csv(const std::string& path) {
       continue;
     }
     if (fields.size() != h.columns.size())
-      throw UserError(path + ":" + std::to_string(number) + ": " + std::to_string(fields.size()) + " fields, the header has " +
-                      std::to_string(h.columns.size()));
+      throw UserError(path + ":" + std::to_string(number) + ": " + std::to_string(fields.size()) +
+                      " fields, the header has " + std::to_string(h.columns.size()));
     h.rows.push_back(std::move(fields));
     h.lines.push_back(number);
   }

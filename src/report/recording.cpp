@@ -4,9 +4,9 @@
 
 #include <optional>
 
-#include "core/limits.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "core/limits.h"
 #include "gp/score_json.h"
 
 namespace snakebot::report {
@@ -17,12 +17,13 @@ constexpr int kVersion = 1;
 
 using ordered = nlohmann::ordered_json;
 
-ordered pose_json(const sim::ObstaclePose& p) {
-  return {{"position", p.position}, {"orientation", p.orientation}};
-}
+ordered pose_json(const sim::ObstaclePose& p) { return {{"position", p.position}, {"orientation", p.orientation}}; }
 
 ordered obstacle_json(const sim::Obstacle& o) {
-  return {{"size", o.size}, {"position", o.position}, {"orientation", o.orientation}, {"dynamic", o.dynamic},
+  return {{"size", o.size},
+          {"position", o.position},
+          {"orientation", o.orientation},
+          {"dynamic", o.dynamic},
           {"mass", o.mass}};
 }
 
@@ -122,7 +123,8 @@ Recording recording_from_json(const ordered& j, const std::string& source) {
     r.config_toml = j.at("config").get<std::string>();
     r.result = j.at("result");
     if (r.segments < 2 || r.segments > kMaxSegments || !(r.radius > 0) || !(r.control_hz > 0))
-      throw UserError(fmt::format("body.segments must be in [2, {}], body.radius and control_hz positive", kMaxSegments));
+      throw UserError(
+          fmt::format("body.segments must be in [2, {}], body.radius and control_hz positive", kMaxSegments));
     std::size_t dynamic = 0;
     for (const ordered& o : j.at("world").at("obstacles")) {
       r.obstacles.push_back(read_obstacle(o));

@@ -14,11 +14,11 @@
 namespace snakebot::report {
 
 struct Recording {
-  std::string genome;        // where the genome came from (a path), for titles
-  double control_hz = 0;     // frames are this many per second of simulated time
+  std::string genome;     // where the genome came from (a path), for titles
+  double control_hz = 0;  // frames are this many per second of simulated time
   int segments = 0;
   double radius = 0;
-  std::string config_toml;   // every config value of the trial, so that it can be re-run
+  std::string config_toml;  // every config value of the trial, so that it can be re-run
   // The world's boxes, static and dynamic (the latter at their start pose), besides the ground plane.
   std::vector<sim::Obstacle> obstacles;
   nlohmann::ordered_json result;  // the trial's result as `eval --json` prints it

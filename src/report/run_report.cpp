@@ -56,8 +56,9 @@ std::string result_table(const nlohmann::ordered_json& result, const std::string
       "sidewinding</td></tr>\n"
       "<tr><th>valid</th><td><span class=\"badge {}\">{}</span></td><td class=\"hint\">{}</td></tr>\n"
       "</table>\n",
-      number("fitness", 2), html::escape(fitness_scope), number("velocity", 3), number("heading_deg", 1), valid ? "ok" : "bad",
-      valid ? "valid" : "invalid", html::escape(flags.empty() ? "" : fmt::format("{}", fmt::join(flags, ", "))));
+      number("fitness", 2), html::escape(fitness_scope), number("velocity", 3), number("heading_deg", 1),
+      valid ? "ok" : "bad", valid ? "valid" : "invalid",
+      html::escape(flags.empty() ? "" : fmt::format("{}", fmt::join(flags, ", "))));
 }
 
 }  // namespace
@@ -86,10 +87,10 @@ void write_run_report(const std::string& run_dir) {
   html::fill(page, "<!--@SNAKEBOT_SUBTITLE@-->",
              html::escape(fmt::format("generations {}–{} · best fitness {:.2f}", generation.front(), generation.back(),
                                       *std::max_element(best.begin(), best.end()))));
-  html::fill(page, "<!--@SNAKEBOT_CONVERGENCE@-->",
-             figure("figure-convergence", read_svg(dir / "convergence.svg"),
-                    "Best fitness per generation (seed Fig. 3a).") +
-                 last_generation_table(history));
+  html::fill(
+      page, "<!--@SNAKEBOT_CONVERGENCE@-->",
+      figure("figure-convergence", read_svg(dir / "convergence.svg"), "Best fitness per generation (seed Fig. 3a).") +
+          last_generation_table(history));
   html::fill(page, "<!--@SNAKEBOT_BEST@-->",
              result_table(recording.result, tasks::fitness_scope(config)) + "<div class=\"figures\">\n" +
                  figure("figure-top_view", top_view_svg(recording), "The best gait from above (seed Fig. 3b/c).") +

@@ -73,8 +73,7 @@ double tick_step(double span_diameters) {
   return 10 * power;
 }
 
-Document::Document(std::string id, double width, double height)
-    : id_(std::move(id)), width_(width), height_(height) {}
+Document::Document(std::string id, double width, double height) : id_(std::move(id)), width_(width), height_(height) {}
 
 void Document::add(std::string element) {
   body_ += element;
@@ -103,24 +102,29 @@ void Document::axes(const PlotArea& area, const Axis& x, const Axis& y, double d
     const double px = area.x(u);
     ticks += line(px, top, px, bottom, R"(stroke="#e3e6eb" stroke-width="0.8")") + "\n";
     ticks += line(px, bottom, px, bottom + 4, R"(stroke="#5b6474")") + "\n";
-    ticks += svg::text(px, bottom + 16, fmt::format("{:g}", label), R"(font-size="11" text-anchor="middle" fill="#5b6474")") + "\n";
+    ticks += svg::text(px, bottom + 16, fmt::format("{:g}", label),
+                       R"(font-size="11" text-anchor="middle" fill="#5b6474")") +
+             "\n";
   });
   each_tick(w.y0, w.y1, y.origin, [&](double v, double label) {
     const double py = area.y(v);
     ticks += line(left, py, right, py, R"(stroke="#e3e6eb" stroke-width="0.8")") + "\n";
     ticks += line(left - 4, py, left, py, R"(stroke="#5b6474")") + "\n";
-    ticks += svg::text(left - 7, py + 4, fmt::format("{:g}", label), R"(font-size="11" text-anchor="end" fill="#5b6474")") + "\n";
+    ticks +=
+        svg::text(left - 7, py + 4, fmt::format("{:g}", label), R"(font-size="11" text-anchor="end" fill="#5b6474")") +
+        "\n";
   });
-  add(fmt::format(R"(<g class="axes">)"
-                  "\n{}"
-                  R"(<rect x="{:.1f}" y="{:.1f}" width="{:.1f}" height="{:.1f}" fill="none" stroke="#8a929e"/>)"
-                  "\n{}\n{}\n</g>",
-                  ticks, left, top, area.width(), area.height(),
-                  svg::text((left + right) / 2, bottom + 32, x.label + " (body diameters)",
-                       R"(font-size="12" text-anchor="middle" fill="#1d2330")"),
-                  fmt::format(R"svg(<text x="0" y="0" transform="translate({:.1f} {:.1f}) rotate(-90)" font-size="12" )svg"
-                              R"(text-anchor="middle" fill="#1d2330">{} (body diameters)</text>)",
-                              left - 34, (top + bottom) / 2, escape(y.label))));
+  add(fmt::format(
+      R"(<g class="axes">)"
+      "\n{}"
+      R"(<rect x="{:.1f}" y="{:.1f}" width="{:.1f}" height="{:.1f}" fill="none" stroke="#8a929e"/>)"
+      "\n{}\n{}\n</g>",
+      ticks, left, top, area.width(), area.height(),
+      svg::text((left + right) / 2, bottom + 32, x.label + " (body diameters)",
+                R"(font-size="12" text-anchor="middle" fill="#1d2330")"),
+      fmt::format(R"svg(<text x="0" y="0" transform="translate({:.1f} {:.1f}) rotate(-90)" font-size="12" )svg"
+                  R"(text-anchor="middle" fill="#1d2330">{} (body diameters)</text>)",
+                  left - 34, (top + bottom) / 2, escape(y.label))));
 }
 
 void Document::define_arrowhead(std::string_view colour) {
@@ -167,8 +171,8 @@ std::string text(double x, double y, std::string_view content, std::string_view 
 }
 
 std::string arrow(const Document& doc, double x1, double y1, double x2, double y2, std::string_view attrs) {
-  return fmt::format(R"svg(<line x1="{:.2f}" y1="{:.2f}" x2="{:.2f}" y2="{:.2f}" marker-end="url(#{})" {}/>)svg", x1, y1,
-                     x2, y2, doc.id("arrowhead"), attrs);
+  return fmt::format(R"svg(<line x1="{:.2f}" y1="{:.2f}" x2="{:.2f}" y2="{:.2f}" marker-end="url(#{})" {}/>)svg", x1,
+                     y1, x2, y2, doc.id("arrowhead"), attrs);
 }
 
 }  // namespace snakebot::report::svg

@@ -19,7 +19,12 @@ struct SceneConfig {
 };
 
 inline SceneConfig scene_config(const Config& config) {
-  return {config.body,   config.actuator, config.contact, config.physics, config.mujoco, config.damage,
+  return {config.body,
+          config.actuator,
+          config.contact,
+          config.physics,
+          config.mujoco,
+          config.damage,
           config.trial.control_dt() / config.physics.substeps};
 }
 

@@ -159,7 +159,8 @@ TrialResult run_trial(const Config& config, Controller& controller, FrameSink* s
   result.distance = std::hypot(dx, dy);
   // A launched trial stopped early: its figures cover the control steps it completed (for the record only;
   // it scores 0).
-  result.velocity = result.distance / (std::max(1, at_launch ? steps_run : config.trial.steps) * config.trial.control_dt());
+  result.velocity =
+      result.distance / (std::max(1, at_launch ? steps_run : config.trial.steps) * config.trial.control_dt());
   result.heading_deg = result.distance > 1e-9 ? std::atan2(std::abs(dx), std::abs(dy)) * 180.0 / std::numbers::pi : 0;
   return result;
 }

@@ -14,11 +14,11 @@ namespace snakebot::sim {
 
 // One control step of a recorded trial (for replay, figures and the tasks).
 struct Frame {
-  int step = 0;                       // control step index, 0 .. steps (the last is the final state)
-  std::vector<Vec3> position;         // every segment's centre
-  std::vector<Quat> orientation;      // every segment's orientation
-  std::vector<bool> ground_contact;   // per segment: touching the ground or an obstacle during this step
-  Vec3 com{};                         // centre of mass
+  int step = 0;                      // control step index, 0 .. steps (the last is the final state)
+  std::vector<Vec3> position;        // every segment's centre
+  std::vector<Quat> orientation;     // every segment's orientation
+  std::vector<bool> ground_contact;  // per segment: touching the ground or an obstacle during this step
+  Vec3 com{};                        // centre of mass
   // The dynamic obstacles' poses, in the order of the dynamic entries of FrameSink::obstacles (empty in
   // worlds without dynamic boxes).
   std::vector<ObstaclePose> obstacles;
@@ -36,9 +36,9 @@ class FrameSink {
 };
 
 struct TrialResult {
-  double distance = 0;      // horizontal (XY) displacement of the centre of mass over the trial
-  double velocity = 0;      // distance / trial duration (units/s)
-  double heading_deg = 0;   // angle of the displacement to the initial long axis (Y): 90 = sidewinding
+  double distance = 0;     // horizontal (XY) displacement of the centre of mass over the trial
+  double velocity = 0;     // distance / trial duration (units/s)
+  double heading_deg = 0;  // angle of the displacement to the initial long axis (Y): 90 = sidewinding
   // false when the trial broke a validity rule (docs/MODEL.md "Validity"); flags names the first rule it
   // broke: "launch", "nonfinite" or "explosion". A launched trial's figures (distance, heading, ...) cover
   // the trial up to the launch; a non-finite or exploded one has none (0). The tasks add the flags of the
@@ -46,10 +46,10 @@ struct TrialResult {
   bool valid = true;
   std::vector<std::string> flags;
   Vec3 com_start{}, com_end{};
-  double max_com_rise = 0;         // highest centre-of-mass rise above its start (units)
-  double max_airborne_s = 0;       // longest time with no segment touching any support (s)
-  double head_height_final = 0;    // height of the last segment (the head) at the end
-  long long nonfinite_outputs = 0; // controller outputs that were NaN/inf and replaced by 0
+  double max_com_rise = 0;          // highest centre-of-mass rise above its start (units)
+  double max_airborne_s = 0;        // longest time with no segment touching any support (s)
+  double head_height_final = 0;     // height of the last segment (the head) at the end
+  long long nonfinite_outputs = 0;  // controller outputs that were NaN/inf and replaced by 0
 };
 
 struct TrialOptions {

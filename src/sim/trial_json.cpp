@@ -8,10 +8,11 @@ namespace snakebot::sim {
 namespace {
 
 // JSON has no NaN: nlohmann writes it as null, so null reads back as NaN.
-double number(const nlohmann::ordered_json& j) { return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>(); }
+double number(const nlohmann::ordered_json& j) {
+  return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
+}
 
 Vec3 vec3(const nlohmann::ordered_json& j) { return {number(j.at(0)), number(j.at(1)), number(j.at(2))}; }
-
 
 }  // namespace
 
@@ -31,13 +32,13 @@ nlohmann::ordered_json to_json(const TrialResult& r) {
   };
 }
 
-
 // The inverse of to_json. A key it does not know is an error: a field added to to_json but not here would
 // otherwise be lost on resume, and the checkpoint round-trip test catches it this way.
 TrialResult trial_result_from_json(const nlohmann::ordered_json& j) {
   static const std::set<std::string> kKnown = {
-      "distance",     "velocity",       "heading_deg",       "valid",           "flags", "com_start", "com_end",
-      "max_com_rise", "max_airborne_s", "head_height_final", "nonfinite_outputs"};
+      "distance",       "velocity",          "heading_deg",      "valid",
+      "flags",          "com_start",         "com_end",          "max_com_rise",
+      "max_airborne_s", "head_height_final", "nonfinite_outputs"};
   for (const auto& item : j.items())
     if (!kKnown.contains(item.key())) throw std::invalid_argument("unknown trial result field \"" + item.key() + "\"");
   TrialResult r;

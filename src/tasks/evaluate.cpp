@@ -48,7 +48,8 @@ sim::TrialResult run_judged(const Config& config, sim::Controller& controller, s
   if (on_flat && result.valid) {
     Config flat = config;
     flat.world.name = "flat";
-    const sim::TrialResult judge = sim::run_trial(flat, controller, nullptr, {.to_full_length = options.to_full_length});
+    const sim::TrialResult judge =
+        sim::run_trial(flat, controller, nullptr, {.to_full_length = options.to_full_length});
     if (!judge.valid) {
       result.valid = false;
       for (const auto& flag : judge.flags) result.flags.push_back("flat:" + flag);

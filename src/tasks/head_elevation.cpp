@@ -9,7 +9,8 @@ HeadElevation::HeadElevation(const Config& config)
     : Task(config),
       first_step_(config.trial.steps -
                   std::max(1, static_cast<int>(std::lround(config.fitness.head_window * config.trial.steps))) + 1),
-      radius_(config.body.radius), body_length_(config.body.length()),
+      radius_(config.body.radius),
+      body_length_(config.body.length()),
       target_(config.fitness.head_target_diameters * 2 * config.body.radius),
       drift_weight_(config.fitness.head_drift_weight) {}
 

@@ -30,8 +30,8 @@ class Task : public sim::FrameSink {
   sim::Vec3 measured_displacement(const sim::TrialResult& r) const;
 
  private:
-  int start_step_;   // the control step the measured part begins at (0 = the whole trial)
-  double scale_;     // steps / (steps - start_step_)
+  int start_step_;  // the control step the measured part begins at (0 = the whole trial)
+  double scale_;    // steps / (steps - start_step_)
   std::optional<sim::Vec3> start_com_;
 };
 

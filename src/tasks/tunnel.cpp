@@ -5,7 +5,9 @@
 namespace snakebot::tasks {
 
 Tunnel::Tunnel(const Config& config)
-    : Task(config), body_length_(config.body.length()), control_dt_(config.trial.control_dt()),
+    : Task(config),
+      body_length_(config.body.length()),
+      control_dt_(config.trial.control_dt()),
       tunnel_(sim::worlds::tunnel_geometry(config)) {}
 
 gp::Score Tunnel::score(const sim::TrialResult& trial) const {

@@ -1,7 +1,7 @@
 #pragma once
-// tunnel (seed Section 3.1, Fig. 6): forward fitness (as the forward task, the same measured part) in the tunnel world, plus the
-// velocities the seed describes: fast inside the tunnel, dropping once the body clears it. From the
-// centre of mass at every control step:
+// tunnel (seed Section 3.1, Fig. 6): forward fitness (as the forward task, the same measured part) in the tunnel world,
+// plus the velocities the seed describes: fast inside the tunnel, dropping once the body clears it. From the centre of
+// mass at every control step:
 //   tunnel_inside_velocity  |dy| / time from the start to the first step the COM is outside the tunnel's
 //                           Y extent (or to the end, if it never leaves)               units/s
 //   tunnel_after_velocity   |dy| / time from that step to the end; absent if it never leaves (or leaves

@@ -26,7 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kSmallRun = {"--set", "gp.population=16", "--set", "gp.generations=3",
+const std::vector<std::string> kSmallRun = {"--set", "gp.population=16", "--set",  "gp.generations=3",
                                             "--set", "trial.steps=60",   "--seed", "7"};
 
 std::string slurp(const fs::path& p) {
@@ -56,8 +56,7 @@ class GpEvolveCli : public ::testing::Test {
 
   // Starts `snakebot evolve ARGS...` with stdout and stderr in files, and `env` (NAME, value) added to its
   // environment.
-  Child start(const std::vector<std::string>& args,
-              const std::vector<std::pair<std::string, std::string>>& env = {}) {
+  Child start(const std::vector<std::string>& args, const std::vector<std::pair<std::string, std::string>>& env = {}) {
     Child c;
     c.out = base / fmt_name("out");
     c.err = base / fmt_name("err");
@@ -145,8 +144,8 @@ TEST_F(GpEvolveCli, KilledOrInterruptedRunsResumeToTheUninterruptedResult) {
   EXPECT_TRUE(w.err.empty()) << w.err;  // --quiet
 
   // The run directory.
-  for (const char* f : {"config.toml", "history.csv", "best.xml", "best.json", "checkpoint.json",
-                        "convergence.svg", "report.html", "replay/report.html", "replay/top_view.svg"})
+  for (const char* f : {"config.toml", "history.csv", "best.xml", "best.json", "checkpoint.json", "convergence.svg",
+                        "report.html", "replay/report.html", "replay/top_view.svg"})
     EXPECT_TRUE(fs::exists(whole / f)) << f;
   const snakebot::Config config = snakebot::load_config({(whole / "config.toml").string()});
   EXPECT_EQ(config.gp.population, 16);
@@ -155,7 +154,7 @@ TEST_F(GpEvolveCli, KilledOrInterruptedRunsResumeToTheUninterruptedResult) {
   EXPECT_EQ(history_without_seconds(whole).substr(0, 30), "generation,best,mean,median,wo");
   const std::string history = slurp(whole / "history.csv");
   EXPECT_EQ(std::count(history.begin(), history.end(), '\n'), 5);  // header + generations 0..3
-  snakebot::gp::read_genome_file((whole / "best.xml").string());  // valid by the schema
+  snakebot::gp::read_genome_file((whole / "best.xml").string());   // valid by the schema
   const auto best = nlohmann::json::parse(slurp(whole / "best.json"));
   for (const char* key : {"fitness", "distance", "velocity", "heading_deg", "valid", "flags", "genome"})
     EXPECT_TRUE(best.contains(key)) << key;
@@ -233,8 +232,8 @@ TEST_F(GpEvolveCli, ARunFromBeforeANewConfigKeyResumes) {
 
 TEST_F(GpEvolveCli, ProgressLinesAndPreset) {
   const fs::path dir = base / "progress";
-  const Finished f = run({"--preset", "sidewinding", "--set", "gp.population=6", "--set", "gp.generations=1",
-                          "--set", "trial.steps=20", "--out", dir.string()});
+  const Finished f = run({"--preset", "sidewinding", "--set", "gp.population=6", "--set", "gp.generations=1", "--set",
+                          "trial.steps=20", "--out", dir.string()});
   ASSERT_EQ(f.status, 0) << f.err;
   EXPECT_NE(f.err.find("gen   0/1  best "), std::string::npos) << f.err;
   EXPECT_NE(f.err.find("gen   1/1  best "), std::string::npos) << f.err;

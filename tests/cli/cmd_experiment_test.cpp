@@ -37,10 +37,14 @@ std::vector<std::vector<std::string>> read_csv(const fs::path& path) {
     bool quoted = false;
     for (std::size_t i = 0; i < line.size(); ++i) {
       const char c = line[i];
-      if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') cells.back() += '"', ++i;
-      else if (c == '"') quoted = !quoted;
-      else if (c == ',' && !quoted) cells.emplace_back();
-      else cells.back() += c;
+      if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+        cells.back() += '"', ++i;
+      else if (c == '"')
+        quoted = !quoted;
+      else if (c == ',' && !quoted)
+        cells.emplace_back();
+      else
+        cells.back() += c;
     }
     rows.push_back(cells);
   }
@@ -70,7 +74,8 @@ class ExperimentCli : public ::testing::Test {
   static void SetUpTestSuite() {
     scratch_ = std::make_unique<test::ScratchDir>("experiment");
     sidewinding_ = scratch_->path() / "sidewinding";
-    command_ = "experiment sidewinding --runs 2 --seed 3 --grid-levels 1 --out '" + sidewinding_.string() + "' " + kTiny;
+    command_ =
+        "experiment sidewinding --runs 2 --seed 3 --grid-levels 1 --out '" + sidewinding_.string() + "' " + kTiny;
     first_ = run_snakebot(command_);
   }
   static void TearDownTestSuite() { scratch_.reset(); }
@@ -105,12 +110,13 @@ TEST_F(ExperimentCli, SidewindingSummaryIsComputedFromItsRuns) {
   EXPECT_EQ(runs[2][1], "4");
   EXPECT_EQ(runs[1][2], fmt::format("{:.3f}", best[0]));
   // The tuned serpenoid's best.xml scores what the summary says.
-  const auto tuned = run_snakebot("eval '" + (sidewinding_ / "serpenoid/best.xml").string() +
-                                  "' --json --set trial.steps=20");
+  const auto tuned =
+      run_snakebot("eval '" + (sidewinding_ / "serpenoid/best.xml").string() + "' --json --set trial.steps=20");
   ASSERT_EQ(tuned.status, 0) << tuned.err;
   EXPECT_EQ(fig.at("tuned serpenoid fitness (best human design)").first,
             two(nlohmann::json::parse(tuned.out).at("fitness").get<double>()));
-  EXPECT_NE(slurp(sidewinding_ / "summary.md").find("snakebot experiment sidewinding --runs 2 --seed 3"), std::string::npos);
+  EXPECT_NE(slurp(sidewinding_ / "summary.md").find("snakebot experiment sidewinding --runs 2 --seed 3"),
+            std::string::npos);
 }
 
 TEST_F(ExperimentCli, TheSameCommandKeepsFinishedRunsAndAnotherIsRefused) {
@@ -160,10 +166,10 @@ TEST_F(ExperimentCli, RobustnessKeepsTheFlatFitnessOfEachRunAndAveragesTheWorlds
   ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = read_csv(out / "robustness.csv");
   ASSERT_EQ(rows.size(), 3u);
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"gait", "flat_velocity", "flat_fitness", "boxes_pct", "burial_pct",
-                                                "rugged_pct", "pen_pct", "mean_pct", "boxes_fitness_pct",
-                                                "burial_fitness_pct", "rugged_fitness_pct", "pen_fitness_pct",
-                                                "mean_fitness_pct"}));
+  EXPECT_EQ(rows[0],
+            (std::vector<std::string>{"gait", "flat_velocity", "flat_fitness", "boxes_pct", "burial_pct", "rugged_pct",
+                                      "pen_pct", "mean_pct", "boxes_fitness_pct", "burial_fitness_pct",
+                                      "rugged_fitness_pct", "pen_fitness_pct", "mean_fitness_pct"}));
   // Each gait is re-evaluated on flat ground under its own run's configuration: its evolved fitness and
   // velocity.
   const auto best = best_json(sidewinding_ / "runs/run_01");
@@ -202,8 +208,8 @@ TEST_F(ExperimentCli, AdaptationRecoveryIsTheDamagedBestOverTheHealthyBest) {
   const nlohmann::json damaged = best_json(out / "k2/run_01");
   EXPECT_EQ(rows[2][3], fmt::format("{:.1f}", 100 * damaged.at("fitness").get<double>() / healthy));
   // The seed's measure beside it: the velocities of the same two gaits.
-  EXPECT_EQ(rows[2][6], fmt::format("{:.1f}", 100 * damaged.at("velocity").get<double>() /
-                                                  fittest.at("velocity").get<double>()));
+  EXPECT_EQ(rows[2][6],
+            fmt::format("{:.1f}", 100 * damaged.at("velocity").get<double>() / fittest.at("velocity").get<double>()));
   EXPECT_TRUE(fs::exists(out / "recovery.svg"));
   EXPECT_TRUE(fs::exists(out / "seeds/gait_02.xml"));
   EXPECT_EQ(read_csv(out / "recovery_k2.csv").size(), 3u);  // header + generations 0 and 1
@@ -219,10 +225,10 @@ TEST_F(ExperimentCli, TransferScoresEachGaitInItsOwnEngineAndInTheOther) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = read_csv(out / "transfer.csv");
   ASSERT_EQ(rows.size(), 3u);
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"gait", "home", "home_fitness", "other_fitness", "kept_pct",
-                                                "home_velocity", "other_velocity", "home_heading_deg",
-                                                "other_heading_deg", "heading_change_deg", "home_kind", "other_kind",
-                                                "joint_spread_rad", "lower_of_both"}));
+  EXPECT_EQ(rows[0],
+            (std::vector<std::string>{"gait", "home", "home_fitness", "other_fitness", "kept_pct", "home_velocity",
+                                      "other_velocity", "home_heading_deg", "other_heading_deg", "heading_change_deg",
+                                      "home_kind", "other_kind", "joint_spread_rad", "lower_of_both"}));
   std::vector<double> kept;
   for (int i : {1, 2}) {
     const fs::path run = sidewinding_ / fmt::format("runs/run_0{}", i);
@@ -331,9 +337,10 @@ class ExperimentCliSerpenoidOptimizer : public ::testing::Test {
   }
   static void TearDownTestSuite() { scratch_.reset(); }
   static std::string command(const fs::path& out, const char* threads) {
-    return fmt::format("experiment serpenoid --search optimizer --trials 30 --optimizer-seeds 2 --seed 5 --out '{}' "
-                       "--set trial.steps=20 --threads {} --quiet",
-                       out.string(), threads);
+    return fmt::format(
+        "experiment serpenoid --search optimizer --trials 30 --optimizer-seeds 2 --seed 5 --out '{}' "
+        "--set trial.steps=20 --threads {} --quiet",
+        out.string(), threads);
   }
   static std::map<std::string, std::string> light_files(const fs::path& dir) {
     std::map<std::string, std::string> files;
@@ -386,7 +393,7 @@ TEST_F(ExperimentCliSerpenoidOptimizer, ItsTunedGaitIsScoredAsEvalScoresAGenome)
     const auto tuned = run_snakebot("eval '" + (dir() / "best.xml").string() + "' --json --set trial.steps=" + steps);
     ASSERT_EQ(tuned.status, 0) << tuned.err;
     const std::string figure = std::string(steps) == "20" ? "optimizer tuned serpenoid fitness"
-                                                           : "optimizer tuned serpenoid fitness at the fine step";
+                                                          : "optimizer tuned serpenoid fitness at the fine step";
     EXPECT_EQ(fig.at(figure).first, two(nlohmann::json::parse(tuned.out).at("fitness").get<double>())) << figure;
   }
 }
@@ -403,8 +410,10 @@ TEST_F(ExperimentCliSerpenoidOptimizer, TheSameSeedsGiveTheSameBytesWhateverTheT
 TEST(ExperimentCliSerpenoid, BothSearchesKeepTheGridsFilesAndCompareTheTwo) {
   const test::ScratchDir scratch("serpenoid_both");
   const fs::path out = scratch.path() / "both";
-  const auto r = run_snakebot("experiment serpenoid --search both --grid-levels 1 --trials 12 --optimizer-seeds 1 "
-                              "--out '" + out.string() + "' --set trial.steps=20 --threads 2 --quiet");
+  const auto r = run_snakebot(
+      "experiment serpenoid --search both --grid-levels 1 --trials 12 --optimizer-seeds 1 "
+      "--out '" +
+      out.string() + "' --set trial.steps=20 --threads 2 --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(read_csv(out / "grid.csv").size(), 2u);
   EXPECT_EQ(read_csv(out / "optimizer_curve.csv").size(), 1u + 12);

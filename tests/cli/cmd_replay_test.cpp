@@ -76,8 +76,8 @@ TEST(ReportReplayCli, MotionlessGenome) {
 TEST(ReportReplayCli, MovingGenomeWithConfigOverrides) {
   ScratchDir dir("replay_moving");
   std::ofstream(dir / "moving.xml") << kMovingGenomeXml;
-  const CliRun r = run_snakebot("replay '" + (dir / "moving.xml") + "' --set trial.steps=60 --out '" +
-                                (dir / "nested/out") + "'");
+  const CliRun r =
+      run_snakebot("replay '" + (dir / "moving.xml") + "' --set trial.steps=60 --out '" + (dir / "nested/out") + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   expect_complete_replay(dir.path() / "nested" / "out");
   const nlohmann::json rec = nlohmann::json::parse(slurp(dir.path() / "nested" / "out" / "recording.json"));
@@ -89,7 +89,8 @@ TEST(ReportReplayCli, MovingGenomeWithConfigOverrides) {
 TEST(ReportReplayCli, AWorldWithObstaclesIsRecordedWithTheirPoses) {
   ScratchDir dir("replay_world");
   const std::string genome = std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/sidewinding.xml";
-  const CliRun r = run_snakebot("replay '" + genome + "' --world boxes --set trial.steps=20 --out '" + (dir / "out") + "'");
+  const CliRun r =
+      run_snakebot("replay '" + genome + "' --world boxes --set trial.steps=20 --out '" + (dir / "out") + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   expect_complete_replay(dir.path() / "out");
   const nlohmann::json rec = nlohmann::json::parse(slurp(dir.path() / "out" / "recording.json"));

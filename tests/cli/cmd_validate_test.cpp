@@ -11,7 +11,6 @@
 
 namespace {
 
-
 const std::string kFixtures = std::string(SNAKEBOT_SOURCE_DIR) + "/tests/data/genomes/";
 
 using snakebot::test::CliRun;

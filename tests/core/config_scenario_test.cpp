@@ -24,11 +24,11 @@ std::string error_of(const std::vector<std::string>& sets, const std::vector<Fla
 TEST(ConfigScenario, DefaultsAreTheSeedsFigures) {
   Config c = load_config();
   EXPECT_EQ(c.world.name, "flat");
-  EXPECT_EQ(c.world.box_count, 80);                    // seed 3.2: 80 boxes
-  EXPECT_EQ(c.world.rugged_count, 200);                // 200 obstacles...
-  EXPECT_DOUBLE_EQ(c.world.rugged_min_diameters, 0.1); // ...of 0.1 .. 1 diameter
+  EXPECT_EQ(c.world.box_count, 80);                     // seed 3.2: 80 boxes
+  EXPECT_EQ(c.world.rugged_count, 200);                 // 200 obstacles...
+  EXPECT_DOUBLE_EQ(c.world.rugged_min_diameters, 0.1);  // ...of 0.1 .. 1 diameter
   EXPECT_DOUBLE_EQ(c.world.rugged_max_diameters, 1.0);
-  EXPECT_DOUBLE_EQ(c.world.pen_height_diameters, 1.0); // walls one diameter high
+  EXPECT_DOUBLE_EQ(c.world.pen_height_diameters, 1.0);    // walls one diameter high
   EXPECT_DOUBLE_EQ(c.world.tunnel_width_diameters, 3.0);  // seed 3.1: three diameters wide
   EXPECT_EQ(c.damage.spec, "");
   EXPECT_EQ(c.fitness.task, "any");
@@ -36,7 +36,8 @@ TEST(ConfigScenario, DefaultsAreTheSeedsFigures) {
 }
 
 TEST(ConfigScenario, FlagsSetTheirKeyLiterallyAndNameThemselvesInErrors) {
-  Config c = load_config({}, {"world.name=pen"}, {{"--world", "world.name", "rugged"}, {"--damage", "damage.spec", "3"}});
+  Config c =
+      load_config({}, {"world.name=pen"}, {{"--world", "world.name", "rugged"}, {"--damage", "damage.spec", "3"}});
   EXPECT_EQ(c.world.name, "rugged");  // flags come after --set
   EXPECT_EQ(c.damage.spec, "3");      // a string, though it reads as a number
   EXPECT_EQ(error_of({}, {{"--world", "world.name", "bogus"}}),

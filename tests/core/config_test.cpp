@@ -34,14 +34,14 @@ std::string error_of(const std::vector<std::string>& files, const std::vector<st
 
 TEST(Config, DefaultsAreTheSeedTables) {
   Config c = load_config();
-  EXPECT_EQ(c.body.segments, 15);             // Table 2
-  EXPECT_DOUBLE_EQ(c.body.radius, 0.2);       // Table 2
+  EXPECT_EQ(c.body.segments, 15);              // Table 2
+  EXPECT_DOUBLE_EQ(c.body.radius, 0.2);        // Table 2
   EXPECT_DOUBLE_EQ(c.actuator.max_force, 12);  // Table 2
-  EXPECT_DOUBLE_EQ(c.actuator.stop_deg, 50);  // Table 2
-  EXPECT_DOUBLE_EQ(c.contact.mu, 5);          // Table 2
-  EXPECT_DOUBLE_EQ(c.trial.control_hz, 20);   // Table 2
-  EXPECT_EQ(c.trial.steps, 180);              // Table 1
-  EXPECT_EQ(c.gp.population, 200);            // Table 1
+  EXPECT_DOUBLE_EQ(c.actuator.stop_deg, 50);   // Table 2
+  EXPECT_DOUBLE_EQ(c.contact.mu, 5);           // Table 2
+  EXPECT_DOUBLE_EQ(c.trial.control_hz, 20);    // Table 2
+  EXPECT_EQ(c.trial.steps, 180);               // Table 1
+  EXPECT_EQ(c.gp.population, 200);             // Table 1
   EXPECT_EQ(c.gp.elite, 4);
   EXPECT_EQ(c.gp.tournament_size, 2);
   EXPECT_DOUBLE_EQ(c.gp.mutation_ratio, 0.01);
@@ -127,7 +127,8 @@ namespace {
 std::set<std::string> keys_of(const toml::table& t) {
   std::set<std::string> keys;
   for (const auto& [section, node] : t)
-    for (const auto& [key, value] : *node.as_table()) keys.insert(std::string(section.str()) + "." + std::string(key.str()));
+    for (const auto& [key, value] : *node.as_table())
+      keys.insert(std::string(section.str()) + "." + std::string(key.str()));
   return keys;
 }
 

@@ -10,8 +10,12 @@ namespace snakebot {
 namespace {
 
 TEST(UserErrorMessage, LineBreaksAndControlCharactersBecomeEscapes) {
-  EXPECT_EQ(std::string(UserError("a\nb\rc\x01\x7f" "d\te").what()), "a\\nb\\rc\\x01\\x7fd\\x09e");
-  EXPECT_EQ(std::string(UserError("plain: text, \"quoted\" and ünïcode").what()), "plain: text, \"quoted\" and ünïcode");
+  EXPECT_EQ(std::string(UserError("a\nb\rc\x01\x7f"
+                                  "d\te")
+                            .what()),
+            "a\\nb\\rc\\x01\\x7fd\\x09e");
+  EXPECT_EQ(std::string(UserError("plain: text, \"quoted\" and ünïcode").what()),
+            "plain: text, \"quoted\" and ünïcode");
 }
 
 TEST(UserErrorMessage, ABadValueQuotedFromTheInputStaysOnOneLine) {

@@ -97,21 +97,24 @@ TEST_F(PaperCli, RunsEverySectionAndWritesThePageWithVerdictsRecomputedFromTheRu
   // from the summaries the verdicts read.
   const auto mean_best = [](const fs::path& runs, int count) {
     double sum = 0;
-    for (int i = 1; i <= count; ++i) sum += json_of(runs / fmt::format("run_{:02d}", i) / "best.json").at("fitness").get<double>();
+    for (int i = 1; i <= count; ++i)
+      sum += json_of(runs / fmt::format("run_{:02d}", i) / "best.json").at("fitness").get<double>();
     return sum / count;
   };
   const double side = mean_best(whole_ / "sidewinding/runs", 10), forward = mean_best(whole_ / "forward/runs", 4);
   double head = 0;
   for (int i = 1; i <= 4; ++i)
     head = std::max(head, json_of(whole_ / fmt::format("head/runs/run_{:02d}/best.json", i))
-                              .at("extra").at("head_elevation_diameters").get<double>());
+                              .at("extra")
+                              .at("head_elevation_diameters")
+                              .get<double>());
   const auto find = [&](const std::string& section) -> const experiment::Verdict& {
     for (const auto& v : verdicts)
       if (v.section == section) return v;
     throw std::runtime_error("no verdict " + section);
   };
-  EXPECT_EQ(find("3.1 forward").ours,
-            fmt::format("{} / {} = {}", experiment::fixed(forward), experiment::fixed(side), experiment::fixed(forward / side, 2)));
+  EXPECT_EQ(find("3.1 forward").ours, fmt::format("{} / {} = {}", experiment::fixed(forward), experiment::fixed(side),
+                                                  experiment::fixed(forward / side, 2)));
   EXPECT_EQ(find("3.1 forward").outcome, forward / side <= 0.5 ? Outcome::Reproduced
                                          : forward / side < 1  ? Outcome::Partly
                                                                : Outcome::Not);
@@ -171,7 +174,8 @@ TEST_F(PaperCli, AKilledCampaignAndItsLightFilesContinueToTheUninterruptedSummar
     fs::remove(run / "checkpoint.json");
   }
   ASSERT_FALSE(fs::exists(light / "sidewinding/runs/run_01/replay"));
-  ASSERT_FALSE(fs::exists(light / "experiment.json"));  // as if `experiment sidewinding --out DIR/sidewinding` alone ran
+  ASSERT_FALSE(
+      fs::exists(light / "experiment.json"));  // as if `experiment sidewinding --out DIR/sidewinding` alone ran
   const auto r = run_snakebot(paper_command(light));
   ASSERT_EQ(r.status, 0) << r.err;
   expect_same_campaign(whole_, light);
@@ -200,8 +204,8 @@ TEST(PaperVerdicts, EachRuleOnSummariesWrittenForIt) {
     fs::create_directories(dir.path() / section);
     s.write((dir.path() / section).string());
   };
-  const std::vector<std::string> run_columns = {"run", "best_fitness", "sidewinding", "joint_spread_rad",
-                                                "fitness_fine_step", "cs_loop_ratio"};
+  const std::vector<std::string> run_columns = {
+      "run", "best_fitness", "sidewinding", "joint_spread_rad", "fitness_fine_step", "cs_loop_ratio"};
   // 9 of 10 sidewind with a wave and hold at the fine step; the 10th is a rolling arc.
   experiment::Table side{"runs", "", run_columns, {}};
   for (int i = 0; i < 10; ++i)
@@ -209,13 +213,19 @@ TEST(PaperVerdicts, EachRuleOnSummariesWrittenForIt) {
   write("sidewinding", side);
   experiment::Table fwd{"runs", "", {"run", "best_fitness"}, {{"runs/run_01", "30"}, {"runs/run_02", "50"}}};
   write("forward", fwd);  // 40 / 80 = 0.5: much inferior
-  experiment::Table tun{"runs", "", {"run", "best_fitness", "tunnel_inside_velocity", "tunnel_after_velocity"},
+  experiment::Table tun{"runs",
+                        "",
+                        {"run", "best_fitness", "tunnel_inside_velocity", "tunnel_after_velocity"},
                         {{"runs/run_01", "50", "0.4", "0.1"}, {"runs/run_02", "50", "0.6", ""}}};
   write("tunnel", tun);  // above forward, 50/80 >= 0.5; the one that left: 0.1 / 0.4
   write("head", {"runs", "", {"run", "best_fitness", "head_elevation_diameters"}, {{"runs/run_01", "70", "2.0"}}});
-  write("robustness", {"robustness", "", {"gait", "mean_pct"}, {{"run_01", "50"}, {"run_02", "n/a"}, {"run_03", "80"}}});
-  write("adaptation", {"adaptation", "", {"damaged_joints", "recovery_final_pct", "generation_reaching_100"},
-                       {{"1", "95", "12"}, {"2", "40", "not reached"}, {"4", "77", "not reached"}, {"8", "10", "not reached"}}});
+  write("robustness",
+        {"robustness", "", {"gait", "mean_pct"}, {{"run_01", "50"}, {"run_02", "n/a"}, {"run_03", "80"}}});
+  write("adaptation",
+        {"adaptation",
+         "",
+         {"damaged_joints", "recovery_final_pct", "generation_reaching_100"},
+         {{"1", "95", "12"}, {"2", "40", "not reached"}, {"4", "77", "not reached"}, {"8", "10", "not reached"}}});
   const auto v = experiment::paper_verdicts(dir.path().string());
   ASSERT_EQ(v.size(), 11u);
   EXPECT_EQ(v[0].ours, "9/10");
@@ -226,11 +236,11 @@ TEST(PaperVerdicts, EachRuleOnSummariesWrittenForIt) {
   EXPECT_EQ(v[4].ours, "1 of 2 left; after / inside = 0.25");
   EXPECT_EQ(v[4].outcome, Outcome::Reproduced);
   EXPECT_EQ(v[5].outcome, Outcome::Partly);  // 2.0 diameters
-  EXPECT_EQ(v[6].ours, "65.0 %");  // n/a skipped
+  EXPECT_EQ(v[6].ours, "65.0 %");            // n/a skipped
   EXPECT_EQ(v[6].outcome, Outcome::Reproduced);
   EXPECT_EQ(v[7].outcome, Outcome::Reproduced);
   EXPECT_EQ(v[7].ours, "95.0 %; the mean reaches 100 %: generation 12");
-  EXPECT_EQ(v[8].outcome, Outcome::Not);   // 40 < 47
+  EXPECT_EQ(v[8].outcome, Outcome::Not);  // 40 < 47
   EXPECT_EQ(v[9].outcome, Outcome::Reproduced);
   EXPECT_EQ(v[10].outcome, Outcome::Not);
 }
@@ -258,10 +268,12 @@ TEST(PaperPage, ANumberThatIsNotOneIsOneLineNamingItsCell) {
   EXPECT_EQ(message(), (dir.path() / "head").string() +
                            "/summary.json: table runs, row 1, column best_fitness: not a number: 12abc");
   // A magnitude beyond double (std::stod throws std::out_of_range for it).
-  write("sidewinding", {"runs", "", {"run", "best_fitness", "sidewinding", "joint_spread_rad", "fitness_fine_step"},
+  write("sidewinding", {"runs",
+                        "",
+                        {"run", "best_fitness", "sidewinding", "joint_spread_rad", "fitness_fine_step"},
                         {{"runs/run_01", "1e999", "yes", "0.4", "70"}}});
-  EXPECT_EQ(message(), (dir.path() / "sidewinding").string() +
-                           "/summary.json: row 1, column best_fitness: not a number: 1e999");
+  EXPECT_EQ(message(),
+            (dir.path() / "sidewinding").string() + "/summary.json: row 1, column best_fitness: not a number: 1e999");
 }
 
 }  // namespace

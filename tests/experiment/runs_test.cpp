@@ -18,7 +18,8 @@ TEST(ExperimentRuns, JointSpreadTellsATravellingWaveFromJointsInUnison) {
   const test::ScratchDir scratch("spread");
   const fs::path& dir = scratch.path();
   // An evolved rolling gait (sidewinding experiment, seed 9): every joint the same angles.
-  std::ofstream(dir / "unison.xml") << "<genome><GenH><cos><time/></cos></GenH><GenV><sin><add><Pi/><time/></add></sin></GenV></genome>";
+  std::ofstream(dir / "unison.xml")
+      << "<genome><GenH><cos><time/></cos></GenH><GenV><sin><add><Pi/><time/></add></sin></GenV></genome>";
   const Config config = load_config();
   EXPECT_LT(joint_spread(config, (dir / "unison.xml").string()), 1e-12);
   // The shipped serpenoid: a wave of 0.8 rad per joint, amplitude 0.3 -> spread close to 2 x 0.3.

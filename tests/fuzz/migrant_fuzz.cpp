@@ -1,6 +1,7 @@
 // Fuzz target for dist/migration.h: one message of migrants as it arrives from another island over MPI
 // (genome XML texts separated by NUL bytes). At most --migrants texts are read; every one of them is
-// refused with a reason or accepted; an accepted one respects the receiving island's gp.max_depth and gp.max_nodes and writes back to itself.
+// refused with a reason or accepted; an accepted one respects the receiving island's gp.max_depth and gp.max_nodes and
+// writes back to itself.
 #include <cstddef>
 #include <cstdint>
 #include <string>

@@ -55,9 +55,7 @@ RunState sample_state() {
   return s;
 }
 
-void expect_same_result(const Score& a, const Score& b) {
-  EXPECT_EQ(to_json(a).dump(), to_json(b).dump());
-}
+void expect_same_result(const Score& a, const Score& b) { EXPECT_EQ(to_json(a).dump(), to_json(b).dump()); }
 
 TEST(GpCheckpoint, RoundTripsTheWholeState) {
   const RunState s = sample_state();

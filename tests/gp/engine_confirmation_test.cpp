@@ -31,9 +31,7 @@ struct FakeScoring {
       r.fitness = static_cast<double>(g.h.nodes.size() * 3 + g.v.nodes.size()) + draw(g);
       return r;
     };
-    e.pending = [](const Score& r) {
-      return r.trial.valid && r.fitness > 0 && !r.extra.contains("fitness_confirm");
-    };
+    e.pending = [](const Score& r) { return r.trial.valid && r.fitness > 0 && !r.extra.contains("fitness_confirm"); };
     auto count = confirms;
     e.confirm = [count](const Genome& g, const Score& first) {
       ++*count;
@@ -98,7 +96,8 @@ TEST(GpConfirmation, TheBestShareIsExactlyWhatConfirmingEveryGenomeGives) {
     const auto a = best_first(exact, share), b = best_first(lazy, share);
     ASSERT_EQ(a.size(), b.size());
     for (std::size_t i = 0; i < a.size(); ++i) {
-      EXPECT_TRUE(same(a[i], b[i])) << "seed " << seed << " place " << i << ": " << a[i].fitness << " vs " << b[i].fitness;
+      EXPECT_TRUE(same(a[i], b[i])) << "seed " << seed << " place " << i << ": " << a[i].fitness << " vs "
+                                    << b[i].fitness;
       EXPECT_TRUE(b[i].extra.contains("fitness_confirm"));
     }
     // Below the share, a pending score is the first trial's: an upper bound of its confirmed one.

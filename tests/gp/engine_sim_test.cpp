@@ -16,8 +16,10 @@ Config small_config() {
 
 RunState evolve(const Config& config, int threads) {
   RunState state = new_run(config.gp);
-  Engine engine(config.gp, [&](const Genome& g) { return tasks::scored_trial(config, g); }, threads);
-  engine.run(state, [](const RunState&, std::span<const Individual>) {}, [] { return false; });
+  Engine engine(
+      config.gp, [&](const Genome& g) { return tasks::scored_trial(config, g); }, threads);
+  engine.run(
+      state, [](const RunState&, std::span<const Individual>) {}, [] { return false; });
   return state;
 }
 

@@ -44,7 +44,8 @@ struct SizeFitness {
 RunState run_to_end(const GpParams& gp, Evaluator evaluator, int threads = 1) {
   RunState state = new_run(gp);
   Engine engine(gp, std::move(evaluator), threads);
-  EXPECT_TRUE(engine.run(state, [](const RunState&, std::span<const Individual>) {}, [] { return false; }));
+  EXPECT_TRUE(engine.run(
+      state, [](const RunState&, std::span<const Individual>) {}, [] { return false; }));
   return state;
 }
 
@@ -189,8 +190,7 @@ TEST(GpEngine, ElitismKeepsTheBestFromFalling) {
     r.fitness = static_cast<double>(std::hash<std::string>{}(canonical(g)) % 1000);
     return r;
   });
-  for (std::size_t i = 1; i < state.history.size(); ++i)
-    EXPECT_GE(state.history[i].best, state.history[i - 1].best);
+  for (std::size_t i = 1; i < state.history.size(); ++i) EXPECT_GE(state.history[i].best, state.history[i - 1].best);
 }
 
 // --- seeding -----------------------------------------------------------------------------------------

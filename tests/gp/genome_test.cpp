@@ -64,8 +64,8 @@ TEST(GenomeEval, NestedExample) {
   const Expr e = ex({n(Op::Sin), n(Op::Div), n(Op::Mul), n(Op::Time), n(Op::Pi), n(Op::SegmentId)});
   EXPECT_DOUBLE_EQ(evaluate_expression(e, 3, 4), std::sin(3 * kPi / 4));
   // (add (sin time) 0.5) - (mul ADF (cos segment_ID)) at time 1, segment 2, ADF 0.5.
-  const Expr f = ex({n(Op::Sub), n(Op::Add), n(Op::Sin), n(Op::Time), c(0.5), n(Op::Mul), n(Op::Adf),
-                     n(Op::Cos), n(Op::SegmentId)});
+  const Expr f = ex(
+      {n(Op::Sub), n(Op::Add), n(Op::Sin), n(Op::Time), c(0.5), n(Op::Mul), n(Op::Adf), n(Op::Cos), n(Op::SegmentId)});
   EXPECT_DOUBLE_EQ(evaluate_expression(f, 1, 2, 0.5), std::sin(1.0) + 0.5 - 0.5 * std::cos(2.0));
 }
 
@@ -193,8 +193,8 @@ TEST(GenomeStructure, WellFormed) {
 }
 
 TEST(GenomeText, TagsRoundTrip) {
-  for (const Op op : {Op::Sin, Op::Cos, Op::Add, Op::Sub, Op::Mul, Op::Div, Op::Time, Op::SegmentId, Op::Pi,
-                      Op::Const, Op::Adf}) {
+  for (const Op op :
+       {Op::Sin, Op::Cos, Op::Add, Op::Sub, Op::Mul, Op::Div, Op::Time, Op::SegmentId, Op::Pi, Op::Const, Op::Adf}) {
     EXPECT_EQ(op_from_tag(tag(op)), op);
   }
   EXPECT_EQ(tag(Op::SegmentId), "segment_ID");

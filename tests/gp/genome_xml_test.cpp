@@ -120,8 +120,7 @@ TEST_F(GenomeXml, ConstantsRoundTripBitForBit) {
     const Genome back = parse_genome_xml(genome_to_xml(g), "mem");
     ASSERT_EQ(std::bit_cast<std::uint64_t>(back.h.nodes[0].value), std::bit_cast<std::uint64_t>(values[k]))
         << values[k];
-    ASSERT_EQ(std::bit_cast<std::uint64_t>(back.v.nodes[1].value),
-              std::bit_cast<std::uint64_t>(values[k + 1]))
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(back.v.nodes[1].value), std::bit_cast<std::uint64_t>(values[k + 1]))
         << values[k + 1];
   }
 }
@@ -131,8 +130,7 @@ TEST_F(GenomeXml, OutputIsIndentedAndReadable) {
   EXPECT_NE(text.find("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<genome>\n"), std::string::npos) << text;
   EXPECT_NE(text.find("\n  <GenH>\n    <add>\n      <sin>\n        <time/>"), std::string::npos) << text;
   EXPECT_NE(text.find("<const value=\"0.5\"/>"), std::string::npos) << text;
-  EXPECT_NE(text.find("<meta name=\"example\" note=\"a &lt; b &amp; &quot;c&quot;\"/>"), std::string::npos)
-      << text;
+  EXPECT_NE(text.find("<meta name=\"example\" note=\"a &lt; b &amp; &quot;c&quot;\"/>"), std::string::npos) << text;
   EXPECT_EQ(parse_genome_xml(text, "mem"), example());  // meta is ignored by the reader
 }
 
@@ -211,8 +209,7 @@ TEST_F(GenomeXml, FixturesAreRejectedWithOneLineNamingFileAndLine) {
       {"unknown_function.xml", ":3: Element 'tan': This element is not expected. Expected is one of ( sin,"},
       {"nonnumeric_const.xml", ":3: Element 'const', attribute 'value': 'abc' is not a valid value"},
       {"nan_const.xml", ":3: Element 'const', attribute 'value': [facet 'maxInclusive'] The value 'NaN'"},
-      {"out_of_range_const.xml",
-       ":3: Element 'const', attribute 'value': [facet 'maxInclusive'] The value '3'"},
+      {"out_of_range_const.xml", ":3: Element 'const', attribute 'value': [facet 'maxInclusive'] The value '3'"},
       {"adf_in_genh.xml", ":3: Element 'ADF': This element is not expected."},
       {"missing_operand.xml", ":3: Element 'add': Missing child element(s)."},
   };

@@ -20,7 +20,9 @@ Score result(double fitness, bool valid = true) {
   return r;
 }
 
-Individual member(const Genome& g, double fitness, bool valid = true) { return {g, canonical(g), result(fitness, valid)}; }
+Individual member(const Genome& g, double fitness, bool valid = true) {
+  return {g, canonical(g), result(fitness, valid)};
+}
 
 Genome constant_genome(double c) {
   Genome g;
@@ -51,7 +53,7 @@ TEST(GpSelection, RankingIsStableAndElitesAreDistinct) {
                                        member(constant_genome(0.5), 50, false)};
   EXPECT_EQ(ranking(pop), (std::vector<std::size_t>{1, 2, 0, 3, 4}));
   EXPECT_EQ(elites(pop, 3), (std::vector<std::size_t>{1, 0, 3}));  // 2 is a copy of 1
-  EXPECT_EQ(elites(pop, 10).size(), 4u);                          // only 4 distinct genomes
+  EXPECT_EQ(elites(pop, 10).size(), 4u);                           // only 4 distinct genomes
 }
 
 struct GpBreed : ::testing::Test {

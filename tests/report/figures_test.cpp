@@ -58,9 +58,8 @@ TEST(ReportFigures, SnapshotSpacingIsAnOptionAndTheEndIsAlwaysDrawn) {
 
 TEST(ReportFigures, APostureIsSeenAlongTheBodyAndHasNoDirectionArrow) {
   const Config config = load_config();
-  const Recording still =
-      report::record_trial(config, gp::read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/motionless.xml"),
-                           "motionless.xml");
+  const Recording still = report::record_trial(
+      config, gp::read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/motionless.xml"), "motionless.xml");
   EXPECT_EQ(count_class(top_view_svg(still), "direction"), 0);
   EXPECT_NE(front_view_svg(still).find("Seen along +Y"), std::string::npos);
   EXPECT_EQ(count_class(top_view_svg(still), "snapshot"), 7);

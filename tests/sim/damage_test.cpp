@@ -6,8 +6,8 @@
 #include "core/damage_spec.h"
 #include "core/error.h"
 #include "gp/genome_xml.h"
-#include "sim/reference_gaits.h"
 #include "sim/ode/ode_scene.h"
+#include "sim/reference_gaits.h"
 #include "sim/scene_config.h"
 #include "sim/settle.h"
 #include "support/fixtures.h"
@@ -56,8 +56,8 @@ TEST(Damage, ADamagedJointExertsNoTorqueAndHangsUnderGravity) {
   HeadHeight healthy, damaged;
   tasks::scored_trial(load_config({}, {"trial.steps=40"}), lift, &healthy);
   tasks::scored_trial(load_config({}, {"trial.steps=40", "damage.spec=13"}), lift, &damaged);
-  EXPECT_GT(healthy.last, 0.2 + 0.1);         // the motor lifts the head
-  EXPECT_NEAR(damaged.last, 0.2, 1e-3);       // the limp joint lets it lie on the ground
+  EXPECT_GT(healthy.last, 0.2 + 0.1);    // the motor lifts the head
+  EXPECT_NEAR(damaged.last, 0.2, 1e-3);  // the limp joint lets it lie on the ground
 }
 
 // damage.mode = "frozen" (the sensitivity study's alternative reading): the joint is locked straight; the
@@ -74,7 +74,8 @@ TEST(Damage, AFrozenJointHoldsStraightWhateverIsCommanded) {
   // Frozen and limp differ on a moving gait: the frozen joint carries its neighbours' torque.
   const gp::Genome g = gp::read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/sidewinding.xml");
   const auto limp = tasks::scored_trial(load_config({}, {"damage.spec=k:4", "trial.steps=60"}), g);
-  const auto locked = tasks::scored_trial(load_config({}, {"damage.spec=k:4", "damage.mode=frozen", "trial.steps=60"}), g);
+  const auto locked =
+      tasks::scored_trial(load_config({}, {"damage.spec=k:4", "damage.mode=frozen", "trial.steps=60"}), g);
   EXPECT_TRUE(limp.trial.valid);
   EXPECT_TRUE(locked.trial.valid);
   EXPECT_NE(limp.trial.distance, locked.trial.distance);

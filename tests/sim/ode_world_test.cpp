@@ -55,7 +55,7 @@ TEST(World, OdeInternalErrorBecomesAnExceptionAndTheWorldCanBeDropped) {
     failed = true;
   }
   EXPECT_TRUE(failed);  // ODE's internal checks (on in Debian's build) catch the NaN inside the step
-  world.reset();       // a poisoned world is dropped without ODE's destructor assertions aborting
+  world.reset();        // a poisoned world is dropped without ODE's destructor assertions aborting
 }
 
 }  // namespace

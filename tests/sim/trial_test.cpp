@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <thread>
 #include <string>
+#include <thread>
 #include <tuple>
 
 #include "core/config.h"
@@ -59,7 +59,7 @@ TEST(Trial, FitnessIsNormalizedToTwoBodyLengths) {
   // The seed's definition: the whole trial, one trial (docs/TASKS.md).
   auto r = eval_file("sidewinding.xml", {"fitness.measure_from=0", "fitness.confirm_finer=0"});
   EXPECT_DOUBLE_EQ(r.fitness, 100.0 * r.trial.distance / 12.0);  // body length 15 x 0.4 = 6
-  EXPECT_DOUBLE_EQ(r.trial.velocity, r.trial.distance / 9.0);     // 180 steps x 50 ms
+  EXPECT_DOUBLE_EQ(r.trial.velocity, r.trial.distance / 9.0);    // 180 steps x 50 ms
 }
 
 TEST(Trial, TheShippedEvolvedGaitSidewindsFasterThanTheSerpenoidAtEveryStepSize) {
@@ -182,7 +182,8 @@ class MaxBend : public sim::FrameSink {
         b[k] = f.position[i + 2][k] - f.position[i + 1][k];
       }
       double dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-      double na = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]), nb = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
+      double na = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]),
+             nb = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
       max_angle = std::max(max_angle, std::acos(std::clamp(dot / (na * nb), -1.0, 1.0)));
     }
   }

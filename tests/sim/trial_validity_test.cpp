@@ -44,13 +44,15 @@ TEST(TrialValidity, TheAirborneRuleAloneFlagsALaunch) {
 TEST(TrialValidity, TheRiseRuleAloneFlagsALaunch) {
   // The same wave under a low rise bound and no airborne bound: only the rise rule can fire.
   auto wave = bounding_wave();
-  const auto r = sim::run_trial(load_config({}, {"validity.max_airborne_s=1000", "validity.max_com_rise_diameters=0.5"}), wave);
+  const auto r =
+      sim::run_trial(load_config({}, {"validity.max_airborne_s=1000", "validity.max_com_rise_diameters=0.5"}), wave);
   EXPECT_FALSE(r.valid);
   EXPECT_EQ(r.flags, std::vector<std::string>{"launch"});
   EXPECT_GT(r.max_com_rise, 0.5 * 0.4);
   EXPECT_LE(r.max_airborne_s, 1000.0);
   // Without either bound the same trial is valid: nothing else made it invalid.
-  const auto free = sim::run_trial(load_config({}, {"validity.max_airborne_s=1000", "validity.max_com_rise_diameters=1000"}), wave);
+  const auto free =
+      sim::run_trial(load_config({}, {"validity.max_airborne_s=1000", "validity.max_com_rise_diameters=1000"}), wave);
   EXPECT_TRUE(free.valid);
 }
 
@@ -68,7 +70,7 @@ TEST(TrialValidity, ALaunchedTrialEndsWhereItWasDecidedWithItsFullLengthResult) 
   EXPECT_EQ(a.velocity, b.velocity);
   EXPECT_EQ(a.max_airborne_s, b.max_airborne_s);
   EXPECT_EQ(seen_whole.frames, config.trial.steps + 1);  // a replay still sees the whole trial
-  EXPECT_LT(seen_early.frames, seen_whole.frames / 2);     // the launch comes early: most of the trial is saved
+  EXPECT_LT(seen_early.frames, seen_whole.frames / 2);   // the launch comes early: most of the trial is saved
 }
 
 // The evolved sidewinder (valid on flat ground) falls off the piles of boxes world 1 and hops off the
@@ -78,7 +80,8 @@ TEST(TrialValidity, InObstacleWorldsTheLaunchRuleIsJudgedOnFlatGround) {
   const gp::Genome g = gp::read_genome_file(kGenomes + "evolved_sidewinding.xml");
   for (const char* world : {"world.name=boxes", "world.name=pen"}) {
     const auto flat = tasks::scored_trial(load_config({}, {world, "physics.substeps=10"}), g);
-    const auto in_trial = tasks::scored_trial(load_config({}, {world, "physics.substeps=10", "validity.launch_world=trial"}), g);
+    const auto in_trial =
+        tasks::scored_trial(load_config({}, {world, "physics.substeps=10", "validity.launch_world=trial"}), g);
     EXPECT_TRUE(flat.trial.valid) << world;
     EXPECT_GT(flat.fitness, 0.0) << world;
     EXPECT_FALSE(in_trial.trial.valid) << world;
@@ -99,9 +102,9 @@ TEST(TrialValidity, AGaitThatLaunchesOnFlatGroundIsInvalidInEveryObstacleWorld) 
 TEST(TrialValidity, AnInvalidConfirmingTrialIsFlaggedConfirmFlag) {
   // Rugged world 2 with the launch rule in the trial, at 10 sub-steps: the evolved sidewinder's first
   // trial is valid, its confirming trial at 2x sub-steps launches.
-  const auto r = tasks::scored_trial(load_config({}, {"world.name=rugged", "world.seed=2", "physics.substeps=10",
-                                                  "validity.launch_world=trial"}),
-                                 gp::read_genome_file(kGenomes + "evolved_sidewinding.xml"));
+  const auto r = tasks::scored_trial(
+      load_config({}, {"world.name=rugged", "world.seed=2", "physics.substeps=10", "validity.launch_world=trial"}),
+      gp::read_genome_file(kGenomes + "evolved_sidewinding.xml"));
   EXPECT_FALSE(r.trial.valid);
   EXPECT_EQ(r.fitness, 0.0);
   EXPECT_EQ(r.trial.flags, std::vector<std::string>{"confirm:launch"});

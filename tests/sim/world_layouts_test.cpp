@@ -40,10 +40,10 @@ TEST(WorldLayout, TunnelWallsAreWhereTheConfigSays) {
     EXPECT_NEAR(right.position[0] - right.size[0] / 2, width * kD / 2, kEps);
     for (const Obstacle& w : walls) {
       EXPECT_FALSE(w.dynamic);
-      EXPECT_NEAR(w.size[0], 1.0 * kD, kEps);        // wall_thickness_diameters = 1
-      EXPECT_NEAR(w.size[1], 2 * 6.0, kEps);         // tunnel_length_bodies = 2, body length 6
-      EXPECT_NEAR(w.position[1], 2.8, kEps);         // centred on the body's centre of mass
-      EXPECT_NEAR(w.size[2], 1.0 * kD, kEps);        // tunnel_height_diameters = 1
+      EXPECT_NEAR(w.size[0], 1.0 * kD, kEps);  // wall_thickness_diameters = 1
+      EXPECT_NEAR(w.size[1], 2 * 6.0, kEps);   // tunnel_length_bodies = 2, body length 6
+      EXPECT_NEAR(w.position[1], 2.8, kEps);   // centred on the body's centre of mass
+      EXPECT_NEAR(w.size[2], 1.0 * kD, kEps);  // tunnel_height_diameters = 1
       EXPECT_NEAR(bottom(w), 0.0, kEps);
       EXPECT_EQ(w.orientation, (Quat{1, 0, 0, 0}));  // parallel to the long axis
     }
@@ -85,7 +85,8 @@ TEST(WorldLayout, RuggedHas200StaticObstaclesOfSizesInRange) {
     EXPECT_LE(std::abs(o.position[0]), 9.0);
     EXPECT_LE(std::abs(o.position[1] - 2.8), 9.0);
     const double reach = o.size[0] * std::sqrt(0.5);
-    EXPECT_FALSE(std::abs(o.position[0]) < kR + reach && o.position[1] > -kR - reach && o.position[1] < 29 * kR + reach);
+    EXPECT_FALSE(std::abs(o.position[0]) < kR + reach && o.position[1] > -kR - reach &&
+                 o.position[1] < 29 * kR + reach);
     smallest = std::min(smallest, o.size[0]);
     largest = std::max(largest, o.size[0]);
   }
@@ -155,7 +156,8 @@ TEST(WorldLayout, BuriedBodyStartsUnderBoxesAndWhereItLay) {
 TEST(WorldLayout, TheSameSeedBuildsTheSameWorldAndAnotherSeedAnother) {
   for (const char* world : {"rugged", "boxes", "burial"}) {
     auto layout = [&](int seed) {
-      return build_world_layout(load_config({}, {std::string("world.name=") + world, "world.seed=" + std::to_string(seed)}));
+      return build_world_layout(
+          load_config({}, {std::string("world.name=") + world, "world.seed=" + std::to_string(seed)}));
     };
     EXPECT_EQ(layout(1).obstacles, layout(1).obstacles) << world;
     EXPECT_NE(layout(1).obstacles, layout(2).obstacles) << world;

@@ -69,8 +69,7 @@ TEST(WorldTrial, BoxesPushedAroundAreBitIdenticalRunToRunAndAcrossThreads) {
   const auto reference = run(sets, &first);
   // The gait reaches the pile and moves boxes: the test is about dynamic obstacles.
   int moved = 0;
-  for (std::size_t i = 0; i < first.last.size(); ++i)
-    moved += first.last[i].position != first.all[i].position;
+  for (std::size_t i = 0; i < first.last.size(); ++i) moved += first.last[i].position != first.all[i].position;
   ASSERT_GT(moved, 0);
   Scenery again, a, b;
   EXPECT_TRUE(same(reference, run(sets, &again)));

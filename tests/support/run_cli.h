@@ -28,11 +28,11 @@ inline std::string slurp(const std::filesystem::path& p) {
 inline CliRun run_snakebot(const std::string& args) {
   static std::atomic<int> counter{0};
   namespace fs = std::filesystem;
-  const fs::path base = fs::temp_directory_path() /
-                        ("snakebot_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+  const fs::path base =
+      fs::temp_directory_path() / ("snakebot_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   const fs::path out = base.string() + ".out", err = base.string() + ".err";
-  const std::string cmd = std::string("'") + SNAKEBOT_BINARY + "' " + args + " </dev/null >'" + out.string() +
-                          "' 2>'" + err.string() + "'";
+  const std::string cmd =
+      std::string("'") + SNAKEBOT_BINARY + "' " + args + " </dev/null >'" + out.string() + "' 2>'" + err.string() + "'";
   CliRun r;
   const int raw = std::system(cmd.c_str());
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;

@@ -38,7 +38,8 @@ void expect_same(const std::vector<gp::Individual>& with, const std::vector<gp::
   }
 }
 
-std::vector<gp::Individual> score(const gp::Evaluator& e, const Config& config, const std::vector<gp::Genome>& genomes) {
+std::vector<gp::Individual> score(const gp::Evaluator& e, const Config& config,
+                                  const std::vector<gp::Genome>& genomes) {
   gp::Engine engine(config.gp, e, 2);
   gp::FitnessCache cache;
   int simulated = 0;
@@ -68,8 +69,8 @@ TEST(ScoringSavings, ShippedGenomesScoreTheSameInEveryWorld) {
     const Config config = load_config({}, {std::string("world.name=") + world, "trial.steps=40", "world.box_count=24",
                                            "world.settle_s=0.5", "world.rugged_count=60"});
     int invalid = 0;
-    expect_same(score(tasks::genome_evaluator(config), config, genomes), score(without_savings(config), config, genomes),
-                world, invalid);
+    expect_same(score(tasks::genome_evaluator(config), config, genomes),
+                score(without_savings(config), config, genomes), world, invalid);
   }
 }
 

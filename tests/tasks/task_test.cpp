@@ -95,7 +95,8 @@ TEST(Tasks, TheMeasuredPartStartsAtMeasureFromAndIsScaledToTheWholeTrial) {
   // second scores as if it kept up the second half's velocity for the whole trial: 2 units.
   for (const char* name : {"any", "forward"}) {
     auto task = make_task(load_config({}, {std::string("fitness.task=") + name, "fitness.measure_from=0.5"}));
-    for (int t = 0; t <= 180; ++t) task->frame(frame(t, {0, t <= 90 ? 2.8 + 3.0 * t / 90 : 5.8 + 1.0 * (t - 90) / 90, 0.2}));
+    for (int t = 0; t <= 180; ++t)
+      task->frame(frame(t, {0, t <= 90 ? 2.8 + 3.0 * t / 90 : 5.8 + 1.0 * (t - 90) / 90, 0.2}));
     const auto r = task->score(moved({0, 2.8, 0.2}, {0, 6.8, 0.2}));
     EXPECT_DOUBLE_EQ(r.fitness, 100.0 * 2 / 12) << name;
   }
@@ -180,7 +181,7 @@ TEST(Tasks, TheCoilThatWonUnderTheWholeTrialMeasureIsWorthLittleUnderTheDefaults
 TEST(Tasks, OnRealTrialsForwardPenalizesSidewindingAndHeadRewardsTheHandPosture) {
   const auto any = eval_file("sidewinding.xml", {}), forward = eval_file("sidewinding.xml", {"fitness.task=forward"});
   EXPECT_EQ(forward.trial.distance, any.trial.distance);  // the same trial...
-  EXPECT_LT(forward.fitness, 0.5 * any.fitness);  // ...mostly sideways, so worth little forward
+  EXPECT_LT(forward.fitness, 0.5 * any.fitness);          // ...mostly sideways, so worth little forward
 
   const auto head = eval_file("head.xml", {"fitness.task=head"});
   EXPECT_TRUE(head.trial.valid);
@@ -190,8 +191,8 @@ TEST(Tasks, OnRealTrialsForwardPenalizesSidewindingAndHeadRewardsTheHandPosture)
 }
 
 TEST(Tasks, TheTunnelTaskReportsItsVelocitiesOnARealTrial) {
-  const auto r = eval_file("sidewinding.xml",
-                           {"world.name=tunnel", "fitness.task=tunnel", "trial.steps=60", kWholeTrial, "fitness.confirm_finer=0"});
+  const auto r = eval_file("sidewinding.xml", {"world.name=tunnel", "fitness.task=tunnel", "trial.steps=60",
+                                               kWholeTrial, "fitness.confirm_finer=0"});
   ASSERT_TRUE(r.trial.valid);
   EXPECT_DOUBLE_EQ(r.fitness, 100.0 * std::abs(r.trial.com_end[1] - r.trial.com_start[1]) / 12);
   EXPECT_GT(r.extra.at("tunnel_inside_velocity"), 0.0);

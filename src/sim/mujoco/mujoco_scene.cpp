@@ -69,7 +69,9 @@ MujocoScene::MujocoScene(const SceneConfig& config, const std::vector<Obstacle>&
   for (int j : damaged) powered_[j] = 0;
   for (int j = 0; j < joints; ++j)
     for (const char* axis : {"h", "v"})
-      actuator_.push_back(powered_[j] && config.mujoco.servo != "constraint" ? id_of(m, mjOBJ_ACTUATOR, fmt::format("a{}{}", axis, j)) : -1);
+      actuator_.push_back(powered_[j] && config.mujoco.servo != "constraint"
+                              ? id_of(m, mjOBJ_ACTUATOR, fmt::format("a{}{}", axis, j))
+                              : -1);
   command_.assign(2 * joints, 0.0);
   velocity_actuators_ = config.mujoco.servo == "actuator";
   constraint_servo_ = config.mujoco.servo == "constraint";

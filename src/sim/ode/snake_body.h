@@ -11,8 +11,8 @@
 
 #include "core/config.h"
 #include "sim/obstacle.h"
-#include "sim/rest_pose.h"
 #include "sim/ode/world.h"
+#include "sim/rest_pose.h"
 
 namespace snakebot::sim::ode {
 

@@ -61,8 +61,8 @@ class World {
   const bool quick_;
   dWorldID world_ = nullptr;
   dSpaceID space_ = nullptr;
-  dSpaceID statics_ = nullptr;   // static obstacles
-  dSpaceID dynamics_ = nullptr;  // dynamic obstacles
+  dSpaceID statics_ = nullptr;      // static obstacles
+  dSpaceID dynamics_ = nullptr;     // dynamic obstacles
   std::vector<dGeomID> obstacles_;  // both kinds, in the order added
   dJointGroupID contacts_ = nullptr;
   dThreadingImplementationID threading_ = nullptr;

@@ -24,7 +24,7 @@ struct PileSpec {
   double y_min = 0, y_max = 0;  // the extent of the bottom layer along Y
   int base_cols = 1;
   int count = 0;
-  double edge = 0;    // cube edge
+  double edge = 0;  // cube edge
   double mass = 0;
   double base_z = 0;  // height of the bottom layer's underside
 };

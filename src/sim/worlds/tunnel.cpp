@@ -10,9 +10,14 @@ TunnelGeometry tunnel_geometry(const Config& config) {
   const auto& w = config.world;
   const double d = 2 * config.body.radius;
   const Vec3 c = rest_footprint(config.body).com;
-  const double half_width = w.tunnel_width_diameters * d / 2, half_length = w.tunnel_length_bodies * config.body.length() / 2;
-  return {c[0] - half_width, c[0] + half_width, c[1] - half_length, c[1] + half_length,
-          w.tunnel_height_diameters * d, w.wall_thickness_diameters * d};
+  const double half_width = w.tunnel_width_diameters * d / 2,
+               half_length = w.tunnel_length_bodies * config.body.length() / 2;
+  return {c[0] - half_width,
+          c[0] + half_width,
+          c[1] - half_length,
+          c[1] + half_length,
+          w.tunnel_height_diameters * d,
+          w.wall_thickness_diameters * d};
 }
 
 WorldLayout tunnel(const Config& config) {
