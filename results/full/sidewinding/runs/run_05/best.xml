@@ -1,23 +1,44 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <genome>
-  <meta seed="5" generation="0" fitness="18.643514942510645" valid="true" heading_deg="36.06642194548904"/>
+  <meta seed="5" generation="25" fitness="72.00377113203238" valid="true" heading_deg="87.4262246714698"/>
   <GenH>
-    <cos>
-      <div>
-        <const value="0.35524828678037146"/>
-        <Pi/>
-      </div>
-    </cos>
+    <add>
+      <sin>
+        <time/>
+      </sin>
+      <add>
+        <sin>
+          <time/>
+        </sin>
+        <sin>
+          <cos>
+            <time/>
+          </cos>
+        </sin>
+      </add>
+    </add>
   </GenH>
   <GenV>
-    <sub>
-      <add>
-        <ADF/>
-        <const value="0.20828430842721501"/>
-      </add>
+    <mul>
       <cos>
         <time/>
       </cos>
-    </sub>
+      <cos>
+        <div>
+          <sin>
+            <sin>
+              <mul>
+                <segment_ID/>
+                <segment_ID/>
+              </mul>
+            </sin>
+          </sin>
+          <mul>
+            <time/>
+            <const value="0.641676966375714"/>
+          </mul>
+        </div>
+      </cos>
+    </mul>
   </GenV>
 </genome>
