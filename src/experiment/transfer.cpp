@@ -61,7 +61,7 @@ void transfer_experiment(const ExperimentOptions& o, const Config&, Summary& s) 
     jobs.push_back({i, true, home});
     jobs.push_back({i, false, engine_config(o, gaits[i], other_engine(home.physics.engine))});
   }
-  std::vector<std::function<sim::TrialResult()>> trials;
+  std::vector<std::function<gp::Score()>> trials;
   for (const auto& j : jobs)
     trials.push_back([&j, &genomes] { return tasks::scored_trial(j.config, genomes[j.gait]); });
   const auto results = run_trials(trials, o.threads);
@@ -77,14 +77,16 @@ void transfer_experiment(const ExperimentOptions& o, const Config&, Summary& s) 
   std::vector<double> heading_change;
   int home_sidewinders = 0, still_sidewinding = 0, same_kind = 0, scored = 0;
   for (std::size_t i = 0; i < gaits.size(); ++i) {
-    const sim::TrialResult& h = results[2 * i];
-    const sim::TrialResult& x = results[2 * i + 1];
+    const gp::Score& hs = results[2 * i];
+    const gp::Score& xs = results[2 * i + 1];
+    const sim::TrialResult& h = hs.trial;
+    const sim::TrialResult& x = xs.trial;
     const std::string hk = kind(h, spread[i]), xk = kind(x, spread[i]);
-    const bool moves = h.valid && h.fitness >= kMovingFitness;
+    const bool moves = h.valid && hs.fitness >= kMovingFitness;
     std::string kept_cell = "n/a", change_cell = "n/a";
     if (moves) {
       ++scored;
-      kept.push_back(100.0 * x.fitness / h.fitness);
+      kept.push_back(100.0 * xs.fitness / hs.fitness);
       kept_cell = fixed(kept.back(), 1);
       if (x.valid) {
         // The change of direction, in (-180, 180]: headings are measured from the body's rest axis.
@@ -98,9 +100,9 @@ void transfer_experiment(const ExperimentOptions& o, const Config&, Summary& s) 
         still_sidewinding += xk == "sidewinding";
       }
     }
-    t.rows.push_back({gaits[i].name, home_engine[i], fixed(h.fitness, 3), fixed(x.fitness, 3), kept_cell,
+    t.rows.push_back({gaits[i].name, home_engine[i], fixed(hs.fitness, 3), fixed(xs.fitness, 3), kept_cell,
                       fixed(h.velocity, 4), fixed(x.velocity, 4), fixed(h.heading_deg, 1), fixed(x.heading_deg, 1),
-                      change_cell, hk, xk, fixed(spread[i], 3), fixed(std::min(h.fitness, x.fitness), 3)});
+                      change_cell, hk, xk, fixed(spread[i], 3), fixed(std::min(hs.fitness, xs.fitness), 3)});
   }
   if (scored == 0) throw UserError(fmt::format("--from {}: none of its gaits moves in its own engine", o.from));
 

@@ -68,11 +68,13 @@ TEST(Trial, TheShippedEvolvedGaitSidewindsFasterThanTheSerpenoidAtEveryStepSize)
   const auto evolved = eval_file("evolved_sidewinding.xml");
   const auto finer = eval_file("evolved_sidewinding.xml", {"physics.substeps=40", "fitness.confirm_finer=0"});
   const auto serpenoid = eval_file("sidewinding.xml");
+  const auto serpenoid_finer = eval_file("sidewinding.xml", {"physics.substeps=40", "fitness.confirm_finer=0"});
   ASSERT_TRUE(evolved.trial.valid);
   EXPECT_NEAR(evolved.fitness, 87.06, 0.01);
   EXPECT_GT(evolved.trial.heading_deg, 60.0);
   EXPECT_NEAR(finer.fitness, evolved.fitness, 0.1 * evolved.fitness);
-  EXPECT_GT(evolved.fitness, serpenoid.fitness);
+  EXPECT_GT(evolved.fitness, serpenoid.fitness);      // at the default step
+  EXPECT_GT(finer.fitness, serpenoid_finer.fitness);  // and at 4x finer
 }
 
 TEST(Trial, TwoEvaluationsAreBitIdentical) {
