@@ -5,9 +5,8 @@
 // tests (tasks/task_test.cpp, the trial and world tests) — only that the docs say what the code gives:
 //   README.md "Shipped genomes"; docs/TASKS.md "The shipped genomes under each task", its head posture
 //   and its whole-trial figure; docs/RESULTS.md "The gaits at the defaults"; docs/WORLDS.md "The shipped
-//   sidewinder in each world" (world seed 1; not its burial row, whose 80 settling boxes cost 15-30 s a
-//   trial — ScoringSavings.ShippedGenomesScoreTheSameInEveryWorld runs it; nor the seeds 2-5 means or the
-//   wall times).
+//   sidewinder in each world" (world seed 1, every row; the burial row's 80 settling boxes cost 15-30 s;
+//   not the seeds 2-5 means or the wall times).
 // Measured 2026-12-15 with the defaults of configs/default.toml (physics.substeps = 5). One ctest case per
 // command, a trial or two each.
 #include <fmt/format.h>
@@ -74,6 +73,8 @@ const std::vector<DocumentedCommand>& documented() {
        {{"fitness", 2, "53.97"}, {"distance", 3, "6.477"}, {"heading_deg", 1, "72.6"}}},
       {"world_boxes", "docs/WORLDS.md", "sidewinding.xml --world boxes" + kWorldsTable,
        {{"fitness", 2, "11.12"}, {"distance", 3, "1.334"}, {"heading_deg", 1, "9.9"}}},
+      {"world_burial", "docs/WORLDS.md", "sidewinding.xml --world burial" + kWorldsTable,
+       {{"fitness", 2, "9.73"}, {"distance", 3, "1.168"}, {"heading_deg", 1, "6.9"}}},
       {"world_rugged", "docs/WORLDS.md", "sidewinding.xml --world rugged" + kWorldsTable,
        {{"fitness", 2, "35.26"}, {"distance", 3, "4.231"}, {"heading_deg", 1, "75.8"}}},
       {"world_pen", "docs/WORLDS.md", "sidewinding.xml --world pen" + kWorldsTable,
