@@ -135,19 +135,19 @@ const std::vector<Experiment>& experiments() {
   // A table in columns, kept as written:
   // clang-format off
   static const std::vector<Experiment> all = {
-      // name          evolves takes_runs from      owned_keys                       world_seeds grid_levels search
-      {"sidewinding",  true,   true,      Refused,  {},                              false,      true,       false, sidewinding_experiment, {}},
-      {"forward",      true,   true,      Optional, {"fitness.task"},                false,      false,      false, forward_experiment, {}},
-      {"tunnel",       true,   true,      Optional, {"fitness.task", "world.name"},  false,      false,      false, tunnel_experiment, {}},
-      {"head",         true,   true,      Refused,  {"fitness.task"},                false,      false,      false, head_experiment, {}},
-      {"robustness",   false,  false,     Required, {"fitness.task", "world.name"},  true,       false,      false, robustness_experiment, {}},
-      {"adaptation",   false,  true,      Required, {"fitness.task", "damage.spec"}, false,      false,      false, adaptation_experiment, {}},
-      {"serpenoid",    false,  false,     Refused,  {},                              false,      true,       true,  serpenoid_experiment, {}},
+      // name          evolves takes_runs from      owned_keys                       world_seeds grid_levels search run, adopts, owned_sets
+      {"sidewinding",  true,   true,      Refused,  {},                              false,      true,       false, sidewinding_experiment, {}, {}},
+      {"forward",      true,   true,      Optional, {"fitness.task"},                false,      false,      false, forward_experiment, {}, {}},
+      {"tunnel",       true,   true,      Optional, {"fitness.task", "world.name"},  false,      false,      false, tunnel_experiment, {}, {}},
+      {"head",         true,   true,      Refused,  {"fitness.task"},                false,      false,      false, head_experiment, {}, {}},
+      {"robustness",   false,  false,     Required, {"fitness.task", "world.name"},  true,       false,      false, robustness_experiment, {}, {}},
+      {"adaptation",   false,  true,      Required, {"fitness.task", "damage.spec"}, false,      false,      false, adaptation_experiment, {}, {}},
+      {"serpenoid",    false,  false,     Refused,  {},                              false,      true,       true,  serpenoid_experiment, {}, {}},
       {"transfer",     false,  false,     Required, {},                              false,      false,      false, transfer_experiment, {},
        {"physics.engine"}},
       {"paper",        false,  false,     Refused,  {"fitness.task", "world.name", "damage.spec"},
                                                                                       true,       true,       false, paper_experiment,
-       {"sidewinding", "robustness", "adaptation", "forward", "tunnel", "head", "serpenoid", "paper.html"}},
+       {"sidewinding", "robustness", "adaptation", "forward", "tunnel", "head", "serpenoid", "paper.html"}, {}},
   };
   // clang-format on
   return all;

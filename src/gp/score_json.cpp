@@ -16,7 +16,8 @@ Score score_from_json(const nlohmann::ordered_json& j) {
   nlohmann::ordered_json trial = j;
   trial.erase("fitness");
   trial.erase("extra");
-  Score s{sim::trial_result_from_json(trial)};  // which rejects the keys neither knows
+  Score s;
+  s.trial = sim::trial_result_from_json(trial);  // which rejects the keys neither knows
   const JsonRow row(j);
   row.read("fitness", s.fitness);
   row.read("extra", s.extra);
