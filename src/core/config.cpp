@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -216,7 +217,9 @@ const Field* find_field(const std::string& path) {
 using Sources = std::map<std::string, std::string>;
 
 // Applies every leaf of `table` (two levels: [section] key = value) to `config`.
-void apply_table(Config& config, const toml::table& table, const std::string& where, Sources& sources) {
+// With `keep`, a key for which keep(path) is false is checked but not applied.
+void apply_table(Config& config, const toml::table& table, const std::string& where, Sources& sources,
+                 const std::function<bool(const std::string&)>& keep = {}) {
   for (const auto& [section, node] : table) {
     const auto* sub = node.as_table();
     if (!sub) throw UserError(fmt::format("{}: {}: unknown key (expected a [section])", where, section.str()));
@@ -224,6 +227,11 @@ void apply_table(Config& config, const toml::table& table, const std::string& wh
       std::string path = fmt::format("{}.{}", section.str(), key.str());
       const Field* f = find_field(path);
       if (!f) throw UserError(fmt::format("{}: {}: unknown key", where, path));
+      if (keep && !keep(path)) {
+        Config scratch;  // still checked, so a bad value in a recorded text is an error all the same
+        f->set(scratch, value, where);
+        continue;
+      }
       f->set(config, value, where);
       sources[path] = where;
     }
@@ -247,30 +255,37 @@ const std::vector<std::string>& ode_only_keys() {
   return keys;
 }
 
-void check_engine_keys(const Config& c, const Sources& sources) {
+// Whether `engine` reads the key `path`: the ODE-only keys and mujoco.* belong to one engine each, every
+// other key to both.
+bool engine_reads(const std::string& engine, const std::string& path) {
+  if (path.rfind("mujoco.", 0) == 0) return engine == "mujoco";
+  if (std::find(ode_only_keys().begin(), ode_only_keys().end(), path) != ode_only_keys().end())
+    return engine == "ode";
+  return true;
+}
+
+const Config& default_config() {
   static const Config defaults = [] {
     Config d;
     Sources ignored;
     apply_table(d, parse_toml(embedded::default_config_toml, "default.toml"), "default.toml", ignored);
     return d;
   }();
-  const auto differs = [&](const std::string& key) {
-    const Field* f = find_field(key);
-    return f->get(c) != f->get(defaults);
-  };
+  return defaults;
+}
+
+void check_engine_keys(const Config& c, const Sources& sources) {
   for (const Field& f : fields()) {
-    const bool ode_only = std::find(ode_only_keys().begin(), ode_only_keys().end(), f.path) != ode_only_keys().end();
-    const bool mujoco_only = f.path.rfind("mujoco.", 0) == 0;
-    if (c.physics.engine == "mujoco" && ode_only && differs(f.path))
+    if (engine_reads(c.physics.engine, f.path) || f.get(c) == f.get(default_config())) continue;
+    if (c.physics.engine == "mujoco")
       throw UserError(
           fmt::format("{}: {}: {} is an ODE setting; physics.engine \"mujoco\" cannot honour it "
                       "(its contacts are set by mujoco.*)",
                       sources.at(f.path), f.path, f.get(c)));
-    if (c.physics.engine == "ode" && mujoco_only && differs(f.path))
-      throw UserError(
-          fmt::format("{}: {}: {} is a MuJoCo setting; physics.engine \"ode\" cannot honour it "
-                      "(set physics.engine = \"mujoco\")",
-                      sources.at(f.path), f.path, f.get(c)));
+    throw UserError(
+        fmt::format("{}: {}: {} is a MuJoCo setting; physics.engine \"ode\" cannot honour it "
+                    "(set physics.engine = \"mujoco\")",
+                    sources.at(f.path), f.path, f.get(c)));
   }
 }
 
@@ -339,8 +354,18 @@ Config load_config_texts(const std::vector<ConfigText>& texts, const std::vector
   Sources sources;
   apply_table(config, parse_toml(embedded::default_config_toml, "default.toml"), "default.toml", sources);
   std::string last_source = "default.toml";
-  for (const auto& [where, text] : texts) {
-    apply_table(config, parse_toml(text, where), where, sources);
+  std::set<std::string> recorded;  // the `where` of every recorded text
+  for (const auto& [where, text, is_recorded] : texts) {
+    const toml::table table = parse_toml(text, where);
+    if (is_recorded) {
+      // What the recording engine did not read carries no information (and may be a default of its
+      // time): it is not applied.
+      const std::string engine = table["physics"]["engine"].value_or(config.physics.engine);
+      apply_table(config, table, where, sources, [&](const std::string& path) { return engine_reads(engine, path); });
+      recorded.insert(where);
+    } else {
+      apply_table(config, table, where, sources);
+    }
     last_source = where;
   }
   for (const auto& ov : overrides) {
@@ -369,13 +394,23 @@ Config load_config_texts(const std::vector<ConfigText>& texts, const std::vector
     sources[flag.path] = where;
     last_source = where;
   }
+  // A recorded text of one engine scored under the other (experiment transfer): its keys the final engine
+  // does not read go back to their defaults instead of being refused.
+  for (const Field& f : fields()) {
+    if (engine_reads(config.physics.engine, f.path) || !recorded.count(sources[f.path])) continue;
+    toml::table t = toml::parse("v = " + f.get(default_config()));
+    f.set(config, *t.get("v"), "default.toml");
+    sources[f.path] = "default.toml";
+  }
   check_consistency(config, last_source, sources);
   return config;
 }
 
 Config config_from_toml(const std::string& text, const std::string& where) {
-  return load_config_texts({{where, text}});
+  return load_config_texts({{where, text, true}});
 }
+
+Config load_recorded_config(const std::string& path) { return config_from_toml(read_file(path), path); }
 
 std::string to_toml(const Config& config) {
   std::string out =
@@ -383,6 +418,7 @@ std::string to_toml(const Config& config) {
       "0.1.0).\n";
   std::string section;
   for (const auto& f : fields()) {
+    if (!engine_reads(config.physics.engine, f.path)) continue;  // the other engine's keys: not used
     auto dot = f.path.find('.');
     std::string s = f.path.substr(0, dot);
     if (s != section) {

@@ -178,17 +178,26 @@ Config load_config(const std::vector<std::string>& files = {}, const std::vector
 struct ConfigText {
   std::string where;
   std::string text;
+  // A text Snakebot wrote (to_toml: a run's config.toml, a checkpoint's config): only the keys of the
+  // engine it names are read, and those the final engine does not read fall back to their defaults, so a
+  // run recorded before a default of the other engine changed still reads as what it was.
+  bool recorded = false;
 };
 
 // load_config for texts in memory: the defaults, then `texts` in order, then `overrides` and `flags`.
 Config load_config_texts(const std::vector<ConfigText>& texts, const std::vector<std::string>& overrides = {},
                          const std::vector<FlagValue>& flags = {});
 
-// The defaults overlaid with one TOML text (e.g. a run's saved config.toml), named `where` in errors. A text
-// written before a key existed reads that key's default, so older runs still compare equal to new ones.
+// The defaults overlaid with one recorded TOML text (a run's saved config.toml; see ConfigText::recorded),
+// named `where` in errors. A text written before a key existed reads that key's default, so older runs still
+// compare equal to new ones.
 Config config_from_toml(const std::string& text, const std::string& where);
 
-// Every value of `config` as TOML, for DIR/config.toml; load_config({that file}) gives `config` back.
+// config_from_toml of the file `path` (a run's config.toml).
+Config load_recorded_config(const std::string& path);
+
+// Every value of `config` its engine reads, as TOML, for DIR/config.toml (the other engine's keys are left
+// out: the run did not use them); load_config({that file}) gives `config` back.
 std::string to_toml(const Config& config);
 
 }  // namespace snakebot

@@ -101,7 +101,7 @@ ArchipelagoDirectory ArchipelagoDirectory::open(const std::string& dir, Archipel
   if (record.stopped)
     throw UserError(fmt::format("{}: the island run already finished at generation {} ({}); nothing to resume", dir,
                                 record.history.back().generation, gp::name(*record.stopped)));
-  return ArchipelagoDirectory(dir, load_config({dir + "/config.toml"}));
+  return ArchipelagoDirectory(dir, load_recorded_config(dir + "/config.toml"));
 }
 
 void ArchipelagoDirectory::record_islands(const ArchipelagoRecord& record, const std::vector<IslandReport>& reports,

@@ -159,7 +159,7 @@ std::string best_gait_block(const std::string& dir, const SectionText& s, const 
   if (s.gait_figures.empty()) return "";
   const std::optional<std::string> run = best_run(dir, s, summary);
   if (!run || !fs::exists(*run + "/best.xml")) return "";
-  const Config config = load_config({*run + "/config.toml"});
+  const Config config = load_recorded_config(*run + "/config.toml");
   const report::Recording recording =
       report::record_trial(config, gp::read_genome_file(*run + "/best.xml"), *run + "/best.xml");
   std::string figures;

@@ -45,7 +45,7 @@ bool finished(const std::string& dir) {
     if (!fs::exists(checkpoint)) return false;
     const gp::Checkpoint c = gp::read_checkpoint(checkpoint);
     if (!c.state.stopped) return false;
-    gp::write_stopped_record(dir, gp::describe(*c.state.stopped, load_config({dir + "/config.toml"}).gp),
+    gp::write_stopped_record(dir, gp::describe(*c.state.stopped, load_recorded_config(dir + "/config.toml").gp),
                              c.state.history.back().generation);
   }
   if (!fs::exists(dir + "/report.html")) report::write_run_report(dir);
@@ -87,7 +87,7 @@ double joint_spread(const Config& config, const std::string& genome_path) {
 RunRecord read_run(const std::string& dir) {
   RunRecord r;
   r.dir = dir;
-  const Config config = load_config({dir + "/config.toml"});
+  const Config config = load_recorded_config(dir + "/config.toml");
   r.seed = config.gp.seed;
   try {
     const nlohmann::json best = read_json(dir + "/best.json");
@@ -116,7 +116,7 @@ RunRecord read_run(const std::string& dir) {
 
 RunRecord read_and_recheck_run(const std::string& dir) {
   RunRecord r = read_run(dir);
-  const Config config = load_config({dir + "/config.toml"});
+  const Config config = load_recorded_config(dir + "/config.toml");
   r.fine_step_fitness = fine_step_fitness(config, dir + "/best.xml");
   r.joint_spread_rad = joint_spread(config, dir + "/best.xml");
   r.cs_loop = report::central_segment_loop(

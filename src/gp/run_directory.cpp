@@ -76,7 +76,7 @@ RunDirectory RunDirectory::resume(const std::string& dir, RunState& state) {
                     "generation)",
                     dir));
   Checkpoint c = read_checkpoint(checkpoint_path);
-  Config config = load_config({dir + "/" + kConfig});
+  Config config = load_recorded_config(dir + "/" + kConfig);
   // Compared as values: a checkpoint written before a config key existed reads that key's default, so a
   // run (a campaign's) continues across versions that only add options.
   if (to_toml(config) != to_toml(config_from_toml(c.config_toml, checkpoint_path)))

@@ -73,7 +73,7 @@ void write_run_report(const std::string& run_dir) {
 
   const History history = read_history_csv(history_path);
   const std::vector<double> best = history.numbers("best"), generation = history.numbers("generation");
-  const Config config = load_config({config_path});
+  const Config config = load_recorded_config(config_path);
   const gp::Genome genome = gp::read_genome_file(best_path);
 
   const Recording recording = record_trial(config, genome, best_path);

@@ -13,7 +13,7 @@ class AnyDirection : public Task {
   explicit AnyDirection(const Config& config) : Task(config), body_length_(config.body.length()) {}
   gp::Score score(const sim::TrialResult& trial) const override {
     const sim::Vec3 d = measured_displacement(trial);
-    return {trial, per_two_body_lengths(body_length_, std::hypot(d[0], d[1]))};
+    return {trial, per_two_body_lengths(body_length_, std::hypot(d[0], d[1])), {}};
   }
 
  private:

@@ -63,7 +63,7 @@ gp::Score run_and_score(const Config& config, sim::Controller& controller, sim::
   std::unique_ptr<Task> task = make_task(config);
   Tee tee(*task, sink);
   const sim::TrialResult trial = run_judged(config, controller, &tee, options, after);
-  if (!trial.valid) return {trial};  // not scored: fitness 0, no task figures
+  if (!trial.valid) return {trial, 0, {}};  // not scored: fitness 0, no task figures
   return task->score(trial);
 }
 

@@ -12,7 +12,7 @@ class Forward : public Task {
  public:
   explicit Forward(const Config& config) : Task(config), body_length_(config.body.length()) {}
   gp::Score score(const sim::TrialResult& trial) const override {
-    return {trial, per_two_body_lengths(body_length_, std::abs(measured_displacement(trial)[1]))};
+    return {trial, per_two_body_lengths(body_length_, std::abs(measured_displacement(trial)[1])), {}};
   }
 
  private:

@@ -22,7 +22,7 @@ void HeadElevation::watch(const sim::Frame& f) {
 
 gp::Score HeadElevation::score(const sim::TrialResult& trial) const {
   const double elevation = count_ > 0 ? sum_ / count_ : 0;
-  gp::Score r{trial, std::max(0.0, 100.0 * (elevation - drift_weight_ * trial.distance) / target_)};
+  gp::Score r{trial, std::max(0.0, 100.0 * (elevation - drift_weight_ * trial.distance) / target_), {}};
   r.extra["head_elevation_diameters"] = elevation / (2 * radius_);
   r.extra["head_elevation_pct_length"] = 100.0 * elevation / body_length_;
   r.extra["head_drift"] = trial.distance;

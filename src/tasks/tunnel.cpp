@@ -11,7 +11,7 @@ Tunnel::Tunnel(const Config& config)
       tunnel_(sim::worlds::tunnel_geometry(config)) {}
 
 gp::Score Tunnel::score(const sim::TrialResult& trial) const {
-  gp::Score r{trial, per_two_body_lengths(body_length_, std::abs(measured_displacement(trial)[1]))};
+  gp::Score r{trial, per_two_body_lengths(body_length_, std::abs(measured_displacement(trial)[1])), {}};
   if (com_.size() < 2) return r;
   const std::size_t last = com_.size() - 1;
   std::size_t exit = last + 1;  // none

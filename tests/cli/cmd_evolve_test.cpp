@@ -230,6 +230,23 @@ TEST_F(GpEvolveCli, ARunFromBeforeANewConfigKeyResumes) {
   expect_same_run(whole, older);
 }
 
+// An ODE run recorded while a MuJoCo default was different (the campaign's runs carry mujoco.servo =
+// "explicit", the default before the constraint servo) resumes: the key was never read by its engine.
+TEST_F(GpEvolveCli, AnOdeRunRecordedUnderAnOldMujocoDefaultResumes) {
+  const fs::path whole = base / "whole", older = base / "old_mujoco_default";
+  ASSERT_EQ(run(small_run(whole)).status, 0);
+  const Child k = start(small_run(older), {{"SNAKEBOT_TEST_KILL_BEFORE_CHECKPOINT", "1"}});
+  EXPECT_EQ(wait(k).status, -SIGKILL);
+  const std::string old_section = "\n[mujoco]\nservo = \"explicit\"\n";
+  std::ofstream(older / "config.toml", std::ios::app) << old_section;
+  nlohmann::json checkpoint = nlohmann::json::parse(slurp(older / "checkpoint.json"));
+  checkpoint["config_toml"] = checkpoint.at("config_toml").get<std::string>() + old_section;
+  std::ofstream(older / "checkpoint.json") << checkpoint.dump();
+  const Finished r = run({"--resume", older.string(), "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  expect_same_run(whole, older);
+}
+
 TEST_F(GpEvolveCli, ProgressLinesAndPreset) {
   const fs::path dir = base / "progress";
   const Finished f = run({"--preset", "sidewinding", "--set", "gp.population=6", "--set", "gp.generations=1", "--set",

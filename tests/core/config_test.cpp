@@ -114,6 +114,49 @@ TEST(Config, TextWithoutANewerKeyReadsThatKeysDefault) {
   }
 }
 
+// A run's config.toml records what its engine read. An ODE run recorded before a MuJoCo default changed
+// (mujoco.servo was "explicit" until the constraint servo) carries that old default; it was never read, so
+// the run still reads as today's configuration and can continue, while the same key set by a user under
+// ODE is still refused.
+TEST(Config, ARecordedRunReadsOnlyWhatItsEngineRead) {
+  const Config c = load_config({}, {"gp.seed=5"});
+  const std::string old_run = to_toml(c) + "\n[mujoco]\nservo = \"explicit\"\nservo_gain = 7.0\n";
+  EXPECT_EQ(to_toml(config_from_toml(old_run, "config.toml")), to_toml(c));
+  const fs::path file = write_temp("old_run.toml", old_run);
+  EXPECT_EQ(to_toml(load_recorded_config(file.string())), to_toml(c));
+  EXPECT_NE(error_of({file.string()}, {}).find("mujoco.servo"), std::string::npos);  // not recorded: refused
+  // A bad value in a key the engine did not read is still an error.
+  EXPECT_THROW(config_from_toml(to_toml(c) + "\n[mujoco]\nservo = \"spring\"\n", "config.toml"), UserError);
+}
+
+// Transfer scores a recorded gait under the other engine: the other engine's keys take today's defaults
+// (what the run recorded for them was never used), and the run's own engine's keys no longer apply.
+TEST(Config, ARecordedRunScoredUnderTheOtherEngineTakesThatEnginesDefaults) {
+  const Config defaults = load_config();
+  const std::string ode_run =
+      to_toml(load_config({}, {"contact.damping=1234.5"})) + "\n[mujoco]\nservo = \"explicit\"\n";
+  const Config in_mujoco = load_config_texts({{"config.toml", ode_run, true}}, {"physics.engine=\"mujoco\""});
+  EXPECT_EQ(in_mujoco.mujoco.servo, defaults.mujoco.servo);
+  EXPECT_DOUBLE_EQ(in_mujoco.contact.damping, defaults.contact.damping);
+
+  const std::string mujoco_run = to_toml(
+      load_config({}, {"physics.engine=\"mujoco\"", "mujoco.servo=\"explicit\"", "mujoco.servo_gain=30"}));
+  const Config in_ode = load_config_texts({{"config.toml", mujoco_run, true}}, {"physics.engine=\"ode\""});
+  EXPECT_EQ(in_ode.mujoco.servo, defaults.mujoco.servo);
+  EXPECT_DOUBLE_EQ(in_ode.mujoco.servo_gain, defaults.mujoco.servo_gain);
+  // Not recorded, the same text is a user's file, and its MuJoCo keys under ODE are refused.
+  EXPECT_THROW(load_config_texts({{"mine.toml", mujoco_run}}, {"physics.engine=\"ode\""}), UserError);
+}
+
+TEST(Config, TheDumpHoldsOnlyTheKeysItsEngineReads) {
+  const std::string ode = to_toml(load_config());
+  EXPECT_EQ(ode.find("[mujoco]"), std::string::npos) << ode;
+  EXPECT_NE(ode.find("erp = "), std::string::npos);
+  const std::string mujoco = to_toml(load_config({}, {"physics.engine=\"mujoco\""}));
+  EXPECT_NE(mujoco.find("[mujoco]"), std::string::npos);
+  EXPECT_EQ(mujoco.find("erp = "), std::string::npos) << mujoco;
+}
+
 }  // namespace
 }  // namespace snakebot
 
@@ -135,7 +178,10 @@ std::set<std::string> keys_of(const toml::table& t) {
 // Every key of the shipped defaults is a config field and every field has a shipped default.
 TEST(Config, EmbeddedDefaultsDefineExactlyTheFields) {
   auto shipped = keys_of(toml::parse(embedded::default_config_toml));
+  // Each dump holds its engine's keys; the two together hold every field.
   auto dumped = keys_of(toml::parse(to_toml(load_config())));
+  for (const auto& key : keys_of(toml::parse(to_toml(load_config({}, {"physics.engine=\"mujoco\""})))))
+    dumped.insert(key);
   EXPECT_EQ(shipped, dumped);
 }
 
