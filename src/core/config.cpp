@@ -203,6 +203,10 @@ const std::vector<Field>& fields() {
       int_field("gp.max_depth", &C::gp, &GpParams::max_depth, 1, 60),
       int_field("gp.max_nodes", &C::gp, &GpParams::max_nodes, 1, kMaxExpressionNodes),
       int_field("gp.seed", &C::gp, &GpParams::seed, 0, std::numeric_limits<int64_t>::max()),
+      real_field("gp.constant_mutation_ratio", &C::gp, &GpParams::constant_mutation_ratio, 0, 1),
+      real_field("gp.constant_sigma", &C::gp, &GpParams::constant_sigma, 1e-6, 2),
+      int_field("gp.local_search_every", &C::gp, &GpParams::local_search_every, 0, 1000),
+      int_field("gp.local_search_trials", &C::gp, &GpParams::local_search_trials, 1, 10000),
   };
   return all;
 }

@@ -140,6 +140,11 @@ struct GpParams {  // seed Table 1
   int max_depth{};
   int max_nodes{};
   long long seed{};
+  // Beyond Table 1 (issue 16, docs/GP.md "Beyond Table 1"): 0 turns each off, which is the seed's GP.
+  double constant_mutation_ratio{};  // per offspring: one constant moved by a Gaussian step
+  double constant_sigma{};           // that step's standard deviation (constants live in [0, 2])
+  int local_search_every{};          // every N generations, a (1+λ) search on the best genome's constants
+  int local_search_trials{};         // λ: the trials of one such search
 };
 
 struct Config {

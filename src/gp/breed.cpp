@@ -21,6 +21,9 @@ std::vector<Genome> breed(Rng& rng, const GpParams& gp, std::span<const Individu
     }
     // New subtrees are as deep as the initial trees at most, so mutation explores at the scale of generation 0.
     if (rng.chance(gp.mutation_ratio)) child = mutate(rng, child, limits, gp.init_max_depth);
+    // Off by default, and then no draw is made, so the seed's GP is bit for bit what it was.
+    if (gp.constant_mutation_ratio > 0 && rng.chance(gp.constant_mutation_ratio))
+      child = perturb_constant(rng, child, gp.constant_sigma);
     next.push_back(std::move(child));
   }
   return next;

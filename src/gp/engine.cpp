@@ -7,6 +7,7 @@
 #include <unordered_set>
 
 #include "gp/breed.h"
+#include "gp/operators.h"
 #include "gp/selection.h"
 #include "gp/tree_gen.h"
 
@@ -89,11 +90,30 @@ int Engine::confirm(const std::vector<std::pair<std::string, const Genome*>>& ke
   }
 }
 
+int Engine::local_search(RunState& state, std::vector<Individual>& pop) {
+  if (gp_.local_search_every <= 0 || state.generation % gp_.local_search_every != 0) return 0;
+  const std::vector<std::size_t> order = ranking(pop);
+  const Individual& parent = pop[order.front()];
+  if (constant_count(parent.genome) == 0) return 0;
+  std::vector<Genome> candidates;
+  candidates.reserve(static_cast<std::size_t>(gp_.local_search_trials));
+  for (int k = 0; k < gp_.local_search_trials; ++k)
+    candidates.push_back(perturb_constants(state.rng, parent.genome, gp_.constant_sigma));
+  int simulated = 0;
+  const std::vector<Individual> scored = evaluate_population(candidates, state.cache, simulated);
+  const Individual& child = scored[ranking(scored).front()];
+  // Lamarckian: a better child takes the place of the generation's worst member, so that selection and
+  // elitism see it as one of the population.
+  if (better(child.result, parent.result)) pop[order.back()] = child;
+  return simulated;
+}
+
 bool Engine::run(RunState& state, const Observer& observer, const std::function<bool()>& stop_requested) {
   while (!state.stopped) {
     const auto start = std::chrono::steady_clock::now();
     int simulated = 0;
-    const std::vector<Individual> pop = evaluate_population(state.population, state.cache, simulated);
+    std::vector<Individual> pop = evaluate_population(state.population, state.cache, simulated);
+    const int searched = local_search(state, pop);
     const std::size_t best = ranking(pop).front();
     if (!state.best || better(pop[best].result, state.best->result)) {
       state.best = pop[best];
@@ -103,6 +123,7 @@ bool Engine::run(RunState& state, const Observer& observer, const std::function<
       ++state.stale;
     }
     GenerationStats stats = summarize(state.generation, pop, best, simulated);
+    stats.evaluations += searched;  // every trial the generation cost; cache_hits stays the population's
     state.stopped = termination(gp_, state.generation, state.best->result, state.stale);
     if (!state.stopped) {
       state.population = breed(state.rng, gp_, pop);

@@ -59,6 +59,12 @@ class Engine {
                                               int& simulated, int* confirmed = nullptr);
 
  private:
+  // The (1+λ) search of docs/GP.md "Beyond Table 1", when gp.local_search_every says this generation has
+  // one: λ = gp.local_search_trials copies of the best member with every constant moved (sigma
+  // gp.constant_sigma), scored like the population; the best copy, if better than its parent, replaces the
+  // worst member of `pop`. Returns the trials it simulated.
+  int local_search(RunState& state, std::vector<Individual>& pop);
+
   // Runs the confirming trials of evaluate_population() over the distinct genomes `keys` (first occurrence first).
   int confirm(const std::vector<std::pair<std::string, const Genome*>>& keys, FitnessCache& cache);
 

@@ -1,6 +1,7 @@
 #include "gp/operators.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "gp/tree_gen.h"
@@ -89,6 +90,38 @@ Genome mutate(Rng& rng, const Genome& g, const TreeLimits& limits, int subtree_d
   const Expr fresh = random_tree(rng, at.gene, spec);
   Genome child = g;
   child.gene(at.gene) = replace_subtree(e, at.index, fresh, 0);
+  return child;
+}
+
+int constant_count(const Genome& g) {
+  int n = 0;
+  for (const Expr* e : {&g.h, &g.v})
+    for (const Node& node : e->nodes) n += node.op == Op::Const;
+  return n;
+}
+
+double reflect_into_constant_range(double x) {
+  // Reflection at 0 and at 2 is a triangle wave of period 4.
+  const double y = std::fmod(std::abs(x), 4.0);
+  return y > 2.0 ? 4.0 - y : y;
+}
+
+Genome perturb_constant(Rng& rng, const Genome& g, double sigma) {
+  const int n = constant_count(g);
+  if (n == 0) return g;
+  std::uint64_t k = rng.below(static_cast<std::uint64_t>(n));
+  Genome child = g;
+  for (Expr* e : {&child.h, &child.v})
+    for (Node& node : e->nodes)
+      if (node.op == Op::Const && k-- == 0) node.value = reflect_into_constant_range(node.value + sigma * rng.normal());
+  return child;
+}
+
+Genome perturb_constants(Rng& rng, const Genome& g, double sigma) {
+  Genome child = g;
+  for (Expr* e : {&child.h, &child.v})
+    for (Node& node : e->nodes)
+      if (node.op == Op::Const) node.value = reflect_into_constant_range(node.value + sigma * rng.normal());
   return child;
 }
 

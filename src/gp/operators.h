@@ -44,4 +44,13 @@ Genome crossover(Rng& rng, const Genome& a, const Genome& b, const TreeLimits& l
 // small enough that the expression stays within the limits; that always fits, so it never fails.
 Genome mutate(Rng& rng, const Genome& g, const TreeLimits& limits, int subtree_depth);
 
+// Constant mutation (docs/GP.md "Beyond Table 1"): the structure kept, constants moved by Gaussian steps of
+// standard deviation `sigma`, reflected back into the grammar's range [0, 2]. perturb_constant moves one
+// constant (uniform over both expressions), perturb_constants every one. A genome without constants is
+// returned unchanged and draws nothing.
+int constant_count(const Genome& g);
+double reflect_into_constant_range(double x);
+Genome perturb_constant(Rng& rng, const Genome& g, double sigma);
+Genome perturb_constants(Rng& rng, const Genome& g, double sigma);
+
 }  // namespace snakebot::gp

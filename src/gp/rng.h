@@ -18,6 +18,8 @@ class Rng {
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform01(); }
   std::uint64_t below(std::uint64_t n);              // uniform integer in [0, n), unbiased; n > 0
   bool chance(double p) { return uniform01() < p; }  // true with probability p
+  // A standard normal draw (Box–Muller from two uniform draws, nothing kept between calls).
+  double normal();
 
   // The complete state as text ("xoshiro256** " + four hex words), for checkpoints; from_state reads it
   // back and throws std::invalid_argument for anything else.

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -191,6 +192,71 @@ TEST(GpEngine, ElitismKeepsTheBestFromFalling) {
     return r;
   });
   for (std::size_t i = 1; i < state.history.size(); ++i) EXPECT_GE(state.history[i].best, state.history[i - 1].best);
+}
+
+// --- beyond Table 1: constant mutation and the (1+lambda) search ---------------------------------------
+
+// Fitness peaks where the genome's first constant is 1.3; a genome without constants scores 0.
+Score constant_near(const Genome& g) {
+  Score r;
+  for (const Expr* e : {&g.h, &g.v})
+    for (const Node& n : e->nodes)
+      if (n.op == Op::Const) {
+        r.fitness = 100 - 50 * std::abs(n.value - 1.3);
+        return r;
+      }
+  return r;
+}
+
+TEST(GpEngine, TheDefaultsAreTheSeedsGpAndDrawNothingMore) {
+  GpParams gp = small_gp();
+  gp.generations = 4;
+  EXPECT_EQ(gp.constant_mutation_ratio, 0.0);
+  EXPECT_EQ(gp.local_search_every, 0);
+  const RunState seed = run_to_end(gp, constant_near);
+  gp.constant_sigma = 1.5;  // has no effect while both extensions are off
+  gp.local_search_trials = 7;
+  const RunState again = run_to_end(gp, constant_near);
+  EXPECT_EQ(seed.population, again.population);
+  EXPECT_EQ(seed.rng, again.rng);
+}
+
+TEST(GpEngine, LocalSearchTunesTheBestGenomesConstantsAndCountsItsTrials) {
+  GpParams gp = small_gp();
+  gp.generations = 6;
+  gp.mutation_ratio = 0;
+  const RunState plain = run_to_end(gp, constant_near);
+  gp.local_search_every = 2;
+  gp.local_search_trials = 15;
+  gp.constant_sigma = 0.2;
+  const RunState searched = run_to_end(gp, constant_near, 1);
+  EXPECT_GT(searched.best->result.fitness, plain.best->result.fitness);
+  // Generations 0, 2, 4 have a search: their rows count its trials beyond the population's.
+  for (const GenerationStats& row : searched.history) {
+    const int beyond_population = row.cache_hits + row.evaluations - gp.population;
+    if (row.generation % 2 == 0) {
+      EXPECT_GT(beyond_population, 0) << row.generation;
+      EXPECT_LE(beyond_population, 15) << row.generation;
+    } else {
+      EXPECT_EQ(beyond_population, 0) << row.generation;
+    }
+  }
+  // The same run on two threads, bit for bit.
+  const RunState two = run_to_end(gp, constant_near, 2);
+  EXPECT_EQ(searched.population, two.population);
+  EXPECT_EQ(searched.rng, two.rng);
+  EXPECT_EQ(searched.best->genome, two.best->genome);
+}
+
+TEST(GpEngine, ConstantMutationClimbsAConstantLandscape) {
+  GpParams gp = small_gp();
+  gp.generations = 10;
+  gp.mutation_ratio = 0;
+  const RunState plain = run_to_end(gp, constant_near);
+  gp.constant_mutation_ratio = 0.5;
+  gp.constant_sigma = 0.1;
+  const RunState mutated = run_to_end(gp, constant_near);
+  EXPECT_GT(mutated.best->result.fitness, plain.best->result.fitness);
 }
 
 // --- seeding -----------------------------------------------------------------------------------------

@@ -206,5 +206,66 @@ TEST(GpOperators, NodeDepth) {
   EXPECT_EQ(node_depth(e, 3), 2);
 }
 
+TEST(GpOperators, ReflectionKeepsConstantsInTheGrammarsRange) {
+  EXPECT_DOUBLE_EQ(reflect_into_constant_range(0.5), 0.5);
+  EXPECT_DOUBLE_EQ(reflect_into_constant_range(-0.25), 0.25);
+  EXPECT_DOUBLE_EQ(reflect_into_constant_range(2.25), 1.75);
+  EXPECT_DOUBLE_EQ(reflect_into_constant_range(4.5), 0.5);
+  EXPECT_DOUBLE_EQ(reflect_into_constant_range(-2.5), 1.5);
+  EXPECT_DOUBLE_EQ(reflect_into_constant_range(2.0), 2.0);
+}
+
+// Constant mutation keeps the structure: the same ops in the same order, only constants moved, and
+// every child still a well-formed genome the schema accepts.
+TEST(GpOperators, ConstantMutationMovesOnlyConstantsAndStaysInRange) {
+  Pool pool(17, 200);
+  const TreeLimits limits{17, 200};
+  int moved_one = 0, with_constants = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Genome parent = pool.any();
+    const Genome one = perturb_constant(pool.rng, parent, 0.5);
+    const Genome all = perturb_constants(pool.rng, parent, 0.5);
+    expect_valid_child(one, limits);
+    expect_valid_child(all, limits);
+    int changed_one = 0, changed_all = 0;
+    for (const Gene g : {Gene::H, Gene::V}) {
+      const auto& p = parent.gene(g).nodes;
+      ASSERT_EQ(one.gene(g).nodes.size(), p.size());
+      ASSERT_EQ(all.gene(g).nodes.size(), p.size());
+      for (std::size_t k = 0; k < p.size(); ++k) {
+        ASSERT_EQ(one.gene(g).nodes[k].op, p[k].op);
+        ASSERT_EQ(all.gene(g).nodes[k].op, p[k].op);
+        if (p[k].op != Op::Const) {
+          ASSERT_EQ(one.gene(g).nodes[k].value, p[k].value);
+          continue;
+        }
+        changed_one += one.gene(g).nodes[k].value != p[k].value;
+        changed_all += all.gene(g).nodes[k].value != p[k].value;
+      }
+    }
+    if (constant_count(parent) == 0) {
+      EXPECT_EQ(one, parent);
+      EXPECT_EQ(all, parent);
+      continue;
+    }
+    ++with_constants;
+    EXPECT_LE(changed_one, 1);
+    moved_one += changed_one;
+    EXPECT_EQ(changed_all, constant_count(parent));
+  }
+  EXPECT_GT(with_constants, 500);
+  EXPECT_EQ(moved_one, with_constants);
+}
+
+TEST(GpOperators, ConstantMutationOfAGenomeWithoutConstantsDrawsNothing) {
+  Genome g;
+  g.h.nodes = {Node{Op::Sin}, Node{Op::Time}};
+  g.v.nodes = {Node{Op::Adf}};
+  Rng rng(4), untouched(4);
+  EXPECT_EQ(perturb_constant(rng, g, 0.1), g);
+  EXPECT_EQ(perturb_constants(rng, g, 0.1), g);
+  EXPECT_EQ(rng, untouched);
+}
+
 }  // namespace
 }  // namespace snakebot::gp

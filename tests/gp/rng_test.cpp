@@ -3,6 +3,8 @@
 // state that round-trips through its text (the checkpoint depends on it).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <array>
 #include <stdexcept>
 
@@ -83,6 +85,25 @@ TEST(GpRng, ChanceMatchesItsProbability) {
   EXPECT_NEAR(hits, 10000, 500);
   EXPECT_FALSE(Rng(3).chance(0.0));
   EXPECT_TRUE(Rng(3).chance(1.0));
+}
+
+TEST(GpRng, NormalDrawsHaveMeanZeroAndUnitVariance) {
+  Rng rng(5);
+  double sum = 0, sum2 = 0;
+  int beyond_two = 0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    const double x = rng.normal();
+    ASSERT_TRUE(std::isfinite(x));
+    sum += x;
+    sum2 += x * x;
+    beyond_two += std::abs(x) > 2 ? 1 : 0;
+  }
+  EXPECT_NEAR(sum / n, 0.0, 0.01);
+  EXPECT_NEAR(sum2 / n, 1.0, 0.01);
+  EXPECT_NEAR(static_cast<double>(beyond_two) / n, 0.0455, 0.002);  // P(|x| > 2) of a standard normal
+  Rng a(9), b(9);
+  EXPECT_EQ(a.normal(), b.normal());
 }
 
 }  // namespace
