@@ -186,6 +186,7 @@ const std::vector<Field>& fields() {
       choice_field("fitness.task", &C::fitness, &FitnessParams::task, {"any", "forward", "tunnel", "head"}),
       int_field("fitness.confirm_finer", &C::fitness, &FitnessParams::confirm_finer, 0, 16),
       real_field("fitness.confirm_top", &C::fitness, &FitnessParams::confirm_top, 0, 1),
+      choice_field("fitness.confirm_engine", &C::fitness, &FitnessParams::confirm_engine, {"same", "other"}),
       real_field("fitness.measure_from", &C::fitness, &FitnessParams::measure_from, 0, 0.9),
       real_field("fitness.head_window", &C::fitness, &FitnessParams::head_window, 0.01, 1),
       real_field("fitness.head_target_diameters", &C::fitness, &FitnessParams::head_target_diameters, 0.01, 1000),
@@ -259,13 +260,19 @@ const std::vector<std::string>& ode_only_keys() {
   return keys;
 }
 
-// Whether `engine` reads the key `path`: the ODE-only keys and mujoco.* belong to one engine each, every
-// other key to both.
-bool engine_reads(const std::string& engine, const std::string& path) {
+// Whether a configuration of physics.engine `engine` and fitness.confirm_engine `confirm_engine` reads the
+// key `path`: the ODE-only keys and mujoco.* belong to one engine each, every other key to both; a
+// confirming trial in the other engine reads both engines' keys.
+bool engine_reads(const std::string& engine, const std::string& confirm_engine, const std::string& path) {
+  if (confirm_engine == "other") return true;
   if (path.rfind("mujoco.", 0) == 0) return engine == "mujoco";
   if (std::find(ode_only_keys().begin(), ode_only_keys().end(), path) != ode_only_keys().end())
     return engine == "ode";
   return true;
+}
+
+bool engine_reads(const Config& c, const std::string& path) {
+  return engine_reads(c.physics.engine, c.fitness.confirm_engine, path);
 }
 
 const Config& default_config() {
@@ -280,7 +287,7 @@ const Config& default_config() {
 
 void check_engine_keys(const Config& c, const Sources& sources) {
   for (const Field& f : fields()) {
-    if (engine_reads(c.physics.engine, f.path) || f.get(c) == f.get(default_config())) continue;
+    if (engine_reads(c, f.path) || f.get(c) == f.get(default_config())) continue;
     if (c.physics.engine == "mujoco")
       throw UserError(
           fmt::format("{}: {}: {} is an ODE setting; physics.engine \"mujoco\" cannot honour it "
@@ -297,8 +304,14 @@ void check_consistency(const Config& c, const std::string& where, const Sources&
   check_engine_keys(c, sources);
   // MuJoCo silently stiffens no constraint beyond a time constant of two steps (its "refsafe"): a shorter
   // one would not be the contact asked for.
-  if (c.physics.engine == "mujoco") {
-    const double step = mujoco_step_seconds(c);
+  if (c.fitness.confirm_engine == "other" && c.fitness.confirm_finer == 0)
+    throw UserError(fmt::format("{}: fitness.confirm_engine \"other\" needs a confirming trial "
+                                "(fitness.confirm_finer >= 1; 1 = the same sub-steps)",
+                                sources.at("fitness.confirm_engine")));
+  if (c.physics.engine == "mujoco" || c.fitness.confirm_engine == "other") {
+    // The MuJoCo step of the trials MuJoCo runs: the first ones, or the confirming ones at
+    // confirm_finer x the sub-steps.
+    const double step = mujoco_step_seconds(c) / (c.physics.engine == "mujoco" ? 1 : c.fitness.confirm_finer);
     const std::pair<const char*, double> constants[] = {{"mujoco.contact_timeconst", c.mujoco.contact_timeconst},
                                                         {"mujoco.limit_timeconst", c.mujoco.limit_timeconst},
                                                         {"mujoco.servo_timeconst", c.mujoco.servo_timeconst}};
@@ -365,7 +378,9 @@ Config load_config_texts(const std::vector<ConfigText>& texts, const std::vector
       // What the recording engine did not read carries no information (and may be a default of its
       // time): it is not applied.
       const std::string engine = table["physics"]["engine"].value_or(config.physics.engine);
-      apply_table(config, table, where, sources, [&](const std::string& path) { return engine_reads(engine, path); });
+      const std::string confirm = table["fitness"]["confirm_engine"].value_or(config.fitness.confirm_engine);
+      apply_table(config, table, where, sources,
+                  [&](const std::string& path) { return engine_reads(engine, confirm, path); });
       recorded.insert(where);
     } else {
       apply_table(config, table, where, sources);
@@ -401,7 +416,7 @@ Config load_config_texts(const std::vector<ConfigText>& texts, const std::vector
   // A recorded text of one engine scored under the other (experiment transfer): its keys the final engine
   // does not read go back to their defaults instead of being refused.
   for (const Field& f : fields()) {
-    if (engine_reads(config.physics.engine, f.path) || !recorded.count(sources[f.path])) continue;
+    if (engine_reads(config, f.path) || !recorded.count(sources[f.path])) continue;
     toml::table t = toml::parse("v = " + f.get(default_config()));
     f.set(config, *t.get("v"), "default.toml");
     sources[f.path] = "default.toml";
@@ -422,7 +437,7 @@ std::string to_toml(const Config& config) {
       "0.1.0).\n";
   std::string section;
   for (const auto& f : fields()) {
-    if (!engine_reads(config.physics.engine, f.path)) continue;  // the other engine's keys: not used
+    if (!engine_reads(config, f.path)) continue;  // the other engine's keys: not used
     auto dot = f.path.find('.');
     std::string s = f.path.substr(0, dot);
     if (s != section) {
@@ -433,6 +448,8 @@ std::string to_toml(const Config& config) {
   }
   return out;
 }
+
+std::string other_engine(const std::string& engine) { return engine == "ode" ? "mujoco" : "ode"; }
 
 double mujoco_step_seconds(const Config& c) { return c.trial.control_dt() / c.physics.substeps / c.mujoco.inner_steps; }
 

@@ -121,6 +121,7 @@ struct FitnessParams {
   double measure_from{};           // any/forward/tunnel: displacement counted from this fraction of the trial
   int confirm_finer{};             // the confirming trial's sub-steps = this x physics.substeps; 0 = none
   double confirm_top{};            // evolution: the share of a generation, from the best, confirmed exactly
+  std::string confirm_engine;      // "same" physics.engine, or "other": the confirming trial in the other engine
   double head_window{};            // head: the final fraction of the trial the elevation is averaged over
   double head_target_diameters{};  // head: the elevation that scores 100 (seed: ~3 diameters)
   double head_drift_weight{};      // head: fitness lost per unit of centre-of-mass drift, relative to elevation
@@ -161,6 +162,9 @@ struct Config {
   FitnessParams fitness;
   GpParams gp;
 };
+
+// "mujoco" for "ode" and "ode" for "mujoco" (fitness.confirm_engine = "other", experiment transfer).
+std::string other_engine(const std::string& engine);
 
 // The MuJoCo step (s): one physics sub-step divided by mujoco.inner_steps.
 double mujoco_step_seconds(const Config& config);

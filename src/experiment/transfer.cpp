@@ -19,8 +19,6 @@
 namespace snakebot::experiment {
 namespace {
 
-const char* other_engine(const std::string& engine) { return engine == "ode" ? "mujoco" : "ode"; }
-
 // The gait's own run configuration (when it has one), the experiment's --config files and --set values,
 // then the engine (unless empty: the one the gait was evolved in).
 Config engine_config(const ExperimentOptions& o, const Gait& g, const std::string& engine) {

@@ -81,6 +81,7 @@ gp::Score confirmed(const Config& config, sim::Controller& controller, gp::Score
   if (!confirmation_pending(config, result)) return result;
   Config finer = config;
   finer.physics.substeps *= config.fitness.confirm_finer;
+  if (config.fitness.confirm_engine == "other") finer.physics.engine = other_engine(config.physics.engine);
   const gp::Score confirm = run_and_score(finer, controller, nullptr, {});
   result.extra["fitness_first"] = result.fitness;
   result.extra["fitness_confirm"] = confirm.fitness;

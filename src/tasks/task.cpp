@@ -47,7 +47,11 @@ std::string fitness_scope(const Config& config) {
     part = fmt::format("displacement from {:.0f} % of the trial on, scaled to a whole trial", 100 * f.measure_from);
   else
     part = "the whole trial";
-  if (f.confirm_finer > 0)
+  if (f.confirm_finer > 0 && f.confirm_engine == "other")
+    part += fmt::format(", the lower of {} at {} sub-steps and {} at {}", config.physics.engine,
+                        config.physics.substeps, other_engine(config.physics.engine),
+                        config.physics.substeps * f.confirm_finer);
+  else if (f.confirm_finer > 0)
     part += fmt::format(", the lower of {} and {} sub-steps", config.physics.substeps,
                         config.physics.substeps * f.confirm_finer);
   return part;

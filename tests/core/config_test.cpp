@@ -157,6 +157,18 @@ TEST(Config, TheDumpHoldsOnlyTheKeysItsEngineReads) {
   EXPECT_EQ(mujoco.find("erp = "), std::string::npos) << mujoco;
 }
 
+// A confirming trial in the other engine reads both engines' keys: they are written, and may be set.
+TEST(Config, AConfirmingTrialInTheOtherEngineReadsBothEnginesKeys) {
+  const Config c = load_config({}, {"fitness.confirm_engine=other", "mujoco.servo_gain=30", "contact.damping=1234.5"});
+  const std::string text = to_toml(c);
+  EXPECT_NE(text.find("[mujoco]"), std::string::npos);
+  EXPECT_NE(text.find("erp = "), std::string::npos);
+  EXPECT_EQ(to_toml(config_from_toml(text, "config.toml")), text);
+  EXPECT_NE(error_of({}, {"fitness.confirm_engine=other", "fitness.confirm_finer=0"}).find("fitness.confirm_engine"),
+            std::string::npos);
+  EXPECT_NE(error_of({}, {"fitness.confirm_engine=both"}).find("fitness.confirm_engine"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace snakebot
 

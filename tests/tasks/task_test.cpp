@@ -166,6 +166,31 @@ TEST(Tasks, TheConfirmingTrialKeepsTheLowerFitnessAndBothFigures) {
   EXPECT_TRUE(single.extra.empty());
 }
 
+// fitness.confirm_engine = "other": the confirming trial is the same genome's trial in the other engine at
+// confirm_finer x the sub-steps, in both directions; the result still describes the first trial.
+TEST(Tasks, TheConfirmingTrialCanRunInTheOtherEngine) {
+  const std::vector<std::string> short_trial = {"trial.steps=60"};
+  for (const std::string engine : {"ode", "mujoco"}) {
+    const std::string other = engine == "ode" ? "mujoco" : "ode";
+    auto sets = [&](std::vector<std::string> more) {
+      more.insert(more.end(), short_trial.begin(), short_trial.end());
+      return more;
+    };
+    const auto first = eval_file("sidewinding.xml", sets({"physics.engine=" + engine, "fitness.confirm_finer=0"}));
+    const auto in_other = eval_file("sidewinding.xml", sets({"physics.engine=" + other, "fitness.confirm_finer=0"}));
+    const auto confirmed = eval_file("sidewinding.xml", sets({"physics.engine=" + engine, "fitness.confirm_finer=1",
+                                                              "fitness.confirm_engine=other"}));
+    ASSERT_TRUE(first.trial.valid && in_other.trial.valid) << engine;
+    EXPECT_NE(first.fitness, in_other.fitness) << engine;  // two simulators, two numbers
+    EXPECT_EQ(confirmed.extra.at("fitness_first"), first.fitness) << engine;
+    EXPECT_EQ(confirmed.extra.at("fitness_confirm"), in_other.fitness) << engine;
+    EXPECT_EQ(confirmed.fitness, std::min(first.fitness, in_other.fitness)) << engine;
+    EXPECT_EQ(confirmed.trial.distance, first.trial.distance) << engine;
+  }
+  EXPECT_NE(fitness_scope(load_config({}, {"fitness.confirm_finer=1", "fitness.confirm_engine=other"})).find("mujoco"),
+            std::string::npos);
+}
+
 TEST(Tasks, TheCoilThatWonUnderTheWholeTrialMeasureIsWorthLittleUnderTheDefaults) {
   const auto coil = gp::read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/tests/data/coil_posture.xml");
   // The physics of that run: 10 sub-steps, the default then.
