@@ -39,12 +39,16 @@ double SerpenoidSearch::tuned_score() const {
 }
 
 const std::vector<SerpenoidRange>& serpenoid_ranges() {
-  // Wide enough that the tuned gait is not on an edge (issue 12): the old grid's best sat at amp_v 0.6,
-  // omega_t 0.4 and omega_s 1.2, its upper bounds. Amplitudes stop below the joints' +-50 deg (0.87 rad).
-  static const std::vector<SerpenoidRange> ranges = {{"amp_h", 0.1, 0.8},
-                                                     {"amp_v", 0.1, 0.8},
-                                                     {"omega_t", 0.1, 0.7},
-                                                     {"omega_s", 0.4, 2.0},
+  // Wide enough that no edge of the grid is an edge of the box only (issue 12): the grid before this one
+  // ([0.1, 0.8], [0.1, 0.7], [0.4, 2.0]) had its best at amp 0.8, omega_t 0.7, omega_s 2.0, on four upper
+  // bounds. Now every upper bound is one of the model's: amplitudes just below the joints' +-50 deg stops
+  // (0.873 rad, beyond which the stops clip the wave), omega_s = pi rad/joint (beyond it a wave aliases
+  // to the mirrored one of 2 pi - omega_s), omega_t = pi/2 rad/step (a period of 4 control steps; the
+  // servo's 10 rad/s cap flattens faster waves), phase = pi (the other half mirrors the travel).
+  static const std::vector<SerpenoidRange> ranges = {{"amp_h", 0.1, 0.85},
+                                                     {"amp_v", 0.1, 0.85},
+                                                     {"omega_t", 0.1, std::numbers::pi / 2},
+                                                     {"omega_s", 0.4, std::numbers::pi},
                                                      {"phase", 0, std::numbers::pi}};
   return ranges;
 }
@@ -71,12 +75,22 @@ std::vector<std::string> on_grid_edge(const sim::SerpenoidParams& p, int levels)
   return edges;
 }
 
+namespace {
+
+// A frequency as a genome term: the constant itself, or, beyond the schema's constants (within [0, 2]), a
+// multiple of Pi. {} prints a double in its shortest round-trip form, so a constant is exactly the value.
+std::string frequency_xml(double omega) {
+  if (omega <= 2.0) return fmt::format("<const value=\"{}\"/>", omega);
+  return fmt::format("<mul><const value=\"{}\"/><Pi/></mul>", omega / std::numbers::pi);
+}
+
+}  // namespace
+
 std::string serpenoid_genome_xml(const sim::SerpenoidParams& p) {
-  // {} prints a double in its shortest round-trip form, so the genome holds exactly these parameters; the
-  // phase is written as a multiple of Pi because the schema keeps constants within [-2, 2].
-  const std::string wave =
-      fmt::format("<add><mul><const value=\"{}\"/><time/></mul><mul><const value=\"{}\"/><segment_ID/></mul></add>",
-                  p.omega_t, p.omega_s);
+  // The genome holds exactly these parameters where they fit the schema's constants; the phase (up to pi)
+  // is always written as a multiple of Pi, a frequency only above 2.
+  const std::string wave = fmt::format("<add><mul>{}<time/></mul><mul>{}<segment_ID/></mul></add>",
+                                       frequency_xml(p.omega_t), frequency_xml(p.omega_s));
   return fmt::format(
       "<genome>\n  <GenH><mul><const value=\"{}\"/><sin>{}</sin></mul></GenH>\n"
       "  <GenV><mul><const value=\"{}\"/><sin><add>{}<mul><const value=\"{}\"/><Pi/></mul></add></sin></mul></GenV>\n"

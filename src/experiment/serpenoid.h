@@ -30,8 +30,8 @@ struct SerpenoidSearch {
   double tuned_score() const;        // min(fitness, fine_step_fitness) of the tuned gait
 };
 
-// `levels` values per parameter, evenly spaced over serpenoid_ranges(): amp_h, amp_v in [0.1, 0.8] rad,
-// omega_t in [0.1, 0.7] rad/step, omega_s in [0.4, 2.0] rad/joint, phase in [0, pi] (one level: the middle
+// `levels` values per parameter, evenly spaced over serpenoid_ranges(): amp_h, amp_v in [0.1, 0.85] rad,
+// omega_t in [0.1, pi/2] rad/step, omega_s in [0.4, pi] rad/joint, phase in [0, pi] (one level: the middle
 // of each range). The grid's range of each parameter, in the order of sim::SerpenoidParams.
 struct SerpenoidRange {
   const char* name;

@@ -63,15 +63,18 @@ OptimizerSeedRun run_seed(const Config& config, const OptimizerSettings& setting
 int default_optimizer_trials(const Config& config) { return config.gp.population * (config.gp.generations + 1); }
 
 std::vector<SerpenoidRange> optimizer_bounds(const Config& config) {
-  // Amplitudes up to the joint stops (a larger one is clipped by them, so it is no new gait) and within
-  // the genome schema's constants (|c| <= 2); omega_t to 1 rad/step (20 rad/s at 20 Hz control: twice the
-  // servo's 10 rad/s cap at amplitude 0.5, beyond what the motors follow); omega_s to 2 rad/joint, the
-  // schema's bound (pi would alias); phase over [0, pi]: the other half mirrors the direction of travel.
+  // Every bound is one of the model's, none the box's own (the first measurement's box stopped omega_s
+  // at 2, the schema's constants, and its best gaits sat there): amplitudes up to the joint stops (a
+  // larger one is clipped by them, so it is no new gait) and within the schema's constants (<= 2);
+  // omega_t to pi/2 rad/step (a period of 4 control steps; the servo's 10 rad/s cap flattens faster
+  // waves); omega_s to pi rad/joint (beyond it a wave aliases to the mirrored one of 2 pi - omega_s);
+  // phase over [0, pi]: the other half mirrors the direction of travel. Frequencies above 2 are written
+  // as multiples of Pi (serpenoid_genome_xml).
   const double stop = std::min(2.0, config.actuator.stop_deg * std::numbers::pi / 180);
   return {{"amp_h", 0, stop},
           {"amp_v", 0, stop},
-          {"omega_t", 0.05, 1.0},
-          {"omega_s", 0.2, 2.0},
+          {"omega_t", 0.05, std::numbers::pi / 2},
+          {"omega_s", 0.2, std::numbers::pi},
           {"phase", 0, std::numbers::pi}};
 }
 

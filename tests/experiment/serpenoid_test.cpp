@@ -20,34 +20,45 @@ TEST(ExperimentSerpenoid, TheGridSpansTheRangesAndOneLevelIsTheMiddle) {
   EXPECT_EQ(serpenoid_grid(3).size(), 243u);
   const auto one = serpenoid_grid(1);
   ASSERT_EQ(one.size(), 1u);
-  EXPECT_DOUBLE_EQ(one[0].amp_h, 0.45);
-  EXPECT_DOUBLE_EQ(one[0].omega_t, 0.4);
-  EXPECT_DOUBLE_EQ(one[0].omega_s, 1.2);
+  EXPECT_DOUBLE_EQ(one[0].amp_h, 0.475);
+  EXPECT_DOUBLE_EQ(one[0].omega_t, (0.1 + std::numbers::pi / 2) / 2);
+  EXPECT_DOUBLE_EQ(one[0].omega_s, (0.4 + std::numbers::pi) / 2);
   EXPECT_DOUBLE_EQ(one[0].phase, std::numbers::pi / 2);
   const auto two = serpenoid_grid(2);
   EXPECT_DOUBLE_EQ(two.front().amp_h, 0.1);
-  EXPECT_DOUBLE_EQ(two.back().amp_h, 0.8);
+  EXPECT_DOUBLE_EQ(two.back().amp_h, 0.85);
+  EXPECT_DOUBLE_EQ(two.back().omega_s, std::numbers::pi);
   EXPECT_DOUBLE_EQ(two.back().phase, std::numbers::pi);
-  // The old grid's tuned point (amp_v 0.6, omega_t 0.4, omega_s 1.2 on its upper bounds) is inside this one.
-  EXPECT_TRUE(on_grid_edge({0.45, 0.45, 0.4, 1.2, std::numbers::pi / 2}, 3).empty());
-  EXPECT_EQ(on_grid_edge({0.1, 0.45, 0.7, 1.2, 0}, 3), (std::vector<std::string>{"amp_h", "omega_t", "phase"}));
+  // The tuned point of the grid before (amp 0.8, omega_t 0.7, omega_s 2.0, on four of its upper bounds)
+  // is inside this one.
+  const double mid_t = (0.1 + std::numbers::pi / 2) / 2, mid_s = (0.4 + std::numbers::pi) / 2;
+  EXPECT_TRUE(on_grid_edge({0.475, 0.475, mid_t, mid_s, std::numbers::pi / 2}, 3).empty());
+  EXPECT_EQ(on_grid_edge({0.1, 0.475, std::numbers::pi / 2, mid_s, 0}, 3),
+            (std::vector<std::string>{"amp_h", "omega_t", "phase"}));
+  for (const auto& p : serpenoid_grid(3)) gp::parse_genome_xml(serpenoid_genome_xml(p), "grid");  // schema-valid
   EXPECT_TRUE(on_grid_edge(one[0], 1).empty());
 }
 
 TEST(ExperimentSerpenoid, ItsGenomeGivesTheSerpenoidsAngles) {
-  const sim::SerpenoidParams p{0.45, 0.2, 0.15, 1.1, 2.0};
-  const gp::Genome g = gp::parse_genome_xml(serpenoid_genome_xml(p), "test");  // schema-valid
-  gp::GenomeController genome(g);
-  sim::SerpenoidController reference(p);
-  std::vector<double> h1(14), v1(14), h2(14), v2(14);
-  for (int t : {0, 7, 179}) {
-    genome.desired_angles(t, h1, v1);
-    reference.desired_angles(t, h2, v2);
-    for (int j = 0; j < 14; ++j) {
-      EXPECT_NEAR(h1[j], h2[j], 1e-12);
-      EXPECT_NEAR(v1[j], v2[j], 1e-12);
+  // Frequencies within the schema's constants, and above 2 (written as multiples of Pi).
+  for (const sim::SerpenoidParams p : {sim::SerpenoidParams{0.45, 0.2, 0.15, 1.1, 2.0},
+                                       sim::SerpenoidParams{0.6, 0.7, 1.5, 3.0, 0.5}}) {
+    const gp::Genome g = gp::parse_genome_xml(serpenoid_genome_xml(p), "test");  // schema-valid
+    gp::GenomeController genome(g);
+    sim::SerpenoidController reference(p);
+    std::vector<double> h1(14), v1(14), h2(14), v2(14);
+    for (int t : {0, 7, 179}) {
+      genome.desired_angles(t, h1, v1);
+      reference.desired_angles(t, h2, v2);
+      for (int j = 0; j < 14; ++j) {
+        EXPECT_NEAR(h1[j], h2[j], 1e-12);
+        EXPECT_NEAR(v1[j], v2[j], 1e-12);
+      }
     }
   }
+  // Within the schema's constants the genome holds the parameters exactly, as before.
+  EXPECT_NE(serpenoid_genome_xml({0.45, 0.2, 0.15, 1.1, 2.0}).find("<const value=\"1.1\"/><segment_ID/>"),
+            std::string::npos);
 }
 
 TEST(ExperimentSerpenoid, TheOptimizersBoxHoldsTheGridAndStaysWithinTheJointStops) {
@@ -65,7 +76,7 @@ TEST(ExperimentSerpenoid, TheOptimizersBoxHoldsTheGridAndStaysWithinTheJointStop
   gp::parse_genome_xml(serpenoid_genome_xml({box[0].hi, box[1].hi, box[2].hi, box[3].hi, box[4].hi}), "test");
   gp::parse_genome_xml(serpenoid_genome_xml({box[0].lo, box[1].lo, box[2].lo, box[3].lo, box[4].lo}), "test");
   EXPECT_TRUE(on_bound({0.4, 0.4, 0.5, 1.0, 1.5}, box).empty());
-  EXPECT_EQ(on_bound({0.001, 0.4, 0.995, 1.0, std::numbers::pi}, box),
+  EXPECT_EQ(on_bound({0.001, 0.4, 1.57, 1.0, std::numbers::pi}, box),
             (std::vector<std::string>{"amp_h=lo", "omega_t=hi", "phase=hi"}));
   // One GP run's evaluations: Table 1's 200 x 31.
   EXPECT_EQ(default_optimizer_trials(config), 6200);
