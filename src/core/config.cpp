@@ -266,8 +266,7 @@ const std::vector<std::string>& ode_only_keys() {
 bool engine_reads(const std::string& engine, const std::string& confirm_engine, const std::string& path) {
   if (confirm_engine == "other") return true;
   if (path.rfind("mujoco.", 0) == 0) return engine == "mujoco";
-  if (std::find(ode_only_keys().begin(), ode_only_keys().end(), path) != ode_only_keys().end())
-    return engine == "ode";
+  if (std::find(ode_only_keys().begin(), ode_only_keys().end(), path) != ode_only_keys().end()) return engine == "ode";
   return true;
 }
 
@@ -305,9 +304,10 @@ void check_consistency(const Config& c, const std::string& where, const Sources&
   // MuJoCo silently stiffens no constraint beyond a time constant of two steps (its "refsafe"): a shorter
   // one would not be the contact asked for.
   if (c.fitness.confirm_engine == "other" && c.fitness.confirm_finer == 0)
-    throw UserError(fmt::format("{}: fitness.confirm_engine \"other\" needs a confirming trial "
-                                "(fitness.confirm_finer >= 1; 1 = the same sub-steps)",
-                                sources.at("fitness.confirm_engine")));
+    throw UserError(
+        fmt::format("{}: fitness.confirm_engine \"other\" needs a confirming trial "
+                    "(fitness.confirm_finer >= 1; 1 = the same sub-steps)",
+                    sources.at("fitness.confirm_engine")));
   if (c.physics.engine == "mujoco" || c.fitness.confirm_engine == "other") {
     // The MuJoCo step of the trials MuJoCo runs: the first ones, or the confirming ones at
     // confirm_finer x the sub-steps.

@@ -48,9 +48,9 @@ std::string fitness_scope(const Config& config) {
   else
     part = "the whole trial";
   if (f.confirm_finer > 0 && f.confirm_engine == "other")
-    part += fmt::format(", the lower of {} at {} sub-steps and {} at {}", config.physics.engine,
-                        config.physics.substeps, other_engine(config.physics.engine),
-                        config.physics.substeps * f.confirm_finer);
+    part +=
+        fmt::format(", the lower of {} at {} sub-steps and {} at {}", config.physics.engine, config.physics.substeps,
+                    other_engine(config.physics.engine), config.physics.substeps * f.confirm_finer);
   else if (f.confirm_finer > 0)
     part += fmt::format(", the lower of {} and {} sub-steps", config.physics.substeps,
                         config.physics.substeps * f.confirm_finer);

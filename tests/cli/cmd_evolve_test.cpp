@@ -11,6 +11,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -50,6 +51,7 @@ void expect_same_run(const fs::path& a, const fs::path& b);
 
 class GpEvolveCli : public ::testing::Test {
  protected:
+  void expect_an_edited_run_resumes(const std::string& name, const std::function<std::string(std::string)>& edit);
   const snakebot::test::ScratchDir scratch{"evolve_cli"};
   const fs::path& base = scratch.path();
   int launches = 0;
@@ -208,43 +210,42 @@ TEST_F(GpEvolveCli, AKillBetweenAGenerationsOutputsAndItsCheckpointResumesToTheU
   expect_same_run(whole, killed);
 }
 
-// A run written by a version without some config key (neither its config.toml nor its checkpoint has the
-// line) resumes under one that has it, to the uninterrupted result: the key reads its default.
-TEST_F(GpEvolveCli, ARunFromBeforeANewConfigKeyResumes) {
-  const fs::path whole = base / "whole", older = base / "older";
-  ASSERT_EQ(run(small_run(whole)).status, 0);
+// A run killed between a generation's outputs and its checkpoint, whose config.toml and checkpoint are
+// then rewritten by `edit` (as an older version would have written them), resumes to the uninterrupted result.
+void GpEvolveCli::expect_an_edited_run_resumes(const std::string& name,
+                                               const std::function<std::string(std::string)>& edit) {
+  const fs::path whole = base / "whole", older = base / name;
+  if (!fs::exists(whole / "best.xml")) {
+    ASSERT_EQ(run(small_run(whole)).status, 0);
+  }
   const Child k = start(small_run(older), {{"SNAKEBOT_TEST_KILL_BEFORE_CHECKPOINT", "1"}});
   EXPECT_EQ(wait(k).status, -SIGKILL);
-  const std::string line = "mode = \"limp\"\n";
-  std::string config = slurp(older / "config.toml");
-  ASSERT_NE(config.find(line), std::string::npos);
-  config.erase(config.find(line), line.size());
+  const std::string config = edit(slurp(older / "config.toml"));  // read before the file is rewritten
   std::ofstream(older / "config.toml") << config;
   nlohmann::json checkpoint = nlohmann::json::parse(slurp(older / "checkpoint.json"));
-  std::string saved = checkpoint.at("config_toml").get<std::string>();
-  ASSERT_NE(saved.find(line), std::string::npos);
-  checkpoint["config_toml"] = saved.erase(saved.find(line), line.size());
+  checkpoint["config_toml"] = edit(checkpoint.at("config_toml").get<std::string>());
   std::ofstream(older / "checkpoint.json") << checkpoint.dump();
   const Finished r = run({"--resume", older.string(), "--quiet"});
   ASSERT_EQ(r.status, 0) << r.err;
   expect_same_run(whole, older);
 }
 
+// A run written by a version without some config key (neither its config.toml nor its checkpoint has the
+// line) resumes under one that has it, to the uninterrupted result: the key reads its default.
+TEST_F(GpEvolveCli, ARunFromBeforeANewConfigKeyResumes) {
+  expect_an_edited_run_resumes("older", [](std::string text) {
+    const std::string line = "mode = \"limp\"\n";
+    EXPECT_NE(text.find(line), std::string::npos);
+    if (text.find(line) != std::string::npos) text.erase(text.find(line), line.size());
+    return text;
+  });
+}
+
 // An ODE run recorded while a MuJoCo default was different (the campaign's runs carry mujoco.servo =
 // "explicit", the default before the constraint servo) resumes: the key was never read by its engine.
 TEST_F(GpEvolveCli, AnOdeRunRecordedUnderAnOldMujocoDefaultResumes) {
-  const fs::path whole = base / "whole", older = base / "old_mujoco_default";
-  ASSERT_EQ(run(small_run(whole)).status, 0);
-  const Child k = start(small_run(older), {{"SNAKEBOT_TEST_KILL_BEFORE_CHECKPOINT", "1"}});
-  EXPECT_EQ(wait(k).status, -SIGKILL);
-  const std::string old_section = "\n[mujoco]\nservo = \"explicit\"\n";
-  std::ofstream(older / "config.toml", std::ios::app) << old_section;
-  nlohmann::json checkpoint = nlohmann::json::parse(slurp(older / "checkpoint.json"));
-  checkpoint["config_toml"] = checkpoint.at("config_toml").get<std::string>() + old_section;
-  std::ofstream(older / "checkpoint.json") << checkpoint.dump();
-  const Finished r = run({"--resume", older.string(), "--quiet"});
-  ASSERT_EQ(r.status, 0) << r.err;
-  expect_same_run(whole, older);
+  expect_an_edited_run_resumes("old_mujoco_default",
+                               [](const std::string& text) { return text + "\n[mujoco]\nservo = \"explicit\"\n"; });
 }
 
 TEST_F(GpEvolveCli, ProgressLinesAndPreset) {

@@ -139,8 +139,8 @@ TEST(Config, ARecordedRunScoredUnderTheOtherEngineTakesThatEnginesDefaults) {
   EXPECT_EQ(in_mujoco.mujoco.servo, defaults.mujoco.servo);
   EXPECT_DOUBLE_EQ(in_mujoco.contact.damping, defaults.contact.damping);
 
-  const std::string mujoco_run = to_toml(
-      load_config({}, {"physics.engine=\"mujoco\"", "mujoco.servo=\"explicit\"", "mujoco.servo_gain=30"}));
+  const std::string mujoco_run =
+      to_toml(load_config({}, {"physics.engine=\"mujoco\"", "mujoco.servo=\"explicit\"", "mujoco.servo_gain=30"}));
   const Config in_ode = load_config_texts({{"config.toml", mujoco_run, true}}, {"physics.engine=\"ode\""});
   EXPECT_EQ(in_ode.mujoco.servo, defaults.mujoco.servo);
   EXPECT_DOUBLE_EQ(in_ode.mujoco.servo_gain, defaults.mujoco.servo_gain);

@@ -41,8 +41,8 @@ TEST(ExperimentSerpenoid, TheGridSpansTheRangesAndOneLevelIsTheMiddle) {
 
 TEST(ExperimentSerpenoid, ItsGenomeGivesTheSerpenoidsAngles) {
   // Frequencies within the schema's constants, and above 2 (written as multiples of Pi).
-  for (const sim::SerpenoidParams p : {sim::SerpenoidParams{0.45, 0.2, 0.15, 1.1, 2.0},
-                                       sim::SerpenoidParams{0.6, 0.7, 1.5, 3.0, 0.5}}) {
+  for (const sim::SerpenoidParams p :
+       {sim::SerpenoidParams{0.45, 0.2, 0.15, 1.1, 2.0}, sim::SerpenoidParams{0.6, 0.7, 1.5, 3.0, 0.5}}) {
     const gp::Genome g = gp::parse_genome_xml(serpenoid_genome_xml(p), "test");  // schema-valid
     gp::GenomeController genome(g);
     sim::SerpenoidController reference(p);

@@ -178,8 +178,9 @@ TEST(Tasks, TheConfirmingTrialCanRunInTheOtherEngine) {
     };
     const auto first = eval_file("sidewinding.xml", sets({"physics.engine=" + engine, "fitness.confirm_finer=0"}));
     const auto in_other = eval_file("sidewinding.xml", sets({"physics.engine=" + other, "fitness.confirm_finer=0"}));
-    const auto confirmed = eval_file("sidewinding.xml", sets({"physics.engine=" + engine, "fitness.confirm_finer=1",
-                                                              "fitness.confirm_engine=other"}));
+    const auto confirmed =
+        eval_file("sidewinding.xml",
+                  sets({"physics.engine=" + engine, "fitness.confirm_finer=1", "fitness.confirm_engine=other"}));
     ASSERT_TRUE(first.trial.valid && in_other.trial.valid) << engine;
     EXPECT_NE(first.fitness, in_other.fitness) << engine;  // two simulators, two numbers
     EXPECT_EQ(confirmed.extra.at("fitness_first"), first.fitness) << engine;
