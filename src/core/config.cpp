@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 #include "core/damage_spec.h"
 #include "core/error.h"
@@ -358,10 +359,21 @@ void check_consistency(const Config& c, const std::string& where, const Sources&
 
 }  // namespace
 
+namespace {
+
+// The first line of every text to_toml writes: a file that starts with it is a recorded one.
+constexpr std::string_view kRecordedHeader = "# Every configuration value this run used";
+
+}  // namespace
+
 Config load_config(const std::vector<std::string>& files, const std::vector<std::string>& overrides,
                    const std::vector<FlagValue>& flags) {
   std::vector<ConfigText> texts;
-  for (const auto& file : files) texts.push_back({file, read_file(file)});
+  for (const auto& file : files) {
+    std::string text = read_file(file);
+    const bool recorded = text.starts_with(kRecordedHeader);  // e.g. --config DIR/config.toml
+    texts.push_back({file, std::move(text), recorded});
+  }
   return load_config_texts(texts, overrides, flags);
 }
 
@@ -432,9 +444,7 @@ Config config_from_toml(const std::string& text, const std::string& where) {
 Config load_recorded_config(const std::string& path) { return config_from_toml(read_file(path), path); }
 
 std::string to_toml(const Config& config) {
-  std::string out =
-      "# Every configuration value this run used (snakebot "
-      "0.1.0).\n";
+  std::string out = fmt::format("{} (snakebot 0.1.0).\n", kRecordedHeader);
   std::string section;
   for (const auto& f : fields()) {
     if (!engine_reads(config, f.path)) continue;  // the other engine's keys: not used

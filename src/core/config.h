@@ -177,7 +177,8 @@ struct FlagValue {
   std::string value;  // "boxes"
 };
 
-// Builds a Config from the embedded defaults, then `files` in order, then `overrides`
+// Builds a Config from the embedded defaults, then `files` in order (a file to_toml wrote, e.g. `--config
+// DIR/config.toml`, is read as recorded: ConfigText::recorded), then `overrides`
 // ("section.key=value"), then `flags`. Throws UserError naming the file/flag, the key and the problem for
 // unknown keys, wrong types, out-of-range values and inconsistent combinations.
 Config load_config(const std::vector<std::string>& files = {}, const std::vector<std::string>& overrides = {},

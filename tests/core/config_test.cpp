@@ -124,7 +124,11 @@ TEST(Config, ARecordedRunReadsOnlyWhatItsEngineRead) {
   EXPECT_EQ(to_toml(config_from_toml(old_run, "config.toml")), to_toml(c));
   const fs::path file = write_temp("old_run.toml", old_run);
   EXPECT_EQ(to_toml(load_recorded_config(file.string())), to_toml(c));
-  EXPECT_NE(error_of({file.string()}, {}).find("mujoco.servo"), std::string::npos);  // not recorded: refused
+  // --config DIR/config.toml: the file starts with to_toml's header, so it is read as recorded too.
+  EXPECT_EQ(to_toml(load_config({file.string()})), to_toml(c));
+  // Without the header it is a user's file, and a MuJoCo key under ODE is refused.
+  const fs::path mine = write_temp("mine.toml", old_run.substr(old_run.find('\n') + 1));
+  EXPECT_NE(error_of({mine.string()}, {}).find("mujoco.servo"), std::string::npos);
   // A bad value in a key the engine did not read is still an error.
   EXPECT_THROW(config_from_toml(to_toml(c) + "\n[mujoco]\nservo = \"spring\"\n", "config.toml"), UserError);
 }
