@@ -1,0 +1,49 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="1" fitness="27.14602263160809" valid="true" heading_deg="75.57860058034406"/>
+  <GenH>
+    <add>
+      <sub>
+        <cos>
+          <time/>
+        </cos>
+        <add>
+          <Pi/>
+          <Pi/>
+        </add>
+      </sub>
+      <div>
+        <sub>
+          <segment_ID/>
+          <time/>
+        </sub>
+        <cos>
+          <const value="0.041067754258234945"/>
+        </cos>
+      </div>
+    </add>
+  </GenH>
+  <GenV>
+    <add>
+      <sub>
+        <mul>
+          <Pi/>
+          <Pi/>
+        </mul>
+        <div>
+          <segment_ID/>
+          <time/>
+        </div>
+      </sub>
+      <mul>
+        <mul>
+          <Pi/>
+          <ADF/>
+        </mul>
+        <sin>
+          <ADF/>
+        </sin>
+      </mul>
+    </add>
+  </GenV>
+</genome>

@@ -1,0 +1,55 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="12" fitness="51.07540517510947" valid="true" heading_deg="82.25825736380685"/>
+  <GenH>
+    <mul>
+      <div>
+        <add>
+          <add>
+            <sin>
+              <Pi/>
+            </sin>
+            <div>
+              <sub>
+                <Pi/>
+                <div>
+                  <mul>
+                    <Pi/>
+                    <time/>
+                  </mul>
+                  <segment_ID/>
+                </div>
+              </sub>
+              <div>
+                <Pi/>
+                <sin>
+                  <time/>
+                </sin>
+              </div>
+            </div>
+          </add>
+          <const value="0.4893032486281972"/>
+        </add>
+        <div>
+          <mul>
+            <add>
+              <segment_ID/>
+              <time/>
+            </add>
+            <add>
+              <const value="0.33611285269132823"/>
+              <Pi/>
+            </add>
+          </mul>
+          <segment_ID/>
+        </div>
+      </div>
+      <time/>
+    </mul>
+  </GenH>
+  <GenV>
+    <cos>
+      <time/>
+    </cos>
+  </GenV>
+</genome>

@@ -1,0 +1,80 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="12" fitness="41.70444987476819" valid="true" heading_deg="84.25048015075375"/>
+  <GenH>
+    <mul>
+      <segment_ID/>
+      <cos>
+        <time/>
+      </cos>
+    </mul>
+  </GenH>
+  <GenV>
+    <sub>
+      <mul>
+        <sub>
+          <div>
+            <add>
+              <time/>
+              <const value="0.2781140274250131"/>
+            </add>
+            <sin>
+              <time/>
+            </sin>
+          </div>
+          <div>
+            <div>
+              <time/>
+              <time/>
+            </div>
+            <sub>
+              <segment_ID/>
+              <ADF/>
+            </sub>
+          </div>
+        </sub>
+        <cos>
+          <sub>
+            <sub>
+              <const value="1.5994840733811246"/>
+              <Pi/>
+            </sub>
+            <cos>
+              <Pi/>
+            </cos>
+          </sub>
+        </cos>
+      </mul>
+      <mul>
+        <div>
+          <add>
+            <time/>
+            <const value="0.28782968687713495"/>
+          </add>
+          <sin>
+            <time/>
+          </sin>
+        </div>
+        <add>
+          <sin>
+            <sub>
+              <sub>
+                <const value="1.5499655904917027"/>
+                <Pi/>
+              </sub>
+              <cos>
+                <Pi/>
+              </cos>
+            </sub>
+          </sin>
+          <cos>
+            <add>
+              <ADF/>
+              <ADF/>
+            </add>
+          </cos>
+        </add>
+      </mul>
+    </sub>
+  </GenV>
+</genome>

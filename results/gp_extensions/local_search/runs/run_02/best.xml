@@ -1,0 +1,67 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="7" fitness="22.23295875595765" valid="true" heading_deg="86.42421827718026"/>
+  <GenH>
+    <mul>
+      <div>
+        <mul>
+          <cos>
+            <Pi/>
+          </cos>
+          <sub>
+            <Pi/>
+            <segment_ID/>
+          </sub>
+        </mul>
+        <div>
+          <sub>
+            <time/>
+            <const value="0.3007156101907142"/>
+          </sub>
+          <sub>
+            <Pi/>
+            <segment_ID/>
+          </sub>
+        </div>
+      </div>
+      <cos>
+        <mul>
+          <add>
+            <time/>
+            <const value="0.7215885461660079"/>
+          </add>
+          <cos>
+            <Pi/>
+          </cos>
+        </mul>
+      </cos>
+    </mul>
+  </GenH>
+  <GenV>
+    <mul>
+      <ADF/>
+      <div>
+        <cos>
+          <mul>
+            <add>
+              <segment_ID/>
+              <segment_ID/>
+            </add>
+            <sin>
+              <time/>
+            </sin>
+          </mul>
+        </cos>
+        <mul>
+          <sub>
+            <time/>
+            <time/>
+          </sub>
+          <sin>
+            <segment_ID/>
+          </sin>
+        </mul>
+      </div>
+    </mul>
+  </GenV>
+</genome>

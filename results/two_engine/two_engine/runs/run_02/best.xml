@@ -1,0 +1,33 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="7" fitness="32.447357390001386" valid="true" heading_deg="87.77829375041894"/>
+  <GenH>
+    <cos>
+      <time/>
+    </cos>
+  </GenH>
+  <GenV>
+    <div>
+      <Pi/>
+      <sub>
+        <mul>
+          <add>
+            <segment_ID/>
+            <segment_ID/>
+          </add>
+          <sin>
+            <time/>
+          </sin>
+        </mul>
+        <mul>
+          <sin>
+            <time/>
+          </sin>
+          <sin>
+            <time/>
+          </sin>
+        </mul>
+      </sub>
+    </div>
+  </GenV>
+</genome>
