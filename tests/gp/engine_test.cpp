@@ -221,11 +221,22 @@ TEST(GpEngine, TheDefaultsAreTheSeedsGpAndDrawNothingMore) {
   EXPECT_EQ(seed.rng, again.rng);
 }
 
+// The GP of the constant landscape with subtree mutation off, and its plain run: only the extension under
+// test then moves constants other than by crossover.
+struct ConstantLandscape {
+  GpParams gp;
+  RunState plain;
+  explicit ConstantLandscape(int generations) : gp(small_gp()) {
+    gp.generations = generations;
+    gp.mutation_ratio = 0;
+    plain = run_to_end(gp, constant_near);
+  }
+};
+
 TEST(GpEngine, LocalSearchTunesTheBestGenomesConstantsAndCountsItsTrials) {
-  GpParams gp = small_gp();
-  gp.generations = 6;
-  gp.mutation_ratio = 0;
-  const RunState plain = run_to_end(gp, constant_near);
+  ConstantLandscape landscape(6);
+  GpParams gp = landscape.gp;
+  const RunState& plain = landscape.plain;
   gp.local_search_every = 2;
   gp.local_search_trials = 15;
   gp.constant_sigma = 0.2;
@@ -249,14 +260,13 @@ TEST(GpEngine, LocalSearchTunesTheBestGenomesConstantsAndCountsItsTrials) {
 }
 
 TEST(GpEngine, ConstantMutationClimbsAConstantLandscape) {
-  GpParams gp = small_gp();
-  gp.generations = 10;
-  gp.mutation_ratio = 0;
-  const RunState plain = run_to_end(gp, constant_near);
+  ConstantLandscape landscape(10);
+  GpParams gp = landscape.gp;
   gp.constant_mutation_ratio = 0.5;
   gp.constant_sigma = 0.1;
   const RunState mutated = run_to_end(gp, constant_near);
-  EXPECT_GT(mutated.best->result.fitness, plain.best->result.fitness);
+  EXPECT_GT(mutated.best->result.fitness, landscape.plain.best->result.fitness);
+  EXPECT_EQ(run_to_end(gp, constant_near, 2).population, mutated.population);  // threads change nothing
 }
 
 // --- seeding -----------------------------------------------------------------------------------------
