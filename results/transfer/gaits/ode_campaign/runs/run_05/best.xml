@@ -1,0 +1,44 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="5" generation="25" fitness="72.00377113203238" valid="true" heading_deg="87.4262246714698"/>
+  <GenH>
+    <add>
+      <sin>
+        <time/>
+      </sin>
+      <add>
+        <sin>
+          <time/>
+        </sin>
+        <sin>
+          <cos>
+            <time/>
+          </cos>
+        </sin>
+      </add>
+    </add>
+  </GenH>
+  <GenV>
+    <mul>
+      <cos>
+        <time/>
+      </cos>
+      <cos>
+        <div>
+          <sin>
+            <sin>
+              <mul>
+                <segment_ID/>
+                <segment_ID/>
+              </mul>
+            </sin>
+          </sin>
+          <mul>
+            <time/>
+            <const value="0.641676966375714"/>
+          </mul>
+        </div>
+      </cos>
+    </mul>
+  </GenV>
+</genome>
