@@ -1,0 +1,40 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="7" generation="1" fitness="9.68373010473726" valid="true" heading_deg="53.30168503029531"/>
+  <GenH>
+    <sin>
+      <sub>
+        <div>
+          <sin>
+            <Pi/>
+          </sin>
+          <Pi/>
+        </div>
+        <div>
+          <time/>
+          <div>
+            <time/>
+            <segment_ID/>
+          </div>
+        </div>
+      </sub>
+    </sin>
+  </GenH>
+  <GenV>
+    <div>
+      <div>
+        <time/>
+        <segment_ID/>
+      </div>
+      <mul>
+        <time/>
+        <cos>
+          <div>
+            <Pi/>
+            <ADF/>
+          </div>
+        </cos>
+      </mul>
+    </div>
+  </GenV>
+</genome>

@@ -1,0 +1,32 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="7" generation="15" fitness="40.34065358945129" valid="true" heading_deg="87.17845327992643"/>
+  <GenH>
+    <sin>
+      <sub>
+        <div>
+          <div>
+            <sin>
+              <add>
+                <time/>
+                <Pi/>
+              </add>
+            </sin>
+            <segment_ID/>
+          </div>
+          <Pi/>
+        </div>
+        <sin>
+          <cos>
+            <time/>
+          </cos>
+        </sin>
+      </sub>
+    </sin>
+  </GenH>
+  <GenV>
+    <sin>
+      <time/>
+    </sin>
+  </GenV>
+</genome>
