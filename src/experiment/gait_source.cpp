@@ -6,7 +6,6 @@
 #include <filesystem>
 
 #include "core/error.h"
-#include "core/files.h"
 
 namespace fs = std::filesystem;
 
@@ -43,10 +42,10 @@ std::vector<Gait> gaits_from(const std::string& dir) {
 
 Config gait_config(const Gait& gait, const std::vector<std::string>& config_files,
                    const std::vector<std::string>& overrides) {
-  std::vector<ConfigText> texts;
-  if (gait.config) texts.push_back({*gait.config, read_file(*gait.config), true});
-  for (const auto& f : config_files) texts.push_back({f, read_file(f)});
-  return load_config_texts(texts, overrides);
+  std::vector<std::string> files;
+  if (gait.config) files.push_back(*gait.config);
+  files.insert(files.end(), config_files.begin(), config_files.end());
+  return load_config(files, overrides);
 }
 
 }  // namespace snakebot::experiment
