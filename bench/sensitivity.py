@@ -15,6 +15,10 @@ GENOME defaults to the shipped evolved sidewinder and the shipped serpenoid; pas
   world.rugged_obstacles          static / dynamic, velocity kept in rugged
   world.pen_margin_diameters      1 / 2 / 4, velocity kept in pen
   the central segment's loop      seed Fig. 4a: up / along of its loop around the centre of mass
+  head                            the highest head of a family of standstill postures (genomes/head.xml's),
+                                  at segment_mass 0.3 / 0.5 / 1.0 and max_force 12 / 24 / 48
+  tunnel                          tunnel_length_bodies 0.5 / 1 / 2: does a fixed gait leave, and the
+                                  velocity leaving would take
 """
 import argparse
 import json
@@ -34,6 +38,19 @@ def whip_xml(c, scale, vertical):
     zero = '<const value="0"/>'
     h, v = (zero, whip) if vertical else (whip, zero)
     return f'<?xml version="1.0" encoding="UTF-8"?>\n<genome><GenH>{h}</GenH><GenV>{v}</GenV></genome>\n'
+
+
+def posture_xml(k, n):
+    """genomes/head.xml's family: GenH = 0 - k (segment_ID / 13)^n (n a power of two), GenV = 0. The
+    front joints bend to their stops, steeply towards the head; the rear of the body lies flat."""
+    power = '<mul><segment_ID/><const value="0.076923076923076927"/></mul>'
+    for _ in range(n.bit_length() - 1):
+        power = f'<mul>{power}{power}</mul>'
+    gain = f'<const value="{min(k, 2)}"/>'  # the grammar's constants lie in [-2, 2]: larger K as a product
+    while k > 2:
+        gain, k = f'<mul>{gain}<const value="2"/></mul>', k / 2
+    h = f'<sub><const value="0"/><mul>{gain}{power}</mul></sub>'
+    return f'<?xml version="1.0" encoding="UTF-8"?>\n<genome><GenH>{h}</GenH><GenV><const value="0"/></GenV></genome>\n'
 
 
 class Snakebot:
@@ -85,8 +102,8 @@ def main():
     p.add_argument('--seeds', type=int, default=3)
     p.add_argument('--binary', default=os.path.join(ROOT, 'build', 'snakebot'))
     p.add_argument('--jobs', type=int, default=os.cpu_count() or 2)
-    p.add_argument('--only', nargs='*', default=['mass', 'servo', 'damage', 'obstacles'],
-                   help='sections to run: mass servo damage obstacles')
+    p.add_argument('--only', nargs='*', default=['mass', 'servo', 'damage', 'obstacles', 'head', 'tunnel'],
+                   help='sections to run: mass servo damage obstacles head tunnel')
     a = p.parse_args()
     sys.stdout.reconfigure(line_buffering=True)  # tables appear as they are measured
     sb = Snakebot(a.binary, a.jobs)
@@ -107,6 +124,10 @@ def main():
         damage_section(sb, a, names, flat)
     if 'obstacles' in a.only:
         obstacles_section(sb, a, names, flat)
+    if 'head' in a.only:
+        head_section(sb)
+    if 'tunnel' in a.only:
+        tunnel_section(sb, a, names)
 
 
 def mass_section(sb, a, names):
@@ -187,6 +208,58 @@ def obstacles_section(sb, a, names, flat):
         rows.append(['pen', f'`--set world.pen_margin_diameters={margin}`' + (' (ours)' if margin == 2 else '')] +
                     kept('pen', (f'world.pen_margin_diameters={margin}',)))
     table(['world', 'setting'] + names, rows)
+
+
+def head_section(sb):
+    """The seed's head is about 3 diameters up (Fig. 7, Sec. 3.1); ours 2.1-2.25. How high can this body hold
+    it at all? The best of a family of postures, with the torque bound against the weight it lifts."""
+    family = [(k, n) for k in (1, 2, 4, 8) for n in (1, 2, 4, 8, 16)]
+    print('## Head elevation: the highest standstill posture of the family GenH = -K (segment_ID/13)^n, GenV = 0\n')
+    print(f'K in 1, 2, 4, 8; n in 1, 2, 4, 8, 16 ({len(family)} postures, `--task head`, the default scoring: '
+          'mean over the final 20 % of the trial, the lower of the first and the confirming trial; '
+          'genomes/head.xml is K = 4, n = 8).\n')
+    settings = [('defaults (segment_mass 1.0, max_force 12)', ())]
+    settings += [(f'`--set body.segment_mass={m}`', (f'body.segment_mass={m}',)) for m in (0.5, 0.3)]
+    settings += [(f'`--set actuator.max_force={f}`', (f'actuator.max_force={f}',)) for f in (24, 48)]
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        paths = []
+        for k, n in family:
+            paths.append(os.path.join(tmp, f'posture_{k}_{n}.xml'))
+            with open(paths[-1], 'w') as f:
+                f.write(posture_xml(k, n))
+        for label, sets in settings:
+            rs = sb.many([(g, sets + ('fitness.task=head',), None, False) for g in paths])
+            ok = [(r['extra']['head_elevation_diameters'], kn, r) for r, kn in zip(rs, family) if r['valid']]
+            if not ok:
+                rows.append([label, 'none valid', '', '', f'0/{len(family)}'])
+                continue
+            d, (k, n), r = max(ok, key=lambda x: x[0])
+            rows.append([label, f'{d:.2f}', f"{r['extra']['head_elevation_pct_length']:.1f}", f'K = {k}, n = {n}',
+                         f'{len(ok)}/{len(family)}'])
+    table(['setting', 'highest head (diameters)', '% of length', 'posture', 'valid postures'], rows)
+
+
+def tunnel_section(sb, a, names):
+    """The tunnel is centred on the body's start (docs/WORLDS.md), so the centre of mass leaves it after half
+    its length. A fixed gait at each length: does it leave, and what leaving would take."""
+    g_forward = os.path.join(ROOT, 'genomes', 'forward.xml')
+    gaits = [g_forward] + list(a.genomes)
+    labels = ['genomes/forward.xml'] + names
+    print('## Tunnel exit: world.tunnel_length_bodies (the seed gives none; ours 2), fixed gaits, `--task tunnel`\n')
+    # Table 2's body (15 spheres of diameter 0.4: 6 units long) and Table 1's trial (180 steps of 50 ms: 9 s).
+    body_length, trial_s = 15 * 0.4, 180 * 0.05
+    rows = []
+    for length in (0.5, 1, 2):
+        sets = (f'world.tunnel_length_bodies={length}', 'fitness.task=tunnel')
+        rs = sb.many([(g, sets, 'tunnel', False) for g in gaits])
+        cells = [f"{r['extra'].get('tunnel_inside_velocity', 0.0):.3f}" +
+                 (' (left)' if 'tunnel_after_velocity' in r['extra'] else '') + ('' if r['valid'] else ' INVALID')
+                 for r in rs]
+        need = length * body_length / 2 / trial_s
+        rows.append([f'`--set world.tunnel_length_bodies={length}`' + (' (ours)' if length == 2 else ''),
+                     f'{need:.3f}'] + cells)
+    table(['setting', 'velocity to leave within the trial'] + [f'{n}: velocity inside (units/s)' for n in labels], rows)
 
 
 if __name__ == '__main__':
