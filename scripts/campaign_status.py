@@ -4,7 +4,10 @@
     python3 scripts/campaign_status.py [DIR]      (default results/full)
 
 One row per run of every section that has run directories: best fitness (and its generation), heading,
-velocity, whether it finished (stopped.json) or how far it got, and the wall time of its generations.
+velocity, whether it finished (stopped.json) or how far it got, the wall time of its generations, and
+whether `segment_ID` is in the best genome and in how much of the last population (checkpoint.json). A
+genome without `segment_ID` commands every joint alike (GenV's ADF is GenH's value at the same joint): at
+best a rolling arc, never a wave along the body.
 """
 import csv
 import json
@@ -12,8 +15,9 @@ import os
 import sys
 
 root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "results", "full")
-print("| section | run | best fitness | heading | velocity (units/s, whole trial) | state | wall time of its generations |")
-print("|---|---|---|---|---|---|---|")
+print("| section | run | best fitness | heading | velocity (units/s, whole trial) | state | wall time of its generations "
+      "| segment_ID in the best | last population without segment_ID |")
+print("|---|---|---|---|---|---|---|---|---|")
 for section in sorted(os.listdir(root)):
     runs = os.path.join(root, section, "runs")
     if not os.path.isdir(runs):
@@ -30,5 +34,10 @@ for section in sorted(os.listdir(root)):
             state = json.load(open(stopped))["stop"]
         else:
             state = f"unfinished: generations 0–{history[-1]['generation']} done (checkpoint committed)"
+        uses = "yes" if "segment_ID" in open(os.path.join(d, "best.xml")).read() else "no"
+        without = "n/a"
+        if os.path.exists(os.path.join(d, "checkpoint.json")):
+            population = json.load(open(os.path.join(d, "checkpoint.json")))["population"]
+            without = f"{100 * sum('segment_ID' not in g for g in population) / len(population):.0f} %"
         print(f"| {section} | {run} | {best['fitness']:.2f} (generation {best['generation']}) | "
-              f"{best['heading_deg']:.1f}° | {best['velocity']:.3f} | {state} | {seconds / 60:.0f} min |")
+              f"{best['heading_deg']:.1f}° | {best['velocity']:.3f} | {state} | {seconds / 60:.0f} min | {uses} | {without} |")
