@@ -188,6 +188,7 @@ const std::vector<Field>& fields() {
       int_field("fitness.confirm_finer", &C::fitness, &FitnessParams::confirm_finer, 0, 16),
       real_field("fitness.confirm_top", &C::fitness, &FitnessParams::confirm_top, 0, 1),
       choice_field("fitness.confirm_engine", &C::fitness, &FitnessParams::confirm_engine, {"same", "other"}),
+      real_field("fitness.min_joint_spread", &C::fitness, &FitnessParams::min_joint_spread, 0, 1),
       real_field("fitness.measure_from", &C::fitness, &FitnessParams::measure_from, 0, 0.9),
       real_field("fitness.head_window", &C::fitness, &FitnessParams::head_window, 0.01, 1),
       real_field("fitness.head_target_diameters", &C::fitness, &FitnessParams::head_target_diameters, 0.01, 1000),

@@ -122,6 +122,7 @@ struct FitnessParams {
   int confirm_finer{};             // the confirming trial's sub-steps = this x physics.substeps; 0 = none
   double confirm_top{};            // evolution: the share of a generation, from the best, confirmed exactly
   std::string confirm_engine;      // "same" physics.engine, or "other": the confirming trial in the other engine
+  double min_joint_spread{};       // rad: a genome commanding its joints closer than this scores 0 ("unison")
   double head_window{};            // head: the final fraction of the trial the elevation is averaged over
   double head_target_diameters{};  // head: the elevation that scores 100 (seed: ~3 diameters)
   double head_drift_weight{};      // head: fitness lost per unit of centre-of-mass drift, relative to elevation

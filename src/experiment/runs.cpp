@@ -10,7 +10,6 @@
 #include "core/files.h"
 #include "experiment/evolve_run.h"
 #include "gp/checkpoint.h"
-#include "gp/genome_controller.h"
 #include "gp/genome_xml.h"
 #include "gp/run_directory.h"
 #include "gp/termination.h"
@@ -18,8 +17,8 @@
 #include "report/history_csv.h"
 #include "report/record_trial.h"
 #include "report/run_report.h"
-#include "sim/joint_stops.h"
 #include "tasks/evaluate.h"
+#include "tasks/joint_spread.h"
 
 namespace fs = std::filesystem;
 
@@ -68,20 +67,7 @@ double fine_step_fitness(const Config& config, const std::string& genome_path) {
 }
 
 double joint_spread(const Config& config, const std::string& genome_path) {
-  gp::GenomeController controller(gp::read_genome_file(genome_path), tasks::terminal_binding(config));
-  const int joints = config.body.segments - 1;
-  const double stop = sim::stop_radians(config.actuator);
-  std::vector<double> h(joints), v(joints);
-  double sum = 0;
-  for (int t = 0; t < config.trial.steps; ++t) {
-    controller.desired_angles(t, h, v);
-    for (auto* angles : {&h, &v}) {
-      sim::clamp_to_stops(*angles, stop);
-      const auto [lo, hi] = std::minmax_element(angles->begin(), angles->end());
-      sum += (*hi - *lo) / 2;  // the mean of the two actuators' spreads
-    }
-  }
-  return sum / config.trial.steps;
+  return tasks::commanded_joint_spread(config, gp::read_genome_file(genome_path));
 }
 
 RunRecord read_run(const std::string& dir) {

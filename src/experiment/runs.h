@@ -60,10 +60,7 @@ RunRecord read_run(const std::string& dir);
 // of its central segment (one recorded trial under the run's configuration).
 RunRecord read_and_recheck_run(const std::string& dir);
 
-// The mean over the trial's control steps of the spread (max - min over the joints) of the desired
-// angles, clamped to the stops, of both actuators, in radians. About 0 when every joint is commanded the
-// same angles at every step: the body then bends into one uniform arc whose plane turns -- it rolls
-// sideways, which heading_deg alone cannot tell from sidewinding's travelling wave.
+// tasks::commanded_joint_spread of the genome in that file.
 double joint_spread(const Config& config, const std::string& genome_path);
 
 // `config` with kFineSubsteps physics sub-steps (or 4x its own, if that is finer) and a single trial per

@@ -5,6 +5,7 @@
 
 #include "gp/genome_controller.h"
 #include "sim/worlds/layout.h"
+#include "tasks/joint_spread.h"
 #include "tasks/task.h"
 
 namespace snakebot::tasks {
@@ -101,6 +102,22 @@ gp::Score first_genome_trial(const Config& config, gp::GenomeController& control
                        [&](sim::TrialResult& r) { r.nonfinite_outputs = controller.nonfinite_count(); });
 }
 
+// fitness.min_joint_spread: whether the genome commands its joints too nearly alike to be scored.
+bool in_unison(const Config& config, const gp::Genome& genome) {
+  return config.fitness.min_joint_spread > 0 &&
+         commanded_joint_spread(config, genome) < config.fitness.min_joint_spread;
+}
+
+// A genome in unison: fitness 0, flag "unison". Not simulated unless a sink records the trial (replay,
+// eval --loop), which then shows what the gait does.
+gp::Score rejected_in_unison(gp::Score recorded = {}) {
+  recorded.trial.valid = false;
+  recorded.trial.flags.push_back(kUnisonFlag);
+  recorded.fitness = 0;
+  recorded.extra.clear();
+  return recorded;
+}
+
 }  // namespace
 
 gp::TerminalBinding terminal_binding(const Config& config) {
@@ -116,11 +133,14 @@ gp::Score scored_trial(const Config& config, sim::Controller& controller, sim::F
 gp::Score scored_trial(const Config& config, const gp::Genome& genome, sim::FrameSink* sink,
                        sim::TrialOptions options) {
   gp::GenomeController controller(genome, terminal_binding(config));
+  if (in_unison(config, genome))
+    return rejected_in_unison(sink ? first_genome_trial(config, controller, sink, options) : gp::Score{});
   gp::Score first = first_genome_trial(config, controller, sink, options);
   return confirmed(config, controller, std::move(first));
 }
 
 gp::Score first_trial(const Config& config, const gp::Genome& genome, sim::TrialOptions options) {
+  if (in_unison(config, genome)) return rejected_in_unison();
   gp::GenomeController controller(genome, terminal_binding(config));
   return first_genome_trial(config, controller, nullptr, options);
 }

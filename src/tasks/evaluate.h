@@ -16,6 +16,10 @@
 // Evolution selects the luckiest of thousands of trials, so a gait whose speed depends on the step size
 // (chaotic bang-bang gaits, integrator artefacts) would otherwise win on a number the physics does not
 // give it (docs/TASKS.md "Confirming trial"). The sink sees the first trial only.
+//
+// With fitness.min_joint_spread = S > 0, a genome whose commanded_joint_spread is below S (its joints in
+// unison: one arc, rolling) scores 0 with the flag "unison" and is not simulated -- unless a sink records
+// it, which then sees its trial (docs/TASKS.md "Joints in unison").
 #include "core/config.h"
 #include "gp/evaluator.h"
 #include "gp/genome.h"

@@ -1,4 +1,4 @@
-// Tests for experiment/runs.cpp: the joint spread that tells a travelling wave from joints in unison.
+// Tests for experiment/runs.cpp: the joint spread of a best gait's file (tasks/joint_spread.cpp measures it).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -7,14 +7,16 @@
 
 #include "core/config.h"
 #include "experiment/runs.h"
+#include "gp/genome_xml.h"
 #include "support/scratch_dir.h"
+#include "tasks/joint_spread.h"
 
 namespace snakebot::experiment {
 namespace {
 
 namespace fs = std::filesystem;
 
-TEST(ExperimentRuns, JointSpreadTellsATravellingWaveFromJointsInUnison) {
+TEST(ExperimentRuns, JointSpreadOfAFileIsTheCommandedSpreadOfItsGenome) {
   const test::ScratchDir scratch("spread");
   const fs::path& dir = scratch.path();
   // An evolved rolling gait (sidewinding experiment, seed 9): every joint the same angles.
@@ -22,10 +24,8 @@ TEST(ExperimentRuns, JointSpreadTellsATravellingWaveFromJointsInUnison) {
       << "<genome><GenH><cos><time/></cos></GenH><GenV><sin><add><Pi/><time/></add></sin></GenV></genome>";
   const Config config = load_config();
   EXPECT_LT(joint_spread(config, (dir / "unison.xml").string()), 1e-12);
-  // The shipped serpenoid: a wave of 0.8 rad per joint, amplitude 0.3 -> spread close to 2 x 0.3.
-  const double wave = joint_spread(config, std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/sidewinding.xml");
-  EXPECT_GT(wave, 0.5);
-  EXPECT_LE(wave, 0.6 + 1e-12);
+  const std::string serpenoid = std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/sidewinding.xml";
+  EXPECT_EQ(joint_spread(config, serpenoid), tasks::commanded_joint_spread(config, gp::read_genome_file(serpenoid)));
 }
 
 }  // namespace
