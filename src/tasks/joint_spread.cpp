@@ -20,7 +20,7 @@ double commanded_joint_spread(const Config& config, const gp::Genome& genome) {
     for (auto* angles : {&h, &v}) {
       sim::clamp_to_stops(*angles, stop);
       const auto [lo, hi] = std::minmax_element(angles->begin(), angles->end());
-      sum += (*hi - *lo) / 2;  // the mean of the two actuators' spreads
+      sum += (*hi - *lo) / 2;  // each actuator's half range, summed over the two
     }
   }
   return sum / config.trial.steps;

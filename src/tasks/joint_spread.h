@@ -5,8 +5,9 @@
 
 namespace snakebot::tasks {
 
-// The mean over the trial's control steps of the spread (max - min over the joints, halved) of the desired
-// angles, clamped to the stops, of both actuators, in radians; no simulation. About 0 when every joint is
+// The mean over the trial's control steps of the spread of the desired angles, clamped to the stops -- half
+// their range (max - min) over the joints -- summed over the two actuators, in radians (0 to twice the stop
+// angle); no simulation. About 0 when every joint is
 // commanded the same angles at every step (a genome that never reads segment_ID is one): the body then
 // bends into one uniform arc whose plane turns -- it rolls sideways, which the heading alone cannot tell
 // from sidewinding's travelling wave.

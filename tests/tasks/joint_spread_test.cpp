@@ -35,7 +35,7 @@ struct CountingSink : sim::FrameSink {
 TEST(JointSpread, IsZeroForJointsInUnisonAndAboutTheAmplitudeForAWave) {
   const Config config = load_config();
   EXPECT_LT(tasks::commanded_joint_spread(config, rolling_arc()), 1e-12);
-  // The shipped serpenoid: a wave of 0.8 rad per joint, amplitude 0.3 -> spread close to 2 x 0.3 / 2.
+  // The shipped serpenoid: a wave of 0.8 rad per joint, amplitude 0.3 on both actuators -> close to 0.3 + 0.3.
   const double wave = tasks::commanded_joint_spread(config, gp::read_genome_file(kGenomes + "sidewinding.xml"));
   EXPECT_GT(wave, 0.5);
   EXPECT_LE(wave, 0.6 + 1e-12);

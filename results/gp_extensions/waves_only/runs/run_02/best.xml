@@ -1,0 +1,54 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="9" fitness="21.82680744483133" valid="true" heading_deg="2.9310918691155727"/>
+  <GenH>
+    <mul>
+      <div>
+        <add>
+          <add>
+            <sub>
+              <segment_ID/>
+              <segment_ID/>
+            </sub>
+            <sin>
+              <time/>
+            </sin>
+          </add>
+          <const value="0.4808206867364766"/>
+        </add>
+        <div>
+          <mul>
+            <add>
+              <segment_ID/>
+              <time/>
+            </add>
+            <sub>
+              <Pi/>
+              <Pi/>
+            </sub>
+          </mul>
+          <segment_ID/>
+        </div>
+      </div>
+      <time/>
+    </mul>
+  </GenH>
+  <GenV>
+    <cos>
+      <div>
+        <mul>
+          <add>
+            <segment_ID/>
+            <sin>
+              <const value="0.969397655319745"/>
+            </sin>
+          </add>
+          <sin>
+            <time/>
+          </sin>
+        </mul>
+        <time/>
+      </div>
+    </cos>
+  </GenV>
+</genome>
