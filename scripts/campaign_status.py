@@ -24,6 +24,8 @@ for section in sorted(os.listdir(root)):
         continue
     for run in sorted(os.listdir(runs)):
         d = os.path.join(runs, run)
+        if not os.path.exists(os.path.join(d, "history.csv")):
+            continue  # started, no generation finished yet
         history = list(csv.DictReader(open(os.path.join(d, "history.csv"))))
         if not history or not os.path.exists(os.path.join(d, "best.json")):
             continue
