@@ -8,6 +8,10 @@ velocity, whether it finished (stopped.json) or how far it got, the wall time of
 whether `segment_ID` is in the best genome and in how much of the last population (checkpoint.json). A
 genome without `segment_ID` commands every joint alike (GenV's ADF is GenH's value at the same joint): at
 best a rolling arc, never a wave along the body.
+
+A finished run's checkpoint (4 MB, mostly its fitness cache) is not committed (scripts/commit_campaign.sh),
+so the population figure is kept in DIR/population_census.csv, written whenever a checkpoint is read and
+read where there is none (a fresh clone).
 """
 import csv
 import json
@@ -15,6 +19,10 @@ import os
 import sys
 
 root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "results", "full")
+census_path = os.path.join(root, "population_census.csv")
+census = {}
+if os.path.exists(census_path):
+    census = {row["run"]: row for row in csv.DictReader(open(census_path))}
 print("| section | run | best fitness | heading | velocity (units/s, whole trial) | state | wall time of its generations "
       "| segment_ID in the best | last population without segment_ID |")
 print("|---|---|---|---|---|---|---|---|---|")
@@ -37,9 +45,21 @@ for section in sorted(os.listdir(root)):
         else:
             state = f"unfinished: generations 0–{history[-1]['generation']} done (checkpoint committed)"
         uses = "yes" if "segment_ID" in open(os.path.join(d, "best.xml")).read() else "no"
-        without = "n/a"
+        key = f"{section}/{run}"
         if os.path.exists(os.path.join(d, "checkpoint.json")):
-            population = json.load(open(os.path.join(d, "checkpoint.json")))["population"]
-            without = f"{100 * sum('segment_ID' not in g for g in population) / len(population):.0f} %"
+            checkpoint = json.load(open(os.path.join(d, "checkpoint.json")))
+            census[key] = {"run": key, "generation": checkpoint["generation"],
+                           "without_segment_id": sum("segment_ID" not in g for g in checkpoint["population"]),
+                           "population": len(checkpoint["population"])}
+        without = "n/a"
+        if key in census:
+            c = census[key]
+            without = f"{100 * int(c['without_segment_id']) / int(c['population']):.0f} %"
         print(f"| {section} | {run} | {best['fitness']:.2f} (generation {best['generation']}) | "
               f"{best['heading_deg']:.1f}° | {best['velocity']:.3f} | {state} | {seconds / 60:.0f} min | {uses} | {without} |")
+
+with open(census_path, "w", newline="") as f:
+    w = csv.DictWriter(f, fieldnames=["run", "generation", "without_segment_id", "population"])
+    w.writeheader()
+    for key in sorted(census):
+        w.writerow(census[key])
