@@ -1,26 +1,22 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <genome>
-  <meta seed="9" generation="3" fitness="38.74319605554059" valid="true" heading_deg="84.54243494227254"/>
+  <meta seed="9" generation="25" fitness="77.85849349309544" valid="true" heading_deg="88.66048526003237"/>
   <GenH>
-    <sin>
-      <sub>
-        <add>
-          <Pi/>
-          <time/>
-        </add>
-        <add>
-          <const value="1.8998715417201053"/>
-          <const value="1.826868712650397"/>
-        </add>
-      </sub>
-    </sin>
+    <cos>
+      <time/>
+    </cos>
   </GenH>
   <GenV>
     <sin>
-      <add>
+      <mul>
         <Pi/>
-        <time/>
-      </add>
+        <sin>
+          <add>
+            <Pi/>
+            <time/>
+          </add>
+        </sin>
+      </mul>
     </sin>
   </GenV>
 </genome>

@@ -1,0 +1,93 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta source="results/full/sidewinding/runs/run_01/best.xml"/>
+  <GenH>
+    <sin>
+      <cos>
+        <sub>
+          <cos>
+            <sin>
+              <add>
+                <Pi/>
+                <time/>
+              </add>
+            </sin>
+          </cos>
+          <add>
+            <Pi/>
+            <time/>
+          </add>
+        </sub>
+      </cos>
+    </sin>
+  </GenH>
+  <GenV>
+    <cos>
+      <add>
+        <sin>
+          <const value="1.7726817228885976"/>
+        </sin>
+        <add>
+          <sub>
+            <sub>
+              <Pi/>
+              <Pi/>
+            </sub>
+            <mul>
+              <cos>
+                <add>
+                  <div>
+                    <sin>
+                      <const value="1.7726817228885976"/>
+                    </sin>
+                    <segment_ID/>
+                  </div>
+                  <time/>
+                </add>
+              </cos>
+              <div>
+                <mul>
+                  <sin>
+                    <Pi/>
+                  </sin>
+                  <mul>
+                    <sin>
+                      <sub>
+                        <sub>
+                          <Pi/>
+                          <Pi/>
+                        </sub>
+                        <mul>
+                          <const value="1.8000163192296204"/>
+                          <const value="1.0085341520135533"/>
+                        </mul>
+                      </sub>
+                    </sin>
+                    <div>
+                      <cos>
+                        <segment_ID/>
+                      </cos>
+                      <cos>
+                        <div>
+                          <cos>
+                            <time/>
+                          </cos>
+                          <segment_ID/>
+                        </div>
+                      </cos>
+                    </div>
+                  </mul>
+                </mul>
+                <mul>
+                  <const value="1.8000163192296204"/>
+                  <const value="1.0085341520135533"/>
+                </mul>
+              </div>
+            </mul>
+          </sub>
+          <time/>
+        </add>
+      </add>
+    </cos>
+  </GenV>
+</genome>

@@ -1,0 +1,47 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta source="results/full/sidewinding/runs/run_04/best.xml"/>
+  <GenH>
+    <sin>
+      <div>
+        <div>
+          <sin>
+            <add>
+              <segment_ID/>
+              <time/>
+            </add>
+          </sin>
+          <mul>
+            <div>
+              <segment_ID/>
+              <const value="1.308286996228072"/>
+            </div>
+            <cos>
+              <cos>
+                <sub>
+                  <segment_ID/>
+                  <segment_ID/>
+                </sub>
+              </cos>
+            </cos>
+          </mul>
+        </div>
+        <sub>
+          <Pi/>
+          <cos>
+            <segment_ID/>
+          </cos>
+        </sub>
+      </div>
+    </sin>
+  </GenH>
+  <GenV>
+    <mul>
+      <div>
+        <ADF/>
+        <Pi/>
+      </div>
+      <time/>
+    </mul>
+  </GenV>
+</genome>

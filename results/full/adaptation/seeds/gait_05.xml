@@ -1,0 +1,44 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta source="results/full/sidewinding/runs/run_05/best.xml"/>
+  <GenH>
+    <add>
+      <sin>
+        <time/>
+      </sin>
+      <add>
+        <sin>
+          <time/>
+        </sin>
+        <sin>
+          <cos>
+            <time/>
+          </cos>
+        </sin>
+      </add>
+    </add>
+  </GenH>
+  <GenV>
+    <mul>
+      <cos>
+        <time/>
+      </cos>
+      <cos>
+        <div>
+          <sin>
+            <sin>
+              <mul>
+                <segment_ID/>
+                <segment_ID/>
+              </mul>
+            </sin>
+          </sin>
+          <mul>
+            <time/>
+            <const value="0.641676966375714"/>
+          </mul>
+        </div>
+      </cos>
+    </mul>
+  </GenV>
+</genome>

@@ -1,0 +1,39 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="9" generation="17" fitness="48.23875944632436" valid="true" heading_deg="86.53301596779174"/>
+  <GenH>
+    <cos>
+      <time/>
+    </cos>
+  </GenH>
+  <GenV>
+    <sin>
+      <add>
+        <sin>
+          <time/>
+        </sin>
+        <div>
+          <mul>
+            <div>
+              <ADF/>
+              <Pi/>
+            </div>
+            <sin>
+              <time/>
+            </sin>
+          </mul>
+          <add>
+            <mul>
+              <time/>
+              <ADF/>
+            </mul>
+            <mul>
+              <const value="0.6250948051087053"/>
+              <ADF/>
+            </mul>
+          </add>
+        </div>
+      </add>
+    </sin>
+  </GenV>
+</genome>

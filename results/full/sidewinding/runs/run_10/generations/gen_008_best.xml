@@ -1,0 +1,43 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="10" generation="8" fitness="19.111023788459693" valid="true" heading_deg="81.54243531205493"/>
+  <GenH>
+    <sin>
+      <cos>
+        <mul>
+          <sin>
+            <cos>
+              <const value="1.739198830918657"/>
+            </cos>
+          </sin>
+          <time/>
+        </mul>
+      </cos>
+    </sin>
+  </GenH>
+  <GenV>
+    <sub>
+      <sin>
+        <ADF/>
+      </sin>
+      <sin>
+        <div>
+          <Pi/>
+          <cos>
+            <mul>
+              <cos>
+                <ADF/>
+              </cos>
+              <sin>
+                <div>
+                  <ADF/>
+                  <Pi/>
+                </div>
+              </sin>
+            </mul>
+          </cos>
+        </div>
+      </sin>
+    </sub>
+  </GenV>
+</genome>

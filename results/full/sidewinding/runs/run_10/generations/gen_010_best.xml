@@ -1,0 +1,64 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="10" generation="10" fitness="20.221852716222397" valid="true" heading_deg="34.908137327486486"/>
+  <GenH>
+    <sub>
+      <sub>
+        <mul>
+          <Pi/>
+          <segment_ID/>
+        </mul>
+        <sin>
+          <div>
+            <segment_ID/>
+            <time/>
+          </div>
+        </sin>
+      </sub>
+      <sub>
+        <sub>
+          <sub>
+            <mul>
+              <Pi/>
+              <segment_ID/>
+            </mul>
+            <add>
+              <const value="0.06890132314225372"/>
+              <segment_ID/>
+            </add>
+          </sub>
+          <div>
+            <time/>
+            <segment_ID/>
+          </div>
+        </sub>
+        <sub>
+          <cos>
+            <cos>
+              <segment_ID/>
+            </cos>
+          </cos>
+          <sub>
+            <div>
+              <segment_ID/>
+              <time/>
+            </div>
+            <sin>
+              <Pi/>
+            </sin>
+          </sub>
+        </sub>
+      </sub>
+    </sub>
+  </GenH>
+  <GenV>
+    <sub>
+      <sin>
+        <ADF/>
+      </sin>
+      <cos>
+        <Pi/>
+      </cos>
+    </sub>
+  </GenV>
+</genome>
