@@ -108,11 +108,12 @@ bool in_unison(const Config& config, const gp::Genome& genome) {
          commanded_joint_spread(config, genome) < config.fitness.min_joint_spread;
 }
 
-// A genome in unison: fitness 0, flag "unison". Not simulated unless a sink records the trial (replay,
-// eval --loop), which then shows what the gait does.
+// A genome in unison: fitness 0, flag "unison" alone. Not simulated unless a sink records the trial
+// (replay, eval --loop), which then shows what the gait does; the score is the same either way, so a
+// recorded trial's own flags (a launch) are not kept.
 gp::Score rejected_in_unison(gp::Score recorded = {}) {
   recorded.trial.valid = false;
-  recorded.trial.flags.push_back(kUnisonFlag);
+  recorded.trial.flags = {kUnisonFlag};
   recorded.fitness = 0;
   recorded.extra.clear();
   return recorded;
