@@ -22,7 +22,7 @@ find_package(mujoco REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
-# NLopt (libnlopt-cxx-dev): the serpenoid baseline's optimizer, experiment/maximize.h. Its C++ header
+# NLopt (libnlopt-cxx-dev): the serpenoid baseline's optimizer, core/maximize.h. Its C++ header
 # wraps the C library, so pkg-config's `nlopt` (-lnlopt) is all it links.
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 

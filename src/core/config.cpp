@@ -210,6 +210,7 @@ const std::vector<Field>& fields() {
       real_field("gp.constant_sigma", &C::gp, &GpParams::constant_sigma, 1e-6, 2),
       int_field("gp.local_search_every", &C::gp, &GpParams::local_search_every, 0, 1000),
       int_field("gp.local_search_trials", &C::gp, &GpParams::local_search_trials, 1, 10000),
+      choice_field("gp.local_search_method", &C::gp, &GpParams::local_search_method, {"gaussian", "subplex", "bobyqa"}),
   };
   return all;
 }

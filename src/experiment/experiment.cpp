@@ -6,14 +6,17 @@
 #include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "core/error.h"
 #include "core/files.h"
+#include "core/maximize.h"
 #include "core/preset.h"
 #include "experiment/experiments.h"
 #include "experiment/gait_source.h"
-#include "experiment/maximize.h"
 #include "experiment/summary.h"
+#include "gp/genome.h"
+#include "gp/genome_xml.h"
 
 namespace fs = std::filesystem;
 
@@ -127,6 +130,30 @@ void claim_directory(const ExperimentOptions& o, const Config& config, const std
   write_file_atomically(path, settings.dump(2) + "\n");
 }
 
+// What the result of an experiment computed whole depends on beyond its settings (which claim_directory
+// holds to): the genome of every gait it reads from --from, by name. The gaits' run configurations belong
+// to finished runs, which cannot change without their genomes.
+nlohmann::ordered_json whole_inputs(const ExperimentOptions& o) {
+  nlohmann::ordered_json gaits = nlohmann::ordered_json::object();
+  if (!o.from.empty())
+    for (const Gait& g : gaits_from(o.from)) gaits[g.name] = gp::canonical(gp::read_genome_file(g.genome_path));
+  return {{"gaits", gaits}};
+}
+
+const char* const kCompleteFile = "complete.json";
+
+// Whether DIR holds the finished result of this experiment on these inputs: its summary, and the inputs it
+// was computed on (written after the summary, so a killed computation leaves no such record).
+bool complete_on(const ExperimentOptions& o, const nlohmann::ordered_json& inputs) {
+  const fs::path dir(o.out);
+  if (!fs::exists(dir / "summary.json") || !fs::exists(dir / kCompleteFile)) return false;
+  try {
+    return nlohmann::ordered_json::parse(read_file((dir / kCompleteFile).string())) == inputs;
+  } catch (const nlohmann::json::exception&) {
+    return false;  // unreadable: computed again, and the record rewritten
+  }
+}
+
 }  // namespace
 
 const std::vector<Experiment>& experiments() {
@@ -182,6 +209,15 @@ void run_experiment(const ExperimentOptions& o) {
   const Config config = experiment_config(e, o);
   claim_directory(o, config, e.adopts);
   if (!o.quiet) fmt::print(stderr, "experiment {}: in {}\n", o.name, o.out);
+  const bool whole = !e.evolves && !e.takes_runs;  // robustness, serpenoid, transfer
+  std::optional<nlohmann::ordered_json> inputs;
+  if (whole && o.keep_complete) {
+    inputs = whole_inputs(o);
+    if (complete_on(o, *inputs)) {
+      if (!o.quiet) fmt::print(stderr, "experiment {}: complete on the same gaits and settings; kept\n", o.name);
+      return;
+    }
+  }
 
   Summary summary(fmt::format("Experiment `{}`", o.name));
   e.run(o, config, summary);
@@ -193,6 +229,7 @@ void run_experiment(const ExperimentOptions& o) {
       "\"Reproduce\"; the same command on a finished directory rewrites this summary, and on an "
       "interrupted one continues the runs. docs/EXPERIMENTS.md says what each figure means.");
   summary.write(o.out);
+  if (inputs) write_file_atomically((fs::path(o.out) / kCompleteFile).string(), inputs->dump(2) + "\n");
 }
 
 }  // namespace snakebot::experiment

@@ -21,9 +21,12 @@ struct ExperimentOptions {
   std::string search = "grid";           // serpenoid: grid, optimizer (NLopt) or both
   std::optional<int> trials;             // serpenoid optimizer: trials per seed (default: one GP run's)
   std::optional<int> optimizer_seeds;    // serpenoid optimizer: seeds `seed` .. seed + K - 1 (default 4)
-  std::optional<std::string> algorithm;  // serpenoid optimizer: crs2, isres or esch (experiment/maximize.h)
+  std::optional<std::string> algorithm;  // serpenoid optimizer: crs2, isres or esch (core/maximize.h)
   int threads = 1;
   bool quiet = false;
+  // paper: a section computed whole on every call (no runs, no checkpoint: robustness, serpenoid) is not
+  // computed again when it completed before on the same inputs (experiment.cpp, "complete.json").
+  bool keep_complete = false;
   std::vector<std::string> config_files;  // --config
   std::vector<std::string> overrides;     // --set
   std::vector<FlagValue> scenario;        // --world/--damage/--task

@@ -32,6 +32,7 @@ ExperimentOptions section_options(const ExperimentOptions& paper, const std::str
   if (!e.takes_world_seeds) o.world_seeds = defaults.world_seeds;
   if (!e.takes_grid_levels) o.grid_levels = defaults.grid_levels;
   o.command_line = fmt::format("{}   # its section {}", paper.command_line, section);
+  o.keep_complete = true;
   return o;
 }
 

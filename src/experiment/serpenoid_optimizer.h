@@ -1,7 +1,7 @@
 #pragma once
 // The human design done as a roboticist would (issue 16; docs/EXPERIMENTS.md "serpenoid"): the five
 // parameters of the compound serpenoid (experiment/serpenoid.h) tuned by a standard derivative-free
-// global optimizer (NLopt, experiment/maximize.h) on a budget of trials equal to one GP run's, from
+// global optimizer (NLopt, core/maximize.h) on a budget of trials equal to one GP run's, from
 // several optimizer seeds. Each trial is a serpenoid genome scored exactly as the grid scores its points
 // and as the GP scores a genome (score_serpenoid: the fitness with its confirming trial); each seed's
 // best is re-checked at the fine step (fine_step_config), as the grid's ten fittest are.
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/config.h"
-#include "experiment/maximize.h"
+#include "core/maximize.h"
 #include "experiment/serpenoid.h"
 #include "experiment/summary.h"
 

@@ -6,6 +6,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "core/maximize.h"
 #include "gp/breed.h"
 #include "gp/operators.h"
 #include "gp/selection.h"
@@ -90,11 +91,41 @@ int Engine::confirm(const std::vector<std::pair<std::string, const Genome*>>& ke
   }
 }
 
+Individual Engine::nlopt_search(const Individual& parent, FitnessCache& cache, int& simulated) {
+  simulated = 0;
+  Individual best = parent;
+  const auto objective = [&](const std::vector<double>& values) {
+    Individual ind;
+    ind.genome = with_constants(parent.genome, values);
+    ind.key = canonical(ind.genome);
+    auto it = cache.find(ind.key);
+    if (it == cache.end()) {
+      it = cache.emplace(ind.key, evaluator_.first(ind.genome)).first;
+      ++simulated;
+    }
+    if (evaluator_.pending && evaluator_.pending(it->second)) it->second = evaluator_.confirm(ind.genome, it->second);
+    ind.result = it->second;
+    if (better(ind.result, best.result)) best = ind;
+    return ind.result.fitness;
+  };
+  const std::vector<double> start = constants_of(parent.genome);
+  const std::vector<Interval> range(start.size(), Interval{0.0, 2.0});  // the grammar's constants
+  maximize_from(objective, range, start, gp_.constant_sigma, gp_.local_search_trials,
+                gp_.local_search_method == "bobyqa" ? LocalAlgorithm::Bobyqa : LocalAlgorithm::Subplex);
+  return best;
+}
+
 int Engine::local_search(RunState& state, std::vector<Individual>& pop) {
   if (gp_.local_search_every <= 0 || state.generation % gp_.local_search_every != 0) return 0;
   const std::vector<std::size_t> order = ranking(pop);
   const Individual& parent = pop[order.front()];
   if (constant_count(parent.genome) == 0) return 0;
+  if (gp_.local_search_method == "subplex" || gp_.local_search_method == "bobyqa") {
+    int simulated = 0;
+    const Individual child = nlopt_search(parent, state.cache, simulated);
+    if (better(child.result, parent.result)) pop[order.back()] = child;
+    return simulated;
+  }
   std::vector<Genome> candidates;
   candidates.reserve(static_cast<std::size_t>(gp_.local_search_trials));
   for (int k = 0; k < gp_.local_search_trials; ++k)

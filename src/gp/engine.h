@@ -59,11 +59,19 @@ class Engine {
                                               int& simulated, int* confirmed = nullptr);
 
  private:
-  // The (1+λ) search of docs/GP.md "Beyond Table 1", when gp.local_search_every says this generation has
-  // one: λ = gp.local_search_trials copies of the best member with every constant moved (sigma
-  // gp.constant_sigma), scored like the population; the best copy, if better than its parent, replaces the
-  // worst member of `pop`. Returns the trials it simulated.
+  // The search on the best member's constants of docs/GP.md "Beyond Table 1", when gp.local_search_every
+  // says this generation has one, by gp.local_search_method: "gaussian", the (1+λ) search (λ =
+  // gp.local_search_trials copies with every constant moved, sigma gp.constant_sigma, scored like the
+  // population), or an NLopt local search from the best (nlopt_search). The best genome found, if better
+  // than its parent, replaces the worst member of `pop`. Returns the trials it simulated.
   int local_search(RunState& state, std::vector<Individual>& pop);
+
+  // λ evaluations of NLopt's local algorithm on the constants of `parent`, from their values, with first
+  // steps of gp.constant_sigma, within the grammar's range [0, 2]. The search asks for one point at a time,
+  // so it runs on the calling thread; each point is scored as a genome of the population (the cache, then
+  // its first trial and, if pending, its confirming trial: exact whatever fitness.confirm_top). Returns
+  // the best genome it scored; `simulated` receives the trials it ran.
+  Individual nlopt_search(const Individual& parent, FitnessCache& cache, int& simulated);
 
   // Runs the confirming trials of evaluate_population() over the distinct genomes `keys` (first occurrence first).
   int confirm(const std::vector<std::pair<std::string, const Genome*>>& keys, FitnessCache& cache);

@@ -125,4 +125,23 @@ Genome perturb_constants(Rng& rng, const Genome& g, double sigma) {
   return child;
 }
 
+std::vector<double> constants_of(const Genome& g) {
+  std::vector<double> values;
+  for (const Expr* e : {&g.h, &g.v})
+    for (const Node& node : e->nodes)
+      if (node.op == Op::Const) values.push_back(node.value);
+  return values;
+}
+
+Genome with_constants(const Genome& g, const std::vector<double>& values) {
+  if (values.size() != static_cast<std::size_t>(constant_count(g)))
+    throw std::invalid_argument("with_constants: as many values as the genome has constants are needed");
+  Genome child = g;
+  std::size_t k = 0;
+  for (Expr* e : {&child.h, &child.v})
+    for (Node& node : e->nodes)
+      if (node.op == Op::Const) node.value = values[k++];
+  return child;
+}
+
 }  // namespace snakebot::gp

@@ -4,6 +4,7 @@
 // TreeLimits and every child well formed: GenH never receives an ADF, because a GenH node is only ever
 // replaced by a GenH subtree (the XSD type HExpr) and a GenV node by a GenV subtree (VExpr).
 #include <cstddef>
+#include <vector>
 
 #include "core/config.h"
 #include "gp/genome.h"
@@ -52,5 +53,10 @@ int constant_count(const Genome& g);
 double reflect_into_constant_range(double x);
 Genome perturb_constant(Rng& rng, const Genome& g, double sigma);
 Genome perturb_constants(Rng& rng, const Genome& g, double sigma);
+
+// The constants of `g` in one fixed order (GenH's nodes, then GenV's), and `g` with them replaced by
+// `values` (as many as constant_count(g)): the vector a numerical search on the constants works on.
+std::vector<double> constants_of(const Genome& g);
+Genome with_constants(const Genome& g, const std::vector<double>& values);
 
 }  // namespace snakebot::gp

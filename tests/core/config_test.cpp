@@ -201,5 +201,11 @@ TEST(Config, EmbeddedDefaultsDefineExactlyTheFields) {
   EXPECT_EQ(shipped, dumped);
 }
 
+TEST(Config, TheLocalSearchMethodIsTheGaussianSearchUnlessANamedNloptOne) {
+  EXPECT_EQ(load_config().gp.local_search_method, "gaussian");
+  EXPECT_EQ(load_config({}, {"gp.local_search_method=\"bobyqa\""}).gp.local_search_method, "bobyqa");
+  EXPECT_THROW(load_config({}, {"gp.local_search_method=\"cmaes\""}), UserError);
+}
+
 }  // namespace
 }  // namespace snakebot

@@ -182,6 +182,36 @@ TEST_F(PaperCli, AKilledCampaignAndItsLightFilesContinueToTheUninterruptedSummar
   EXPECT_TRUE(fs::exists(light / "sidewinding/runs/run_01/replay/report.html"));  // rebuilt for the page's links
 }
 
+// Run again on a finished campaign, the sections computed whole (robustness, serpenoid) are kept as they
+// are; robustness is computed again once one of its gaits differs.
+TEST_F(PaperCli, AFinishedSectionComputedWholeIsKeptUntilItsGaitsChange) {
+  ASSERT_EQ(first_.status, 0) << first_.err;
+  // (Each test runs in a process of its own, with its own campaign: this one may change it.)
+  for (const char* s : {"robustness", "serpenoid"}) ASSERT_TRUE(fs::exists(whole_ / s / "complete.json")) << s;
+  const auto robustness_time = fs::last_write_time(whole_ / "robustness/robustness.csv");
+  const auto grid_time = fs::last_write_time(whole_ / "serpenoid/grid.csv");
+  const auto robustness_figures = figures_without_time(whole_ / "robustness/summary.json");
+  const auto r = run_snakebot(paper_command(whole_));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(fs::last_write_time(whole_ / "robustness/robustness.csv"), robustness_time);
+  EXPECT_EQ(fs::last_write_time(whole_ / "serpenoid/grid.csv"), grid_time);
+  EXPECT_EQ(figures_without_time(whole_ / "robustness/summary.json"), robustness_figures);
+
+  // Run 1's best gait replaced by run 2's: robustness measures the gaits anew, and its record says so.
+  fs::copy_file(whole_ / "sidewinding/runs/run_02/best.xml", whole_ / "sidewinding/runs/run_01/best.xml",
+                fs::copy_options::overwrite_existing);
+  const std::string before = slurp(whole_ / "robustness/complete.json");
+  const std::string grid_record = slurp(whole_ / "serpenoid/complete.json");
+  const auto changed = run_snakebot(paper_command(whole_));
+  ASSERT_EQ(changed.status, 0) << changed.err;
+  EXPECT_NE(slurp(whole_ / "robustness/complete.json"), before);
+  EXPECT_NE(fs::last_write_time(whole_ / "robustness/robustness.csv"), robustness_time);
+  EXPECT_EQ(fs::last_write_time(whole_ / "serpenoid/grid.csv"), grid_time);
+  EXPECT_EQ(slurp(whole_ / "serpenoid/complete.json"), grid_record);
+  const auto record = json_of(whole_ / "robustness/complete.json").at("gaits");
+  EXPECT_EQ(record.at("run_01"), record.at("run_02"));
+}
+
 TEST(PaperVerdicts, GradesAndAnEmptyDirectory) {
   EXPECT_EQ(experiment::grade_at_least(60, 60, 30), Outcome::Reproduced);
   EXPECT_EQ(experiment::grade_at_least(59.9, 60, 30), Outcome::Partly);

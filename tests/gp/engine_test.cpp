@@ -259,6 +259,31 @@ TEST(GpEngine, LocalSearchTunesTheBestGenomesConstantsAndCountsItsTrials) {
   EXPECT_EQ(searched.best->genome, two.best->genome);
 }
 
+TEST(GpEngine, AnNloptLocalSearchClimbsFromTheBestGenomesConstantsOnOneStreamOfDraws) {
+  ConstantLandscape landscape(4);
+  for (const std::string method : {"subplex", "bobyqa"}) {
+    GpParams gp = landscape.gp;
+    gp.local_search_every = 2;
+    gp.local_search_trials = 15;
+    gp.constant_sigma = 0.2;
+    gp.local_search_method = method;
+    const RunState searched = run_to_end(gp, constant_near, 1);
+    // The landscape's top is 100 (first constant 1.3): a local search from any constant reaches it
+    // within 15 evaluations, which the plain GP does not in 4 generations.
+    EXPECT_GT(searched.best->result.fitness, 99.0) << method;
+    EXPECT_LT(landscape.plain.best->result.fitness, 99.0);
+    for (const GenerationStats& row : searched.history) {
+      const int beyond_population = row.cache_hits + row.evaluations - gp.population;
+      EXPECT_LE(beyond_population, row.generation % 2 == 0 ? 15 : 0) << method << " " << row.generation;
+    }
+    EXPECT_GT(searched.history[0].cache_hits + searched.history[0].evaluations, gp.population) << method;
+    // NLopt's local algorithms draw nothing: the run's stream is the one of the GP, whatever the threads.
+    const RunState two = run_to_end(gp, constant_near, 2);
+    EXPECT_EQ(searched.population, two.population) << method;
+    EXPECT_EQ(searched.rng, two.rng) << method;
+  }
+}
+
 TEST(GpEngine, ConstantMutationClimbsAConstantLandscape) {
   ConstantLandscape landscape(10);
   GpParams gp = landscape.gp;

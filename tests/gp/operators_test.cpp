@@ -267,5 +267,17 @@ TEST(GpOperators, ConstantMutationOfAGenomeWithoutConstantsDrawsNothing) {
   EXPECT_EQ(rng, untouched);
 }
 
+TEST(GpOperators, ConstantsAreReadAndReplacedInOneOrderGenHFirst) {
+  Genome g;  // H = (+ 0.5 (* 1.5 time)), V = (sin 0.25)
+  g.h.nodes = {Node{Op::Add}, Node{Op::Const, 0.5}, Node{Op::Mul}, Node{Op::Const, 1.5}, Node{Op::Time}};
+  g.v.nodes = {Node{Op::Sin}, Node{Op::Const, 0.25}};
+  EXPECT_EQ(constants_of(g), (std::vector<double>{0.5, 1.5, 0.25}));
+  const Genome moved = with_constants(g, {1.0, 2.0, 0.0});
+  EXPECT_EQ(constants_of(moved), (std::vector<double>{1.0, 2.0, 0.0}));
+  EXPECT_EQ(with_constants(moved, constants_of(g)), g);  // the structure is untouched
+  EXPECT_EQ(moved.h.nodes[4].op, Op::Time);
+  EXPECT_THROW(with_constants(g, {1.0}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace snakebot::gp

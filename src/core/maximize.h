@@ -1,12 +1,13 @@
 #pragma once
-// Derivative-free global maximization of a black-box function over a box, by NLopt (Debian's
-// libnlopt-cxx-dev): the optimizer of the serpenoid baseline (experiment/serpenoid_optimizer.h,
-// docs/EXPERIMENTS.md "serpenoid"). The search itself is NLopt's; this wrapper only fixes the number of
+// Derivative-free maximization of a black-box function over a box, by NLopt (Debian's libnlopt-cxx-dev):
+// global, the optimizer of the serpenoid baseline (experiment/serpenoid_optimizer.h, docs/EXPERIMENTS.md
+// "serpenoid"); local from a given point, the GP's optional search on a genome's constants (gp/engine.h,
+// docs/GP.md "Beyond Table 1"). The search itself is NLopt's; this wrapper only fixes the number of
 // evaluations exactly, seeds NLopt's generator, and records every evaluation in order.
 //
 // Determinism: the points NLopt asks for depend only on `seed` (and on the values returned). NLopt's
 // generator (nlopt_srand) is thread-local in Debian's build (its state sits in the library's TLS
-// segment; tests/experiment/maximize_test.cpp runs one seed alone and beside others and compares bit for bit), so
+// segment; tests/core/maximize_test.cpp runs one seed alone and beside others and compares bit for bit), so
 // maximize() may run in several threads at once, each with its own seed, as long as each call stays on
 // one thread from start to end: the objective must not wait on tasks of the same thread pool (a TBB
 // worker waiting in a nested parallel loop could start another maximize() and reseed the generator).
@@ -14,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace snakebot::experiment {
+namespace snakebot {
 
 // The global derivative-free algorithms offered (NLopt's names): Controlled Random Search with local
 // mutation (Kaelo & Ali 2006), Improved Stochastic Ranking Evolution Strategy (Runarsson & Yao 2005), and
@@ -46,4 +47,19 @@ struct Maximization {
 Maximization maximize(const std::function<double(const std::vector<double>&)>& objective,
                       const std::vector<Interval>& bounds, int budget, unsigned long seed, GlobalAlgorithm algorithm);
 
-}  // namespace snakebot::experiment
+// The local derivative-free algorithms offered (NLopt's names): Rowan's Subplex, Nelder-Mead on a
+// sequence of subspaces (NLopt's advice for noisy objectives), and Powell's BOBYQA, a quadratic model
+// in a trust region. Both are deterministic: no seed.
+enum class LocalAlgorithm { Subplex, Bobyqa };
+// "subplex", "bobyqa", in the order of the enum.
+const std::vector<std::string>& local_algorithm_names();
+std::string local_algorithm_name(LocalAlgorithm a);
+
+// Calls `objective` exactly `budget` (>= 1) times at points within `bounds`, the algorithm's search from
+// `start` (clamped into the box; its first evaluation) with first steps of `step` (> 0) in every
+// coordinate. Restarted from its best point, as maximize(), should it stop early.
+Maximization maximize_from(const std::function<double(const std::vector<double>&)>& objective,
+                           const std::vector<Interval>& bounds, std::vector<double> start, double step, int budget,
+                           LocalAlgorithm algorithm);
+
+}  // namespace snakebot

@@ -1,7 +1,7 @@
-// Tests for experiment/maximize.cpp on cheap analytic functions: NLopt's global algorithms find a known
+// Tests for core/maximize.cpp on cheap analytic functions: NLopt's global algorithms find a known
 // maximum, spend exactly their budget inside the box, repeat themselves for a seed -- also when other seeds
 // run at the same time in other threads (NLopt's generator must then be thread-local: Debian's build has it
-// so).
+// so); the local ones climb from their start, which they evaluate first, in one and in many dimensions.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "core/error.h"
-#include "experiment/maximize.h"
+#include "core/maximize.h"
 
-namespace snakebot::experiment {
+namespace snakebot {
 namespace {
 
 const std::vector<GlobalAlgorithm> kAll = {GlobalAlgorithm::Crs2, GlobalAlgorithm::Isres, GlobalAlgorithm::Esch};
@@ -134,5 +134,44 @@ TEST(Maximize, AlgorithmsAreNamed) {
   EXPECT_THROW(global_algorithm_named("bobyqa"), UserError);
 }
 
+const std::vector<LocalAlgorithm> kLocal = {LocalAlgorithm::Subplex, LocalAlgorithm::Bobyqa};
+
+TEST(MaximizeFrom, EveryLocalAlgorithmClimbsTheHillFromItsStartWhichItEvaluatesFirst) {
+  for (LocalAlgorithm a : kLocal) {
+    const std::vector<double> start = {0.9, 0.1, 0.6, 0.4, 0.2};
+    const Maximization m = maximize_from(hill, kUnitBox, start, 0.1, 400, a);
+    ASSERT_EQ(m.values.size(), 400u) << local_algorithm_name(a);
+    EXPECT_EQ(m.points.front(), start) << local_algorithm_name(a);
+    EXPECT_NEAR(m.values[m.best], 10, 1e-3) << local_algorithm_name(a);
+    for (const auto& p : m.points)
+      for (double xi : p) EXPECT_TRUE(xi >= 0 && xi <= 1) << xi;
+  }
+}
+
+TEST(MaximizeFrom, StaysNearItsStartWhereTheFunctionHasManyLocalMaxima) {
+  // Started on the local maximum of Rastrigin at 0.2 (one period below the global one at 1.2) in a box
+  // that holds both, a local search improves nothing: it is a local search, not a global one.
+  const std::vector<Interval> box(3, Interval{0, 2});
+  for (LocalAlgorithm a : kLocal) {
+    const Maximization m = maximize_from(rastrigin, box, {0.2, 0.2, 0.2}, 0.05, 200, a);
+    for (double xi : m.points[m.best]) EXPECT_NEAR(xi, 0.2, 0.05) << local_algorithm_name(a);
+  }
+}
+
+TEST(MaximizeFrom, WorksInOneDimensionClampsItsStartAndRepeatsItself) {
+  const auto peak = [](const std::vector<double>& x) { return -(x[0] - 0.35) * (x[0] - 0.35); };
+  const std::vector<Interval> box = {Interval{0, 1}};
+  for (LocalAlgorithm a : kLocal) {
+    const Maximization m = maximize_from(peak, box, {1.7}, 0.2, 60, a);
+    ASSERT_EQ(m.values.size(), 60u) << local_algorithm_name(a);
+    EXPECT_EQ(m.points.front(), std::vector<double>{1.0}) << local_algorithm_name(a);
+    EXPECT_NEAR(m.points[m.best][0], 0.35, 1e-3) << local_algorithm_name(a);
+    EXPECT_EQ(maximize_from(peak, box, {1.7}, 0.2, 60, a).points, m.points) << local_algorithm_name(a);
+  }
+  EXPECT_THROW(maximize_from(peak, box, {0.5}, 0.0, 10, LocalAlgorithm::Subplex), std::invalid_argument);
+  EXPECT_THROW(maximize_from(peak, box, {0.5, 0.5}, 0.1, 10, LocalAlgorithm::Subplex), std::invalid_argument);
+  EXPECT_THROW(maximize_from(peak, box, {0.5}, 0.1, 0, LocalAlgorithm::Bobyqa), std::invalid_argument);
+}
+
 }  // namespace
-}  // namespace snakebot::experiment
+}  // namespace snakebot
