@@ -1,0 +1,58 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="12" fitness="52.11330058472513" valid="true" heading_deg="75.69925553351854"/>
+  <GenH>
+    <mul>
+      <div>
+        <add>
+          <add>
+            <sin>
+              <Pi/>
+            </sin>
+            <div>
+              <sub>
+                <Pi/>
+                <div>
+                  <mul>
+                    <Pi/>
+                    <time/>
+                  </mul>
+                  <segment_ID/>
+                </div>
+              </sub>
+              <div>
+                <Pi/>
+                <sin>
+                  <time/>
+                </sin>
+              </div>
+            </div>
+          </add>
+          <const value="0.3833598917821888"/>
+        </add>
+        <div>
+          <div>
+            <mul>
+              <add>
+                <segment_ID/>
+                <time/>
+              </add>
+              <add>
+                <const value="0.3642378526913282"/>
+                <Pi/>
+              </add>
+            </mul>
+            <segment_ID/>
+          </div>
+          <segment_ID/>
+        </div>
+      </div>
+      <time/>
+    </mul>
+  </GenH>
+  <GenV>
+    <cos>
+      <time/>
+    </cos>
+  </GenV>
+</genome>
