@@ -1,0 +1,33 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="3" generation="10" fitness="29.517731886635385" valid="true" heading_deg="82.89435728800693"/>
+  <GenH>
+    <add>
+      <cos>
+        <add>
+          <Pi/>
+          <Pi/>
+        </add>
+      </cos>
+      <div>
+        <div>
+          <time/>
+          <Pi/>
+        </div>
+        <sin>
+          <time/>
+        </sin>
+      </div>
+    </add>
+  </GenH>
+  <GenV>
+    <add>
+      <cos>
+        <time/>
+      </cos>
+      <sin>
+        <ADF/>
+      </sin>
+    </add>
+  </GenV>
+</genome>
