@@ -1,31 +1,38 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <genome>
-  <meta seed="1" generation="0" fitness="7.798020788514203" valid="true" heading_deg="58.70507259977399"/>
+  <meta seed="1" generation="2" fitness="17.030882950821027" valid="true" heading_deg="76.83647037562385"/>
   <GenH>
-    <cos>
+    <div>
+      <sin>
+        <time/>
+      </sin>
       <mul>
         <div>
           <Pi/>
-          <segment_ID/>
+          <cos>
+            <add>
+              <segment_ID/>
+              <segment_ID/>
+            </add>
+          </cos>
         </div>
-        <add>
-          <time/>
-          <segment_ID/>
-        </add>
+        <Pi/>
       </mul>
-    </cos>
+    </div>
   </GenH>
   <GenV>
-    <sin>
-      <mul>
-        <sin>
-          <Pi/>
-        </sin>
-        <add>
+    <add>
+      <sub>
+        <div>
+          <segment_ID/>
           <ADF/>
-          <time/>
-        </add>
-      </mul>
-    </sin>
+        </div>
+        <sub>
+          <const value="0.2930858514681072"/>
+          <Pi/>
+        </sub>
+      </sub>
+      <const value="0.1128413254000411"/>
+    </add>
   </GenV>
 </genome>
