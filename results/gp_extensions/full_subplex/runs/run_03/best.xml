@@ -1,98 +1,34 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <genome>
-  <meta seed="3" generation="13" fitness="38.10146565838769" valid="true" heading_deg="83.85380952059731"/>
+  <meta seed="3" generation="21" fitness="74.25009698908495" valid="true" heading_deg="86.78624666622507"/>
   <GenH>
     <add>
       <cos>
         <add>
-          <sub>
-            <add>
-              <div>
-                <segment_ID/>
-                <const value="0.13726130343831078"/>
-              </div>
-              <sub>
-                <sin>
-                  <cos>
-                    <cos>
-                      <segment_ID/>
-                    </cos>
-                  </cos>
-                </sin>
-                <cos>
-                  <const value="0.677179755678913"/>
-                </cos>
-              </sub>
-            </add>
+          <add>
             <div>
-              <Pi/>
-              <sub>
-                <add>
-                  <cos>
-                    <mul>
-                      <const value="1.186875801983432"/>
-                      <segment_ID/>
-                    </mul>
-                  </cos>
-                  <div>
-                    <time/>
-                    <Pi/>
-                  </div>
-                </add>
-                <div>
-                  <add>
-                    <cos>
-                      <cos>
-                        <sin>
-                          <sin>
-                            <sub>
-                              <segment_ID/>
-                              <time/>
-                            </sub>
-                          </sin>
-                        </sin>
-                      </cos>
-                    </cos>
-                    <cos>
-                      <sub>
-                        <add>
-                          <mul>
-                            <sin>
-                              <segment_ID/>
-                            </sin>
-                            <sin>
-                              <segment_ID/>
-                            </sin>
-                          </mul>
-                          <add>
-                            <const value="1.2008244857916601"/>
-                            <const value="1.8711672895440499"/>
-                          </add>
-                        </add>
-                        <const value="1.189448182673875"/>
-                      </sub>
-                    </cos>
-                  </add>
-                  <mul>
-                    <sin>
-                      <const value="1.3491958095506573"/>
-                    </sin>
-                    <add>
-                      <time/>
-                      <time/>
-                    </add>
-                  </mul>
-                </div>
-              </sub>
+              <segment_ID/>
+              <const value="0.13726130343831078"/>
             </div>
-          </sub>
+            <time/>
+          </add>
           <mul>
             <div>
               <mul>
-                <add>
-                  <segment_ID/>
-                  <const value="1.5448463705645956"/>
-                </add>
+                <div>
+                  <cos>
+                    <div>
+                      <Pi/>
+                      <const value="1.2649889697878294"/>
+                    </div>
+                  </cos>
+                  <sin>
+                    <sub>
+                      <segment_ID/>
+                      <time/>
+                    </sub>
+                  </sin>
+                </div>
                 <add>
                   <const value="0.5864930171108782"/>
                   <segment_ID/>

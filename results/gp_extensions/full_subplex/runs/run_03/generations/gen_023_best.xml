@@ -1,0 +1,88 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="3" generation="23" fitness="74.25009698908495" valid="true" heading_deg="86.78624666622507"/>
+  <GenH>
+    <add>
+      <cos>
+        <add>
+          <add>
+            <div>
+              <segment_ID/>
+              <const value="0.13726130343831078"/>
+            </div>
+            <time/>
+          </add>
+          <mul>
+            <div>
+              <mul>
+                <div>
+                  <cos>
+                    <div>
+                      <Pi/>
+                      <const value="1.2649889697878294"/>
+                    </div>
+                  </cos>
+                  <sin>
+                    <sub>
+                      <segment_ID/>
+                      <time/>
+                    </sub>
+                  </sin>
+                </div>
+                <add>
+                  <const value="0.5864930171108782"/>
+                  <segment_ID/>
+                </add>
+              </mul>
+              <sin>
+                <cos>
+                  <segment_ID/>
+                </cos>
+              </sin>
+            </div>
+            <div>
+              <mul>
+                <segment_ID/>
+                <cos>
+                  <segment_ID/>
+                </cos>
+              </mul>
+              <add>
+                <mul>
+                  <const value="0.9751998393983339"/>
+                  <time/>
+                </mul>
+                <cos>
+                  <segment_ID/>
+                </cos>
+              </add>
+            </div>
+          </mul>
+        </add>
+      </cos>
+      <div>
+        <div>
+          <time/>
+          <Pi/>
+        </div>
+        <sin>
+          <time/>
+        </sin>
+      </div>
+    </add>
+  </GenH>
+  <GenV>
+    <add>
+      <cos>
+        <time/>
+      </cos>
+      <div>
+        <div>
+          <segment_ID/>
+          <segment_ID/>
+        </div>
+        <ADF/>
+      </div>
+    </add>
+  </GenV>
+</genome>
