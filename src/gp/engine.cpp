@@ -115,24 +115,24 @@ Individual Engine::nlopt_search(const Individual& parent, FitnessCache& cache, i
   return best;
 }
 
+Individual Engine::gaussian_search(RunState& state, const Individual& parent, int& simulated) {
+  std::vector<Genome> candidates;
+  candidates.reserve(static_cast<std::size_t>(gp_.local_search_trials));
+  for (int k = 0; k < gp_.local_search_trials; ++k)
+    candidates.push_back(perturb_constants(state.rng, parent.genome, gp_.constant_sigma));
+  const std::vector<Individual> scored = evaluate_population(candidates, state.cache, simulated);
+  return scored[ranking(scored).front()];
+}
+
 int Engine::local_search(RunState& state, std::vector<Individual>& pop) {
   if (gp_.local_search_every <= 0 || state.generation % gp_.local_search_every != 0) return 0;
   const std::vector<std::size_t> order = ranking(pop);
   const Individual& parent = pop[order.front()];
   if (constant_count(parent.genome) == 0) return 0;
-  if (gp_.local_search_method == "subplex" || gp_.local_search_method == "bobyqa") {
-    int simulated = 0;
-    const Individual child = nlopt_search(parent, state.cache, simulated);
-    if (better(child.result, parent.result)) pop[order.back()] = child;
-    return simulated;
-  }
-  std::vector<Genome> candidates;
-  candidates.reserve(static_cast<std::size_t>(gp_.local_search_trials));
-  for (int k = 0; k < gp_.local_search_trials; ++k)
-    candidates.push_back(perturb_constants(state.rng, parent.genome, gp_.constant_sigma));
   int simulated = 0;
-  const std::vector<Individual> scored = evaluate_population(candidates, state.cache, simulated);
-  const Individual& child = scored[ranking(scored).front()];
+  const Individual child = gp_.local_search_method == "subplex" || gp_.local_search_method == "bobyqa"
+                               ? nlopt_search(parent, state.cache, simulated)
+                               : gaussian_search(state, parent, simulated);
   // Lamarckian: a better child takes the place of the generation's worst member, so that selection and
   // elitism see it as one of the population.
   if (better(child.result, parent.result)) pop[order.back()] = child;

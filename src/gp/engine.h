@@ -66,6 +66,10 @@ class Engine {
   // than its parent, replaces the worst member of `pop`. Returns the trials it simulated.
   int local_search(RunState& state, std::vector<Individual>& pop);
 
+  // The (1+λ) search: λ copies of `parent` with every constant moved, scored in one parallel batch like
+  // the population. Returns the best copy; `simulated` receives the trials it ran.
+  Individual gaussian_search(RunState& state, const Individual& parent, int& simulated);
+
   // λ evaluations of NLopt's local algorithm on the constants of `parent`, from their values, with first
   // steps of gp.constant_sigma, within the grammar's range [0, 2]. The search asks for one point at a time,
   // so it runs on the calling thread; each point is scored as a genome of the population (the cache, then

@@ -118,11 +118,9 @@ Genome perturb_constant(Rng& rng, const Genome& g, double sigma) {
 }
 
 Genome perturb_constants(Rng& rng, const Genome& g, double sigma) {
-  Genome child = g;
-  for (Expr* e : {&child.h, &child.v})
-    for (Node& node : e->nodes)
-      if (node.op == Op::Const) node.value = reflect_into_constant_range(node.value + sigma * rng.normal());
-  return child;
+  std::vector<double> values = constants_of(g);  // one draw per constant, in constants_of's order
+  for (double& x : values) x = reflect_into_constant_range(x + sigma * rng.normal());
+  return with_constants(g, values);
 }
 
 std::vector<double> constants_of(const Genome& g) {
