@@ -211,6 +211,7 @@ const std::vector<Field>& fields() {
       int_field("gp.local_search_every", &C::gp, &GpParams::local_search_every, 0, 1000),
       int_field("gp.local_search_trials", &C::gp, &GpParams::local_search_trials, 1, 10000),
       choice_field("gp.local_search_method", &C::gp, &GpParams::local_search_method, {"gaussian", "subplex", "bobyqa"}),
+      int_field("gp.init_serpenoids", &C::gp, &GpParams::init_serpenoids, 0, 1000000),
   };
   return all;
 }
@@ -338,6 +339,9 @@ void check_consistency(const Config& c, const std::string& where, const Sources&
   if (c.gp.elite >= c.gp.population)
     throw UserError(
         fmt::format("{}: gp.elite ({}) must be below gp.population ({})", where, c.gp.elite, c.gp.population));
+  if (c.gp.init_serpenoids > c.gp.population)
+    throw UserError(fmt::format("{}: gp.init_serpenoids ({}) exceeds gp.population ({})", where, c.gp.init_serpenoids,
+                                c.gp.population));
   const long long worst_nodes = 2LL * c.gp.population * c.gp.max_nodes;
   if (worst_nodes > kMaxPopulationNodes)
     throw UserError(

@@ -17,6 +17,7 @@
 #include "gp/engine.h"
 #include "gp/genome_xml.h"
 #include "gp/run_progress.h"
+#include "gp/serpenoid_genome.h"
 #include "tasks/evaluate.h"
 
 namespace snakebot::dist {
@@ -261,7 +262,8 @@ void evolve_islands(const Config& config, const IslandSettings& settings, std::v
   }
   agree_or_throw(error);
   if (w.rank != 0) dir.emplace(ArchipelagoDirectory::attach(out, config));
-  gp::RunState state = gp::new_run(island_gp(config.gp, w.rank), std::move(seeds));
+  gp::RunState state =
+      gp::new_run(island_gp(config.gp, w.rank), std::move(seeds), gp::serpenoid_box(config.actuator.stop_deg));
   if (w.rank == 0 && !run.quiet)
     fmt::print(stderr,
                "evolve: starting {} islands in {}: population {} each, generations up to {}, seed {}, "

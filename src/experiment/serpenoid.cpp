@@ -75,33 +75,6 @@ std::vector<std::string> on_grid_edge(const sim::SerpenoidParams& p, int levels)
   return edges;
 }
 
-namespace {
-
-// A frequency as a genome term: the constant itself, or, beyond the schema's constants (within [0, 2]), a
-// multiple of Pi. {} prints a double in its shortest round-trip form, so a constant is exactly the value.
-std::string frequency_xml(double omega) {
-  if (omega <= 2.0) return fmt::format("<const value=\"{}\"/>", omega);
-  return fmt::format("<mul><const value=\"{}\"/><Pi/></mul>", omega / std::numbers::pi);
-}
-
-}  // namespace
-
-std::string serpenoid_genome_xml(const sim::SerpenoidParams& p) {
-  // The genome holds exactly these parameters where they fit the schema's constants; the phase (up to pi)
-  // is always written as a multiple of Pi, a frequency only above 2.
-  const std::string wave = fmt::format("<add><mul>{}<time/></mul><mul>{}<segment_ID/></mul></add>",
-                                       frequency_xml(p.omega_t), frequency_xml(p.omega_s));
-  return fmt::format(
-      "<genome>\n  <GenH><mul><const value=\"{}\"/><sin>{}</sin></mul></GenH>\n"
-      "  <GenV><mul><const value=\"{}\"/><sin><add>{}<mul><const value=\"{}\"/><Pi/></mul></add></sin></mul></GenV>\n"
-      "</genome>\n",
-      p.amp_h, wave, p.amp_v, wave, p.phase / std::numbers::pi);
-}
-
-gp::Genome serpenoid_genome(const sim::SerpenoidParams& p) {
-  return gp::parse_genome_xml(serpenoid_genome_xml(p), "serpenoid");
-}
-
 gp::Score score_serpenoid(const Config& config, const gp::Genome& genome) {
   return tasks::scored_trial(config, genome);
 }
@@ -125,7 +98,7 @@ SerpenoidSearch tune_serpenoid(const Config& config, int levels, int threads, co
   std::vector<gp::Genome> genomes;
   for (const auto& p : serpenoid_grid(levels)) {
     search.grid.push_back({p});
-    genomes.push_back(serpenoid_genome(p));
+    genomes.push_back(gp::serpenoid_genome(p));
   }
   std::vector<std::function<gp::Score()>> jobs;
   for (const auto& g : genomes) jobs.push_back([&config, &g] { return score_serpenoid(config, g); });

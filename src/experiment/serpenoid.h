@@ -2,9 +2,9 @@
 // The best human design on the same model (docs/EXPERIMENTS.md "serpenoid"): a grid search over the
 // compound-serpenoid sidewinding gait (sim/reference_gaits.h)
 //   GenH = amp_h sin(omega_t time + omega_s segment_ID),  GenV = amp_v sin(omega_t time + omega_s segment_ID + phase)
-// each grid point written as a genome and evaluated like any evolved one. The tuned gait is the best of
-// the ten fittest points by the lower of its fitness and its fitness at the fine step (fine_step_config), so that a
-// step-size artefact cannot win.
+// each grid point written as a genome (gp/serpenoid_genome.h) and evaluated like any evolved one. The tuned gait is the
+// best of the ten fittest points by the lower of its fitness and its fitness at the fine step (fine_step_config), so
+// that a step-size artefact cannot win.
 #include <string>
 #include <vector>
 
@@ -12,6 +12,7 @@
 #include "experiment/summary.h"
 #include "gp/genome.h"
 #include "gp/score.h"
+#include "gp/serpenoid_genome.h"
 #include "sim/reference_gaits.h"
 
 namespace snakebot::experiment {
@@ -33,18 +34,12 @@ struct SerpenoidSearch {
 // `levels` values per parameter, evenly spaced over serpenoid_ranges(): amp_h, amp_v in [0.1, 0.85] rad,
 // omega_t in [0.1, pi/2] rad/step, omega_s in [0.4, pi] rad/joint, phase in [0, pi] (one level: the middle
 // of each range). The grid's range of each parameter, in the order of sim::SerpenoidParams.
-struct SerpenoidRange {
-  const char* name;
-  double lo, hi;
-};
+using gp::SerpenoidRange;
 const std::vector<SerpenoidRange>& serpenoid_ranges();
 std::vector<sim::SerpenoidParams> serpenoid_grid(int levels);
 // The parameters of `p` that sit on a bound of their range (none for a grid of one level).
 std::vector<std::string> on_grid_edge(const sim::SerpenoidParams& p, int levels);
 
-// The genome of one serpenoid gait, as XML and parsed (schema-checked).
-std::string serpenoid_genome_xml(const sim::SerpenoidParams& p);
-gp::Genome serpenoid_genome(const sim::SerpenoidParams& p);
 // How every serpenoid gait is scored, by the grid and by the optimizer (experiment/serpenoid_optimizer.h):
 // as the GP scores an evolved genome (tasks::scored_trial under `config`, its confirming trial included).
 gp::Score score_serpenoid(const Config& config, const gp::Genome& genome);

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <numbers>
 
 #include "core/error.h"
 #include "core/files.h"
@@ -39,7 +38,7 @@ OptimizerSeedRun run_seed(const Config& config, const OptimizerSettings& setting
   const int every = std::max(1, settings.trials / 10);
   const auto objective = [&](const std::vector<double>& x) {
     if (stop_requested()) throw Interrupted{};
-    const gp::Score r = score_serpenoid(config, serpenoid_genome(params_of(x)));
+    const gp::Score r = score_serpenoid(config, gp::serpenoid_genome(params_of(x)));
     if (run.fitness.empty() || r.fitness > run.best.fitness) {
       run.best = {params_of(x), r.fitness, r.trial.heading_deg, r.trial.valid, -1};
       run.best_trial = static_cast<int>(run.fitness.size()) + 1;
@@ -54,7 +53,8 @@ OptimizerSeedRun run_seed(const Config& config, const OptimizerSettings& setting
       maximize(objective, box, settings.trials, static_cast<unsigned long>(seed), settings.algorithm);
   if (static_cast<int>(m.best) + 1 != run.best_trial)
     throw std::logic_error("serpenoid optimizer: best trial mismatch");
-  run.best.fine_step_fitness = tasks::scored_trial(fine_step_config(config), serpenoid_genome(run.best.params)).fitness;
+  run.best.fine_step_fitness =
+      tasks::scored_trial(fine_step_config(config), gp::serpenoid_genome(run.best.params)).fitness;
   return run;
 }
 
@@ -64,18 +64,8 @@ int default_optimizer_trials(const Config& config) { return config.gp.population
 
 std::vector<SerpenoidRange> optimizer_bounds(const Config& config) {
   // Every bound is one of the model's, none the box's own (the first measurement's box stopped omega_s
-  // at 2, the schema's constants, and its best gaits sat there): amplitudes up to the joint stops (a
-  // larger one is clipped by them, so it is no new gait) and within the schema's constants (<= 2);
-  // omega_t to pi/2 rad/step (a period of 4 control steps; the servo's 10 rad/s cap flattens faster
-  // waves); omega_s to pi rad/joint (beyond it a wave aliases to the mirrored one of 2 pi - omega_s);
-  // phase over [0, pi]: the other half mirrors the direction of travel. Frequencies above 2 are written
-  // as multiples of Pi (serpenoid_genome_xml).
-  const double stop = std::min(2.0, config.actuator.stop_deg * std::numbers::pi / 180);
-  return {{"amp_h", 0, stop},
-          {"amp_v", 0, stop},
-          {"omega_t", 0.05, std::numbers::pi / 2},
-          {"omega_s", 0.2, std::numbers::pi},
-          {"phase", 0, std::numbers::pi}};
+  // at 2, the schema's constants, and its best gaits sat there); gp/serpenoid_genome.h says why each.
+  return gp::serpenoid_box(config.actuator.stop_deg);
 }
 
 std::vector<std::string> on_bound(const sim::SerpenoidParams& p, const std::vector<SerpenoidRange>& bounds) {
@@ -127,7 +117,7 @@ OptimizerSearch optimize_serpenoid(const Config& config, const OptimizerSettings
   }
   write_file_atomically(dir + "/optimizer_curve.csv", csv_table({"seed", "trial", "fitness", "best_so_far"}, rows));
   const SerpenoidPoint& t = search.runs[search.tuned].best;
-  const gp::Genome genome = serpenoid_genome(t.params);
+  const gp::Genome genome = gp::serpenoid_genome(t.params);
   write_serpenoid_genome(dir + "/optimizer_best.xml", genome, t);
   if (write_best_xml) write_serpenoid_genome(dir + "/best.xml", genome, t);
   return search;

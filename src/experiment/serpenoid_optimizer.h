@@ -29,9 +29,10 @@ struct OptimizerSettings {
 // (gp.generations + 1) -- Table 1's 200 x 31 = 6,200.
 int default_optimizer_trials(const Config& config);
 
-// The optimizer's box, in the order of sim::SerpenoidParams: amp_h, amp_v in [0, the joint stop] (50 deg
-// = 0.873 rad at Table 2's stops), omega_t in [0.05, 1.0] rad/step, omega_s in [0.2, 2.0] rad/joint,
-// phase in [0, pi]. Wider than the grid's ranges (serpenoid_ranges) wherever the model allows.
+// The optimizer's box, gp::serpenoid_box at the model's joint stops, in the order of sim::SerpenoidParams:
+// amp_h, amp_v in [0, the joint stop] (50 deg = 0.873 rad at Table 2's stops), omega_t in [0.05, pi/2]
+// rad/step, omega_s in [0.2, pi] rad/joint, phase in [0, pi]. Wider than the grid's ranges
+// (serpenoid_ranges) wherever the model allows.
 std::vector<SerpenoidRange> optimizer_bounds(const Config& config);
 // The parameters of `p` within 1 % of the range's width of a bound of `bounds`.
 std::vector<std::string> on_bound(const sim::SerpenoidParams& p, const std::vector<SerpenoidRange>& bounds);

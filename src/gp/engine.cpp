@@ -1,22 +1,37 @@
 #include "gp/engine.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <unordered_map>
 #include <unordered_set>
 
+#include "core/error.h"
 #include "core/maximize.h"
 #include "gp/breed.h"
 #include "gp/operators.h"
+#include "gp/seed_genomes.h"
 #include "gp/selection.h"
 #include "gp/tree_gen.h"
 
 namespace snakebot::gp {
 
-RunState new_run(const GpParams& gp, std::vector<Genome> seeds) {
+RunState new_run(const GpParams& gp, std::vector<Genome> seeds, const std::vector<SerpenoidRange>& serpenoid_box) {
   RunState state;
   state.rng = Rng(static_cast<std::uint64_t>(gp.seed));
+  if (gp.init_serpenoids > 0) {
+    if (serpenoid_box.empty()) throw std::invalid_argument("new_run: gp.init_serpenoids without a serpenoid box");
+    if (seeds.size() + static_cast<std::size_t>(gp.init_serpenoids) > static_cast<std::size_t>(gp.population))
+      throw UserError(fmt::format("{} seed genomes and gp.init_serpenoids ({}) exceed gp.population ({})", seeds.size(),
+                                  gp.init_serpenoids, gp.population));
+    for (int i = 0; i < gp.init_serpenoids; ++i) {
+      Genome g = serpenoid_genome(random_serpenoid(state.rng, serpenoid_box));
+      check_seed_limits(g, gp, "gp.init_serpenoids");
+      seeds.push_back(std::move(g));
+    }
+  }
   state.population = initial_population(state.rng, gp, std::move(seeds));
   return state;
 }

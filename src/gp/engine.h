@@ -15,6 +15,7 @@
 #include "gp/individual.h"
 #include "gp/parallel_eval.h"
 #include "gp/rng.h"
+#include "gp/serpenoid_genome.h"
 #include "gp/termination.h"
 
 namespace snakebot::gp {
@@ -36,8 +37,12 @@ struct RunState {
   std::optional<StopReason> stopped;  // set when a termination rule fired: the run is over
 };
 
-// Generation 0 of a run: the RNG seeded with gp.seed, `seeds` followed by ramped half-and-half genomes.
-RunState new_run(const GpParams& gp, std::vector<Genome> seeds = {});
+// Generation 0 of a run: the RNG seeded with gp.seed; `seeds`, then gp.init_serpenoids compound
+// serpenoids drawn uniformly in `serpenoid_box` (the run's first draws; gp/serpenoid_genome.h), then
+// ramped half-and-half genomes. Throws snakebot::UserError if seeds and serpenoids exceed gp.population
+// or a serpenoid exceeds gp.max_depth / gp.max_nodes, std::invalid_argument for serpenoids without a box.
+RunState new_run(const GpParams& gp, std::vector<Genome> seeds = {},
+                 const std::vector<SerpenoidRange>& serpenoid_box = {});
 
 class Engine {
  public:

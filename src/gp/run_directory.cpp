@@ -14,6 +14,7 @@
 #include "gp/score_json.h"
 #include "gp/seed_genomes.h"
 #include "gp/selection.h"
+#include "gp/serpenoid_genome.h"
 #include "gp/termination.h"
 
 namespace snakebot::gp {
@@ -64,7 +65,7 @@ RunDirectory RunDirectory::start(const std::string& dir, const Config& config, c
   std::vector<Genome> seeds;
   if (!seed_genomes.empty()) seeds = load_seed_genomes(seed_genomes, config.gp);
   RunDirectory run = create(dir, config);
-  state = new_run(config.gp, std::move(seeds));
+  state = new_run(config.gp, std::move(seeds), serpenoid_box(config.actuator.stop_deg));
   return run;
 }
 

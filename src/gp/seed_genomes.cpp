@@ -26,19 +26,22 @@ std::vector<Genome> load_seed_genomes(const std::string& dir, const GpParams& gp
   std::vector<Genome> seeds;
   for (const fs::path& file : files) {
     Genome g = read_genome_file(file.string());
-    for (const Gene gene : {Gene::H, Gene::V}) {
-      const Expr& e = g.gene(gene);
-      const char* label = gene == Gene::H ? "GenH" : "GenV";
-      if (depth(e) > gp.max_depth)
-        throw UserError(
-            fmt::format("{}: {} is {} deep, above gp.max_depth ({})", file.string(), label, depth(e), gp.max_depth));
-      if (e.nodes.size() > static_cast<std::size_t>(gp.max_nodes))
-        throw UserError(fmt::format("{}: {} has {} nodes, above gp.max_nodes ({})", file.string(), label,
-                                    e.nodes.size(), gp.max_nodes));
-    }
+    check_seed_limits(g, gp, file.string());
     seeds.push_back(std::move(g));
   }
   return seeds;
+}
+
+void check_seed_limits(const Genome& g, const GpParams& gp, const std::string& where) {
+  for (const Gene gene : {Gene::H, Gene::V}) {
+    const Expr& e = g.gene(gene);
+    const char* label = gene == Gene::H ? "GenH" : "GenV";
+    if (depth(e) > gp.max_depth)
+      throw UserError(fmt::format("{}: {} is {} deep, above gp.max_depth ({})", where, label, depth(e), gp.max_depth));
+    if (e.nodes.size() > static_cast<std::size_t>(gp.max_nodes))
+      throw UserError(
+          fmt::format("{}: {} has {} nodes, above gp.max_nodes ({})", where, label, e.nodes.size(), gp.max_nodes));
+  }
 }
 
 }  // namespace snakebot::gp

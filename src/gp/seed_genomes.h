@@ -14,4 +14,7 @@ namespace snakebot::gp {
 // genome (its file and line), a genome over gp.max_depth or gp.max_nodes, or more files than gp.population.
 std::vector<Genome> load_seed_genomes(const std::string& dir, const GpParams& gp);
 
+// Throws snakebot::UserError, naming `where` and the expression, if `g` is over gp.max_depth or gp.max_nodes.
+void check_seed_limits(const Genome& g, const GpParams& gp, const std::string& where);
+
 }  // namespace snakebot::gp

@@ -260,6 +260,30 @@ TEST_F(GpEvolveCli, ProgressLinesAndPreset) {
   EXPECT_NE(slurp(dir / "config.toml").find("task = \"any\""), std::string::npos);
 }
 
+TEST_F(GpEvolveCli, InitSerpenoidsStartTheRunWithRandomSerpenoidsTheSameOnAnyNumberOfThreads) {
+  // A generation 0 of serpenoids only, through the real trial: the best is a compound serpenoid (the
+  // genome of gp/serpenoid_genome.h, parameters within its box) that moves, and the run repeats itself.
+  const std::vector<std::string> args = {"--set", "gp.population=6", "--set", "gp.generations=0", "--set",
+                                         "gp.init_serpenoids=6", "--set", "trial.steps=60", "--seed", "7", "--quiet"};
+  std::vector<std::string> one = args, two = args;
+  one.insert(one.end(), {"--out", (base / "serpenoids1").string(), "--threads", "1"});
+  two.insert(two.end(), {"--out", (base / "serpenoids2").string(), "--threads", "2"});
+  const Finished f1 = run(one), f2 = run(two);
+  ASSERT_EQ(f1.status, 0) << f1.err;
+  ASSERT_EQ(f2.status, 0) << f2.err;
+  expect_same_run(base / "serpenoids1", base / "serpenoids2");
+  const snakebot::gp::Genome best = snakebot::gp::read_genome_file((base / "serpenoids1" / "best.xml").string());
+  // mul(a_h, sin(add(mul(w_t, time), mul(w_s, segment_ID)))), w_s above 2 as mul(c, Pi): 10 or 12 nodes
+  ASSERT_TRUE(best.h.nodes.size() == 10u || best.h.nodes.size() == 12u) << best.h.nodes.size();
+  EXPECT_EQ(best.h.nodes[0].op, snakebot::gp::Op::Mul);
+  EXPECT_EQ(best.h.nodes[2].op, snakebot::gp::Op::Sin);
+  const double amp_h = best.h.nodes[1].value;
+  EXPECT_GE(amp_h, 0.0);
+  EXPECT_LE(amp_h, 50 * 3.14159266 / 180);
+  const auto score = nlohmann::json::parse(slurp(base / "serpenoids1" / "best.json"));
+  EXPECT_GT(score["fitness"].get<double>(), 0.0) << score.dump();
+}
+
 TEST_F(GpEvolveCli, BadInputIsOneLineAndStatusTwo) {
   const fs::path empty = base / "empty";
   fs::create_directories(empty);
@@ -272,6 +296,7 @@ TEST_F(GpEvolveCli, BadInputIsOneLineAndStatusTwo) {
       {{"--preset", "sidewinding", "--config", "f.toml", "--out", (base / "x").string()}, "excludes"},
       {{"--set", "gp.population=oops", "--out", (base / "x").string()}, "gp.population"},
       {{"--threads", "0", "--out", (base / "x").string()}, "--threads"},
+      {{"--set", "gp.init_serpenoids=201", "--out", (base / "x").string()}, "gp.init_serpenoids (201) exceeds"},
   };
   for (const auto& [args, expected] : cases) {
     const Finished f = run(args);

@@ -207,5 +207,13 @@ TEST(Config, TheLocalSearchMethodIsTheGaussianSearchUnlessANamedNloptOne) {
   EXPECT_THROW(load_config({}, {"gp.local_search_method=\"cmaes\""}), UserError);
 }
 
+TEST(Config, InitSerpenoidsAreOffAndAtMostThePopulation) {
+  EXPECT_EQ(load_config().gp.init_serpenoids, 0);
+  EXPECT_EQ(load_config({}, {"gp.init_serpenoids=100"}).gp.init_serpenoids, 100);
+  EXPECT_EQ(load_config({}, {"gp.init_serpenoids=200"}).gp.init_serpenoids, 200);
+  EXPECT_THROW(load_config({}, {"gp.init_serpenoids=201"}), UserError);
+  EXPECT_THROW(load_config({}, {"gp.init_serpenoids=-1"}), UserError);
+}
+
 }  // namespace
 }  // namespace snakebot

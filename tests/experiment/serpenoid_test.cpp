@@ -1,5 +1,5 @@
 // Tests for experiment/serpenoid.cpp, experiment/serpenoid_optimizer.cpp: the grid of the human design and
-// its genomes, and the optimizer's box.
+// the optimizer's box (the serpenoid's genome: tests/gp/serpenoid_genome_test.cpp).
 #include <gtest/gtest.h>
 
 #include <numbers>
@@ -9,9 +9,7 @@
 #include "core/config.h"
 #include "experiment/serpenoid.h"
 #include "experiment/serpenoid_optimizer.h"
-#include "gp/genome_controller.h"
 #include "gp/genome_xml.h"
-#include "sim/reference_gaits.h"
 
 namespace snakebot::experiment {
 namespace {
@@ -35,30 +33,8 @@ TEST(ExperimentSerpenoid, TheGridSpansTheRangesAndOneLevelIsTheMiddle) {
   EXPECT_TRUE(on_grid_edge({0.475, 0.475, mid_t, mid_s, std::numbers::pi / 2}, 3).empty());
   EXPECT_EQ(on_grid_edge({0.1, 0.475, std::numbers::pi / 2, mid_s, 0}, 3),
             (std::vector<std::string>{"amp_h", "omega_t", "phase"}));
-  for (const auto& p : serpenoid_grid(3)) gp::parse_genome_xml(serpenoid_genome_xml(p), "grid");  // schema-valid
+  for (const auto& p : serpenoid_grid(3)) gp::parse_genome_xml(gp::serpenoid_genome_xml(p), "grid");  // schema-valid
   EXPECT_TRUE(on_grid_edge(one[0], 1).empty());
-}
-
-TEST(ExperimentSerpenoid, ItsGenomeGivesTheSerpenoidsAngles) {
-  // Frequencies within the schema's constants, and above 2 (written as multiples of Pi).
-  for (const sim::SerpenoidParams p :
-       {sim::SerpenoidParams{0.45, 0.2, 0.15, 1.1, 2.0}, sim::SerpenoidParams{0.6, 0.7, 1.5, 3.0, 0.5}}) {
-    const gp::Genome g = gp::parse_genome_xml(serpenoid_genome_xml(p), "test");  // schema-valid
-    gp::GenomeController genome(g);
-    sim::SerpenoidController reference(p);
-    std::vector<double> h1(14), v1(14), h2(14), v2(14);
-    for (int t : {0, 7, 179}) {
-      genome.desired_angles(t, h1, v1);
-      reference.desired_angles(t, h2, v2);
-      for (int j = 0; j < 14; ++j) {
-        EXPECT_NEAR(h1[j], h2[j], 1e-12);
-        EXPECT_NEAR(v1[j], v2[j], 1e-12);
-      }
-    }
-  }
-  // Within the schema's constants the genome holds the parameters exactly, as before.
-  EXPECT_NE(serpenoid_genome_xml({0.45, 0.2, 0.15, 1.1, 2.0}).find("<const value=\"1.1\"/><segment_ID/>"),
-            std::string::npos);
 }
 
 TEST(ExperimentSerpenoid, TheOptimizersBoxHoldsTheGridAndStaysWithinTheJointStops) {
@@ -73,8 +49,8 @@ TEST(ExperimentSerpenoid, TheOptimizersBoxHoldsTheGridAndStaysWithinTheJointStop
   EXPECT_DOUBLE_EQ(box[0].hi, 50 * std::numbers::pi / 180);  // Table 2's +-50 deg stops
   EXPECT_DOUBLE_EQ(box[1].hi, 50 * std::numbers::pi / 180);
   // The whole box is genomes the schema takes (constants within [-2, 2]; the phase is a multiple of Pi).
-  gp::parse_genome_xml(serpenoid_genome_xml({box[0].hi, box[1].hi, box[2].hi, box[3].hi, box[4].hi}), "test");
-  gp::parse_genome_xml(serpenoid_genome_xml({box[0].lo, box[1].lo, box[2].lo, box[3].lo, box[4].lo}), "test");
+  gp::parse_genome_xml(gp::serpenoid_genome_xml({box[0].hi, box[1].hi, box[2].hi, box[3].hi, box[4].hi}), "test");
+  gp::parse_genome_xml(gp::serpenoid_genome_xml({box[0].lo, box[1].lo, box[2].lo, box[3].lo, box[4].lo}), "test");
   EXPECT_TRUE(on_bound({0.4, 0.4, 0.5, 1.0, 1.5}, box).empty());
   EXPECT_EQ(on_bound({0.001, 0.4, 1.57, 1.0, std::numbers::pi}, box),
             (std::vector<std::string>{"amp_h=lo", "omega_t=hi", "phase=hi"}));

@@ -15,6 +15,8 @@
 #include "gp/engine.h"
 #include "gp/genome_xml.h"
 #include "gp/seed_genomes.h"
+#include "gp/serpenoid_genome.h"
+#include "gp/tree_gen.h"
 
 namespace snakebot::gp {
 namespace {
@@ -344,6 +346,41 @@ TEST_F(GpSeedDir, RejectsWhatCannotSeedARun) {
   } catch (const UserError& e) {
     EXPECT_NE(std::string(e.what()).find("d.xml"), std::string::npos) << e.what();
   }
+}
+
+TEST(GpEngine, InitSerpenoidsFollowTheSeedsAsTheRunsFirstDraws) {
+  GpParams gp = small_gp();
+  gp.init_serpenoids = 5;
+  const auto box = serpenoid_box(50);
+  Genome seed;
+  seed.h.nodes = {Node{Op::Time}};
+  seed.v.nodes = {Node{Op::Adf}};
+  const RunState state = new_run(gp, {seed}, box);
+  ASSERT_EQ(state.population.size(), 20u);
+  EXPECT_EQ(state.population[0], seed);
+  Rng rng(static_cast<std::uint64_t>(gp.seed));
+  std::vector<Genome> first{seed};
+  for (int k = 0; k < 5; ++k) {
+    first.push_back(serpenoid_genome(random_serpenoid(rng, box)));
+    EXPECT_EQ(state.population[1 + k], first.back()) << k;
+  }
+  // The ramped half-and-half genomes follow from where the serpenoids left the stream.
+  EXPECT_EQ(state.population, initial_population(rng, gp, first));
+  EXPECT_EQ(state.rng, rng);
+
+  // Off, nothing is drawn: the seed's generation 0, box or not.
+  gp.init_serpenoids = 0;
+  EXPECT_EQ(new_run(gp, {seed}, box).population, new_run(gp, {seed}).population);
+  EXPECT_EQ(new_run(gp, {seed}, box).rng, new_run(gp, {seed}).rng);
+
+  // What cannot start a run.
+  gp.init_serpenoids = 20;
+  EXPECT_THROW(new_run(gp, {seed}, box), UserError);  // 1 seed + 20 serpenoids > 20
+  EXPECT_NO_THROW(new_run(gp, {}, box));              // all 20 serpenoids
+  gp.init_serpenoids = 5;
+  EXPECT_THROW(new_run(gp, {}, {}), std::invalid_argument);  // no box
+  gp.max_depth = 5;
+  EXPECT_THROW(new_run(gp, {}, box), UserError);  // GenV is 6 deep
 }
 
 }  // namespace
