@@ -263,8 +263,9 @@ TEST_F(GpEvolveCli, ProgressLinesAndPreset) {
 TEST_F(GpEvolveCli, InitSerpenoidsStartTheRunWithRandomSerpenoidsTheSameOnAnyNumberOfThreads) {
   // A generation 0 of serpenoids only, through the real trial: the best is a compound serpenoid (the
   // genome of gp/serpenoid_genome.h, parameters within its box) that moves, and the run repeats itself.
-  const std::vector<std::string> args = {"--set", "gp.population=6", "--set", "gp.generations=0", "--set",
-                                         "gp.init_serpenoids=6", "--set", "trial.steps=60", "--seed", "7", "--quiet"};
+  const std::vector<std::string> args = {
+      "--set",          "gp.population=6", "--set", "gp.generations=0", "--set", "gp.init_serpenoids=6", "--set",
+      "trial.steps=60", "--seed",          "7",     "--quiet"};
   std::vector<std::string> one = args, two = args;
   one.insert(one.end(), {"--out", (base / "serpenoids1").string(), "--threads", "1"});
   two.insert(two.end(), {"--out", (base / "serpenoids2").string(), "--threads", "2"});
