@@ -140,8 +140,9 @@ Series evolve_series(const ExperimentOptions& o, const Config& config, Summary& 
             "the same gaits re-evaluated; a large drop means an integrator artefact"});
   s.figure({"valid best gaits", fmt::format("{}/{}", valid, count), "not in the seed", ""});
   s.figure({"generations used", mean_sd_range(stats_of(generations), 1), "up to 31 (Table 1)", "incl. generation 0"});
+  // Not this command's --threads: a campaign's runs may have been made by several commands, each with its own.
   s.figure({"wall time of the runs", fmt::format("{:.0f} s", seconds), "not in the seed",
-            fmt::format("threads: {}", o.threads)});
+            "the sum of their generations' seconds (history.csv), on a shared machine; compare ratios"});
   return series;
 }
 
