@@ -1,26 +1,35 @@
 #!/usr/bin/env python3
-"""Sets GP configurations side by side at an equal number of trials (issue 16, docs/RESULTS.md "GP against
-the human design").
+"""Sets GP configurations and the serpenoid optimizer side by side at an equal number of trials (issue 16,
+docs/RESULTS.md "GP against the human design").
 
-    python3 bench/compare_gp.py [--at N] NAME=DIR [NAME=DIR ...]
+    python3 bench/compare_gp.py [--at N] [--level F] NAME=DIR [NAME=DIR ...]
 
-Each DIR is a `snakebot experiment sidewinding` directory (its runs.csv and runs/run_*/history.csv). For
-each configuration it prints one Markdown row: the runs, the mean and range of the best-of-run fitness,
+Each DIR is a `snakebot experiment sidewinding` directory (its runs.csv and runs/run_*/history.csv) or a
+`snakebot experiment serpenoid --search optimizer|both` one (optimizer_seeds.csv, optimizer_curve.csv: each
+optimizer seed counts as a run, its trials one by one). An experiment still in progress has no runs.csv; then
+its finished runs (runs/run_*/stopped.json) are read from their best.json and history.csv, without the
+fine-step re-check, which only the finished experiment's runs.csv holds.
+
+For each configuration it prints one Markdown row: the runs, the mean and range of the best-of-run fitness,
 the same re-checked at the fine step (runs.csv fitness_fine_step: 40 sub-steps, or 4x the run's if finer), the sidewinders
 (heading >= 60 deg) and how many of them are travelling waves rather than rolling arcs (joint_spread_rad >= 0.05,
-experiment/runs.h kUnisonSpread), the trials a run spent (history.csv `evaluations`, which counts the local search's
-trials too, docs/GP.md "Beyond Table 1"), and the mean best so far once a run has spent N trials (--at;
-default: the fewest trials any run of any configuration spent), so that configurations that spend extra
-trials per generation are compared at the same cost.
+experiment/runs.h kUnisonSpread; a serpenoid is always a wave; "?" where runs.csv is not written yet), the trials a
+run spent (history.csv `evaluations`, which counts the local search's trials too, docs/GP.md "Beyond Table 1"),
+and the mean best so far once a run has spent N trials (--at; default: the fewest trials any run of any
+configuration spent), so that configurations that spend extra trials per generation are compared at the same
+cost. With --level F (e.g. the tuned serpenoid's fitness) a last column gives the trials a run spent until its
+best so far first reached F: the mean over the runs that reached it, and how many did.
 """
 import argparse
 import csv
+import json
 import os
 import statistics
 import sys
 
 
 UNISON_SPREAD = 0.05  # rad: experiment/runs.h kUnisonSpread, below which a gait is a rolling arc
+SIDEWINDING_HEADING = 60  # deg: experiment/runs.h kSidewindingHeading
 
 
 def read_csv(path):
@@ -55,7 +64,47 @@ def mean_range(values, digits=2):
     return f"{statistics.mean(values):.{digits}f} ({min(values):.{digits}f}–{max(values):.{digits}f})"
 
 
+def load_optimizer(directory):
+    """Each optimizer seed as a run: its fittest trial, re-checked at the fine step, and its curve."""
+    curves = {}
+    for row in read_csv(os.path.join(directory, "optimizer_curve.csv")):
+        curves.setdefault(row["seed"], []).append((int(row["trial"]), float(row["best_so_far"])))
+    return [{
+        "best": float(r["best_fitness"]),
+        "fine": float(r["fitness_fine_step"]),
+        "sidewinds": float(r["heading_deg"]) >= SIDEWINDING_HEADING,
+        "wave": float(r["heading_deg"]) >= SIDEWINDING_HEADING,
+        "curve": curves[r["seed"]],
+    } for r in read_csv(os.path.join(directory, "optimizer_seeds.csv"))]
+
+
+def load_finished_runs(directory):
+    """The finished runs of an experiment still in progress (no runs.csv yet), from their own files."""
+    runs_dir = os.path.join(directory, "runs")
+    out = []
+    for name in sorted(os.listdir(runs_dir)):
+        run = os.path.join(runs_dir, name)
+        if not os.path.exists(os.path.join(run, "stopped.json")):
+            continue
+        with open(os.path.join(run, "best.json")) as f:
+            best = json.load(f)
+        out.append({
+            "best": float(best["fitness"]),
+            "fine": None,
+            "sidewinds": float(best["heading_deg"]) >= SIDEWINDING_HEADING,
+            "wave": None,
+            "curve": curve(read_csv(os.path.join(run, "history.csv"))),
+        })
+    if not out:
+        raise ValueError("no runs.csv and no finished run yet")
+    return out
+
+
 def load(directory):
+    if os.path.exists(os.path.join(directory, "optimizer_seeds.csv")):
+        return load_optimizer(directory)
+    if not os.path.exists(os.path.join(directory, "runs.csv")):
+        return load_finished_runs(directory)
     runs = read_csv(os.path.join(directory, "runs.csv"))
     out = []
     for r in runs:
@@ -70,9 +119,24 @@ def load(directory):
     return out
 
 
+def trials_to_reach(points, level):
+    """The trials spent when the best so far first reached `level`, or None."""
+    for spent, best in points:
+        if best >= level:
+            return spent
+    return None
+
+
+def waves_text(runs):
+    if any(r["wave"] is None for r in runs):
+        return "?"
+    return f"{sum(r['wave'] for r in runs)} / {sum(r['sidewinds'] and not r['wave'] for r in runs)}"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--at", type=int, default=None, help="compare the best so far at this many trials")
+    parser.add_argument("--level", type=float, default=None, help="also give the trials to reach this fitness")
     parser.add_argument("configs", nargs="+", metavar="NAME=DIR")
     args = parser.parse_args()
     loaded = []
@@ -85,17 +149,20 @@ def main():
         except (OSError, KeyError, ValueError) as e:
             sys.exit(f"compare_gp: {directory}: {e}")
     at = args.at or min(run["curve"][-1][0] for _, runs in loaded for run in runs)
+    level_head = f" trials to reach {args.level:g} |" if args.level is not None else ""
     print(f"| configuration | runs | best-of-run, mean (range) | at the fine step | sideways (waves / rolling arcs) |"
-          f" trials per run | best so far at {at} trials |")
-    print("|---|---|---|---|---|---|---|")
+          f" trials per run | best so far at {at} trials |{level_head}")
+    print("|---|---|---|---|---|---|---|" + ("---|" if args.level is not None else ""))
     for name, runs in loaded:
         fine = [r["fine"] for r in runs if r["fine"] is not None]
         trials = [r["curve"][-1][0] for r in runs]
+        level_cell = ""
+        if args.level is not None:
+            reached = [t for t in (trials_to_reach(r["curve"], args.level) for r in runs) if t is not None]
+            level_cell = f" {mean_range(reached, 0)} ({len(reached)}/{len(runs)} reached) |"
         print(f"| {name} | {len(runs)} | {mean_range([r['best'] for r in runs])} | {mean_range(fine)} |"
-              f" {sum(r['sidewinds'] for r in runs)}/{len(runs)} ({sum(r['wave'] for r in runs)} /"
-              f" {sum(r['sidewinds'] and not r['wave'] for r in runs)}) | {mean_range(trials, 0)} |"
-              f" {mean_range([best_at(r['curve'], at) for r in runs])} |")
-
+              f" {sum(r['sidewinds'] for r in runs)}/{len(runs)} ({waves_text(runs)}) | {mean_range(trials, 0)} |"
+              f" {mean_range([best_at(r['curve'], at) for r in runs])} |{level_cell}")
 
 if __name__ == "__main__":
     main()
