@@ -211,6 +211,7 @@ const std::vector<Field>& fields() {
       int_field("gp.local_search_every", &C::gp, &GpParams::local_search_every, 0, 1000),
       int_field("gp.local_search_trials", &C::gp, &GpParams::local_search_trials, 1, 10000),
       choice_field("gp.local_search_method", &C::gp, &GpParams::local_search_method, {"gaussian", "subplex", "bobyqa"}),
+      real_field("gp.local_search_shrink", &C::gp, &GpParams::local_search_shrink, 0.001, 1),
       int_field("gp.init_serpenoids", &C::gp, &GpParams::init_serpenoids, 0, 1000000),
   };
   return all;

@@ -148,6 +148,7 @@ struct GpParams {  // seed Table 1
   int local_search_every{};          // every N generations, a (1+λ) search on the best genome's constants
   int local_search_trials{};         // λ: the trials of one such search
   std::string local_search_method;   // "gaussian" (the (1+λ) search), "subplex" or "bobyqa" (NLopt, from the best)
+  double local_search_shrink{};      // NLopt methods: first step x this per search since the best last improved
   int init_serpenoids{};             // generation 0 slots (after seed files) drawn as random compound serpenoids
 };
 

@@ -106,7 +106,7 @@ int Engine::confirm(const std::vector<std::pair<std::string, const Genome*>>& ke
   }
 }
 
-Individual Engine::nlopt_search(const Individual& parent, FitnessCache& cache, int& simulated) {
+Individual Engine::nlopt_search(const Individual& parent, double step, FitnessCache& cache, int& simulated) {
   simulated = 0;
   Individual best = parent;
   const auto objective = [&](const std::vector<double>& values) {
@@ -125,7 +125,7 @@ Individual Engine::nlopt_search(const Individual& parent, FitnessCache& cache, i
   };
   const std::vector<double> start = constants_of(parent.genome);
   const std::vector<Interval> range(start.size(), Interval{0.0, 2.0});  // the grammar's constants
-  maximize_from(objective, range, start, gp_.constant_sigma, gp_.local_search_trials,
+  maximize_from(objective, range, start, step, gp_.local_search_trials,
                 gp_.local_search_method == "bobyqa" ? LocalAlgorithm::Bobyqa : LocalAlgorithm::Subplex);
   return best;
 }
@@ -145,8 +145,13 @@ int Engine::local_search(RunState& state, std::vector<Individual>& pop) {
   const Individual& parent = pop[order.front()];
   if (constant_count(parent.genome) == 0) return 0;
   int simulated = 0;
+  // A deterministic search from an unchanged best with the same first step retraces its last path, every
+  // point of it cached: free, and useless. So each search since the best last improved (state.stale
+  // generations ago) starts with a step gp.local_search_shrink times the last one's (1: always sigma).
+  const int searches_since = (state.stale + gp_.local_search_every - 1) / gp_.local_search_every;
+  const double step = gp_.constant_sigma * std::pow(gp_.local_search_shrink, std::min(searches_since, 60));
   const Individual child = gp_.local_search_method == "subplex" || gp_.local_search_method == "bobyqa"
-                               ? nlopt_search(parent, state.cache, simulated)
+                               ? nlopt_search(parent, step, state.cache, simulated)
                                : gaussian_search(state, parent, simulated);
   // Lamarckian: a better child takes the place of the generation's worst member, so that selection and
   // elitism see it as one of the population.

@@ -76,11 +76,12 @@ class Engine {
   Individual gaussian_search(RunState& state, const Individual& parent, int& simulated);
 
   // λ evaluations of NLopt's local algorithm on the constants of `parent`, from their values, with first
-  // steps of gp.constant_sigma, within the grammar's range [0, 2]. The search asks for one point at a time,
+  // steps of `step` (local_search: gp.constant_sigma, shrunk by gp.local_search_shrink for each search
+  // since the best last improved), within the grammar's range [0, 2]. The search asks for one point at a time,
   // so it runs on the calling thread; each point is scored as a genome of the population (the cache, then
   // its first trial and, if pending, its confirming trial: exact whatever fitness.confirm_top). Returns
   // the best genome it scored; `simulated` receives the trials it ran.
-  Individual nlopt_search(const Individual& parent, FitnessCache& cache, int& simulated);
+  Individual nlopt_search(const Individual& parent, double step, FitnessCache& cache, int& simulated);
 
   // Runs the confirming trials of evaluate_population() over the distinct genomes `keys` (first occurrence first).
   int confirm(const std::vector<std::pair<std::string, const Genome*>>& keys, FitnessCache& cache);

@@ -207,6 +207,13 @@ TEST(Config, TheLocalSearchMethodIsTheGaussianSearchUnlessANamedNloptOne) {
   EXPECT_THROW(load_config({}, {"gp.local_search_method=\"cmaes\""}), UserError);
 }
 
+TEST(Config, TheLocalSearchsFirstStepShrinksOnlyWhenAsked) {
+  EXPECT_EQ(load_config().gp.local_search_shrink, 1.0);  // every search starts with constant_sigma
+  EXPECT_EQ(load_config({}, {"gp.local_search_shrink=0.5"}).gp.local_search_shrink, 0.5);
+  EXPECT_THROW(load_config({}, {"gp.local_search_shrink=0"}), UserError);
+  EXPECT_THROW(load_config({}, {"gp.local_search_shrink=2"}), UserError);
+}
+
 TEST(Config, InitSerpenoidsAreOffAndAtMostThePopulation) {
   EXPECT_EQ(load_config().gp.init_serpenoids, 0);
   EXPECT_EQ(load_config({}, {"gp.init_serpenoids=100"}).gp.init_serpenoids, 100);

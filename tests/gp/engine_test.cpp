@@ -286,6 +286,45 @@ TEST(GpEngine, AnNloptLocalSearchClimbsFromTheBestGenomesConstantsOnOneStreamOfD
   }
 }
 
+TEST(GpEngine, ANloptSearchOnAnUnchangedBestRetracesItselfUnlessItsStepShrinks) {
+  // A flat landscape: the seeded genome (first slot, first among equals) stays the best, so every search
+  // is on it. With the same first step the deterministic search retraces its path, every point cached.
+  GpParams gp = small_gp();
+  gp.generations = 6;
+  gp.local_search_every = 2;
+  gp.local_search_trials = 10;
+  gp.local_search_method = "subplex";
+  Genome seed;
+  seed.h.nodes = {Node{Op::Mul}, Node{Op::Const, 0.5}, Node{Op::Time}};
+  seed.v.nodes = {Node{Op::Mul}, Node{Op::Const, 1.5}, Node{Op::Adf}};
+  const auto flat = [](const Genome&) {
+    Score r;
+    r.fitness = 1;
+    return r;
+  };
+  const auto new_points = [&](double shrink) {
+    gp.local_search_shrink = shrink;
+    RunState state = new_run(gp, {seed});
+    Engine engine(gp, flat, 1);
+    EXPECT_TRUE(engine.run(
+        state, [](const RunState&, std::span<const Individual>) {}, [] { return false; }));
+    EXPECT_EQ(state.best->genome, seed);
+    std::vector<int> beyond;  // the search's new trials on generations 0, 2, 4, 6
+    for (const GenerationStats& row : state.history)
+      if (row.generation % 2 == 0) beyond.push_back(row.cache_hits + row.evaluations - gp.population);
+    return beyond;
+  };
+  const std::vector<int> same = new_points(1.0), shrunk = new_points(0.5);
+  ASSERT_EQ(same.size(), 4u);
+  ASSERT_EQ(shrunk.size(), 4u);
+  EXPECT_GT(same[0], 0);
+  EXPECT_EQ(same[0], shrunk[0]);  // the first search is the same
+  for (std::size_t k = 1; k < 4; ++k) {
+    EXPECT_EQ(same[k], 0) << k;    // retraced: nothing new, nothing spent
+    EXPECT_GT(shrunk[k], 0) << k;  // a finer search: new points
+  }
+}
+
 TEST(GpEngine, ConstantMutationClimbsAConstantLandscape) {
   ConstantLandscape landscape(10);
   GpParams gp = landscape.gp;
