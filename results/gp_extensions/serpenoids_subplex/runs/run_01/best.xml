@@ -1,0 +1,55 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="10" fitness="137.91769676838575" valid="true" heading_deg="70.13129166955312"/>
+  <GenH>
+    <mul>
+      <const value="0.7126537093608833"/>
+      <sin>
+        <sin>
+          <add>
+            <mul>
+              <const value="0.996984399184946"/>
+              <time/>
+            </mul>
+            <mul>
+              <mul>
+                <const value="0.7202116307817418"/>
+                <Pi/>
+              </mul>
+              <segment_ID/>
+            </mul>
+          </add>
+        </sin>
+      </sin>
+    </mul>
+  </GenH>
+  <GenV>
+    <mul>
+      <const value="0.5146531299186364"/>
+      <sin>
+        <add>
+          <add>
+            <mul>
+              <const value="0.996984399184946"/>
+              <time/>
+            </mul>
+            <mul>
+              <mul>
+                <mul>
+                  <const value="0.8640438203005502"/>
+                  <Pi/>
+                </mul>
+                <Pi/>
+              </mul>
+              <segment_ID/>
+            </mul>
+          </add>
+          <mul>
+            <const value="0.5624496740941752"/>
+            <Pi/>
+          </mul>
+        </add>
+      </sin>
+    </mul>
+  </GenV>
+</genome>
