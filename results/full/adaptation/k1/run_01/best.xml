@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <genome>
-  <meta seed="1" generation="2" fitness="17.030882950821027" valid="true" heading_deg="76.83647037562385"/>
+  <meta seed="1" generation="25" fitness="47.22280130588373" valid="true" heading_deg="81.06899479711157"/>
   <GenH>
     <div>
       <sin>
@@ -11,7 +11,19 @@
           <Pi/>
           <cos>
             <add>
-              <segment_ID/>
+              <mul>
+                <div>
+                  <Pi/>
+                  <sin>
+                    <cos>
+                      <sin>
+                        <time/>
+                      </sin>
+                    </cos>
+                  </sin>
+                </div>
+                <Pi/>
+              </mul>
               <segment_ID/>
             </add>
           </cos>
@@ -23,14 +35,16 @@
   <GenV>
     <add>
       <sub>
-        <div>
-          <segment_ID/>
-          <ADF/>
-        </div>
-        <sub>
-          <const value="0.2930858514681072"/>
-          <Pi/>
-        </sub>
+        <sin>
+          <const value="0.8252138554698873"/>
+        </sin>
+        <add>
+          <div>
+            <segment_ID/>
+            <ADF/>
+          </div>
+          <const value="0.1128413254000411"/>
+        </add>
       </sub>
       <const value="0.1128413254000411"/>
     </add>

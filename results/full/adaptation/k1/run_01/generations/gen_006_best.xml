@@ -1,0 +1,69 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="6" fitness="18.581600923331163" valid="true" heading_deg="79.26480240651152"/>
+  <GenH>
+    <div>
+      <sin>
+        <time/>
+      </sin>
+      <mul>
+        <div>
+          <Pi/>
+          <sin>
+            <cos>
+              <sub>
+                <div>
+                  <mul>
+                    <cos>
+                      <time/>
+                    </cos>
+                    <cos>
+                      <const value="0.329548194082145"/>
+                    </cos>
+                  </mul>
+                  <sin>
+                    <cos>
+                      <time/>
+                    </cos>
+                  </sin>
+                </div>
+                <sub>
+                  <sin>
+                    <add>
+                      <Pi/>
+                      <const value="0.5486017502310057"/>
+                    </add>
+                  </sin>
+                  <sin>
+                    <sin>
+                      <mul>
+                        <time/>
+                        <segment_ID/>
+                      </mul>
+                    </sin>
+                  </sin>
+                </sub>
+              </sub>
+            </cos>
+          </sin>
+        </div>
+        <Pi/>
+      </mul>
+    </div>
+  </GenH>
+  <GenV>
+    <add>
+      <sub>
+        <div>
+          <segment_ID/>
+          <ADF/>
+        </div>
+        <sub>
+          <const value="0.2930858514681072"/>
+          <Pi/>
+        </sub>
+      </sub>
+      <const value="0.1128413254000411"/>
+    </add>
+  </GenV>
+</genome>

@@ -1,0 +1,60 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="8" fitness="22.120957223322353" valid="true" heading_deg="84.38537351806787"/>
+  <GenH>
+    <div>
+      <sin>
+        <time/>
+      </sin>
+      <mul>
+        <div>
+          <Pi/>
+          <sin>
+            <cos>
+              <sub>
+                <div>
+                  <mul>
+                    <cos>
+                      <time/>
+                    </cos>
+                    <cos>
+                      <const value="0.329548194082145"/>
+                    </cos>
+                  </mul>
+                  <sin>
+                    <cos>
+                      <time/>
+                    </cos>
+                  </sin>
+                </div>
+                <sub>
+                  <sin>
+                    <add>
+                      <Pi/>
+                      <const value="0.5486017502310057"/>
+                    </add>
+                  </sin>
+                  <sin>
+                    <sin>
+                      <mul>
+                        <time/>
+                        <segment_ID/>
+                      </mul>
+                    </sin>
+                  </sin>
+                </sub>
+              </sub>
+            </cos>
+          </sin>
+        </div>
+        <Pi/>
+      </mul>
+    </div>
+  </GenH>
+  <GenV>
+    <div>
+      <segment_ID/>
+      <ADF/>
+    </div>
+  </GenV>
+</genome>

@@ -1,0 +1,59 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="11" fitness="33.76570520466977" valid="true" heading_deg="78.23372746713599"/>
+  <GenH>
+    <div>
+      <sin>
+        <time/>
+      </sin>
+      <mul>
+        <div>
+          <Pi/>
+          <sin>
+            <cos>
+              <sub>
+                <segment_ID/>
+                <sub>
+                  <sin>
+                    <add>
+                      <Pi/>
+                      <const value="0.5486017502310057"/>
+                    </add>
+                  </sin>
+                  <cos>
+                    <mul>
+                      <div>
+                        <Pi/>
+                        <segment_ID/>
+                      </div>
+                      <add>
+                        <time/>
+                        <segment_ID/>
+                      </add>
+                    </mul>
+                  </cos>
+                </sub>
+              </sub>
+            </cos>
+          </sin>
+        </div>
+        <Pi/>
+      </mul>
+    </div>
+  </GenH>
+  <GenV>
+    <add>
+      <sub>
+        <div>
+          <segment_ID/>
+          <ADF/>
+        </div>
+        <mul>
+          <segment_ID/>
+          <ADF/>
+        </mul>
+      </sub>
+      <const value="0.1128413254000411"/>
+    </add>
+  </GenV>
+</genome>

@@ -1,0 +1,48 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="21" fitness="43.731013642782074" valid="true" heading_deg="76.49142788028459"/>
+  <GenH>
+    <div>
+      <sin>
+        <time/>
+      </sin>
+      <mul>
+        <div>
+          <Pi/>
+          <cos>
+            <add>
+              <mul>
+                <div>
+                  <Pi/>
+                  <sin>
+                    <div>
+                      <Pi/>
+                      <sin>
+                        <mul>
+                          <div>
+                            <Pi/>
+                            <const value="0.7703001059914845"/>
+                          </div>
+                          <Pi/>
+                        </mul>
+                      </sin>
+                    </div>
+                  </sin>
+                </div>
+                <Pi/>
+              </mul>
+              <segment_ID/>
+            </add>
+          </cos>
+        </div>
+        <Pi/>
+      </mul>
+    </div>
+  </GenH>
+  <GenV>
+    <div>
+      <segment_ID/>
+      <ADF/>
+    </div>
+  </GenV>
+</genome>

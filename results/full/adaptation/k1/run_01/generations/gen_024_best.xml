@@ -1,0 +1,65 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="24" fitness="44.9792619693145" valid="true" heading_deg="49.1559534262637"/>
+  <GenH>
+    <div>
+      <sin>
+        <time/>
+      </sin>
+      <mul>
+        <div>
+          <Pi/>
+          <cos>
+            <add>
+              <mul>
+                <div>
+                  <Pi/>
+                  <sin>
+                    <cos>
+                      <sin>
+                        <time/>
+                      </sin>
+                    </cos>
+                  </sin>
+                </div>
+                <Pi/>
+              </mul>
+              <segment_ID/>
+            </add>
+          </cos>
+        </div>
+        <Pi/>
+      </mul>
+    </div>
+  </GenH>
+  <GenV>
+    <add>
+      <sub>
+        <div>
+          <mul>
+            <time/>
+            <const value="1.982077632971387"/>
+          </mul>
+          <ADF/>
+        </div>
+        <add>
+          <add>
+            <mul>
+              <add>
+                <div>
+                  <segment_ID/>
+                  <ADF/>
+                </div>
+                <ADF/>
+              </add>
+              <segment_ID/>
+            </mul>
+            <const value="0.1128413254000411"/>
+          </add>
+          <ADF/>
+        </add>
+      </sub>
+      <const value="0.1128413254000411"/>
+    </add>
+  </GenV>
+</genome>

@@ -1,0 +1,44 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="8" fitness="142.15461284599368" valid="true" heading_deg="67.33259932601361"/>
+  <GenH>
+    <mul>
+      <const value="0.6117526283380268"/>
+      <sin>
+        <add>
+          <mul>
+            <const value="0.6930773790576056"/>
+            <time/>
+          </mul>
+          <mul>
+            <const value="1.5258209329970651"/>
+            <segment_ID/>
+          </mul>
+        </add>
+      </sin>
+    </mul>
+  </GenH>
+  <GenV>
+    <mul>
+      <const value="0.4454460182516916"/>
+      <sin>
+        <add>
+          <add>
+            <mul>
+              <const value="0.6930773790576056"/>
+              <time/>
+            </mul>
+            <mul>
+              <const value="1.5258209329970651"/>
+              <segment_ID/>
+            </mul>
+          </add>
+          <mul>
+            <const value="0.49823979039291255"/>
+            <Pi/>
+          </mul>
+        </add>
+      </sin>
+    </mul>
+  </GenV>
+</genome>
