@@ -164,5 +164,6 @@ def main():
               f" {sum(r['sidewinds'] for r in runs)}/{len(runs)} ({waves_text(runs)}) | {mean_range(trials, 0)} |"
               f" {mean_range([best_at(r['curve'], at) for r in runs])} |{level_cell}")
 
+
 if __name__ == "__main__":
     main()

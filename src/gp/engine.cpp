@@ -145,14 +145,17 @@ int Engine::local_search(RunState& state, std::vector<Individual>& pop) {
   const Individual& parent = pop[order.front()];
   if (constant_count(parent.genome) == 0) return 0;
   int simulated = 0;
-  // A deterministic search from an unchanged best with the same first step retraces its last path, every
-  // point of it cached: free, and useless. So each search since the best last improved (state.stale
-  // generations ago) starts with a step gp.local_search_shrink times the last one's (1: always sigma).
-  const int searches_since = (state.stale + gp_.local_search_every - 1) / gp_.local_search_every;
-  const double step = gp_.constant_sigma * std::pow(gp_.local_search_shrink, std::min(searches_since, 60));
-  const Individual child = gp_.local_search_method == "subplex" || gp_.local_search_method == "bobyqa"
-                               ? nlopt_search(parent, step, state.cache, simulated)
-                               : gaussian_search(state, parent, simulated);
+  Individual child;
+  if (gp_.local_search_method == "subplex" || gp_.local_search_method == "bobyqa") {
+    // A deterministic search from an unchanged best with the same first step retraces its last path, every
+    // point of it cached: free, and useless. So each search since the best last improved (state.stale
+    // generations ago) starts with a step gp.local_search_shrink times the last one's (1: always sigma).
+    const int searches_since = (state.stale + gp_.local_search_every - 1) / gp_.local_search_every;
+    const double step = gp_.constant_sigma * std::pow(gp_.local_search_shrink, std::min(searches_since, 60));
+    child = nlopt_search(parent, step, state.cache, simulated);
+  } else {
+    child = gaussian_search(state, parent, simulated);
+  }
   // Lamarckian: a better child takes the place of the generation's worst member, so that selection and
   // elitism see it as one of the population.
   if (better(child.result, parent.result)) pop[order.back()] = child;
