@@ -107,6 +107,15 @@ if(SNAKEBOT_TESTS)
   add_test(NAME browser_paper COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/browser/paper_page.test.mjs
            $<TARGET_FILE:snakebot> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/browser_paper)
   set_tests_properties(browser_paper PROPERTIES TIMEOUT 600)
+  # The Python scripts of bench/ and scripts/: tests/scripts/NAME_test.py, unittest files run as programs.
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  file(GLOB SCRIPT_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/scripts/*_test.py)
+  foreach(test_file ${SCRIPT_TESTS})
+    get_filename_component(name ${test_file} NAME_WE)
+    string(REGEX REPLACE "_test$" "" name ${name})
+    add_test(NAME scripts.${name} COMMAND ${Python3_EXECUTABLE} ${test_file} -v)
+    set_tests_properties(scripts.${name} PROPERTIES TIMEOUT 120)
+  endforeach()
   # Every fuzz target of tests/fuzz/ (docs/HARDENING.md) is also a plain program that runs its seed corpus and
   # its regression inputs once, so every build replays them; the libFuzzer build links the same file with
   # libFuzzer instead.

@@ -2,7 +2,7 @@
 """Sets GP configurations and the serpenoid optimizer side by side at an equal number of trials (issue 16,
 docs/RESULTS.md "GP against the human design").
 
-    python3 bench/compare_gp.py [--at N] [--level F] NAME=DIR [NAME=DIR ...]
+    python3 bench/compare_gp.py [--at N] [--level F] [--plot FILE.svg] NAME=DIR [NAME=DIR ...]
 
 Each DIR is a `snakebot experiment sidewinding` directory (its runs.csv and runs/run_*/history.csv) or a
 `snakebot experiment serpenoid --search optimizer|both` one (optimizer_seeds.csv, optimizer_curve.csv: each
@@ -19,12 +19,18 @@ and the mean best so far once a run has spent N trials (--at; default: the fewes
 configuration spent), so that configurations that spend extra trials per generation are compared at the same
 cost. With --level F (e.g. the tuned serpenoid's fitness) a last column gives the trials a run spent until its
 best so far first reached F: the mean over the runs that reached it, and how many did.
+
+With --plot FILE.svg it also draws the curves (gnuplot, Debian gnuplot-nox): for each configuration the mean
+over its runs of the best so far against the trials spent, a run that stopped holding its last best (it spends
+no more trials and finds nothing more), drawn as far as its longest run went.
 """
 import argparse
+import bisect
 import csv
 import json
 import os
 import statistics
+import subprocess
 import sys
 
 
@@ -48,12 +54,74 @@ def curve(history):
 
 
 def best_at(points, trials):
-    best = 0.0
-    for spent, b in points:
-        if spent > trials:
-            break
-        best = b
-    return best
+    """The best so far once `trials` have been spent (0 before the first point); points in increasing trials."""
+    k = bisect.bisect_right([spent for spent, _ in points], trials)
+    return points[k - 1][1] if k else 0.0
+
+
+def mean_curve(runs):
+    """(trials, mean over the runs of the best so far) at every trial count where some run's best so far
+    changes, up to the longest run; a run that ended holds its last best."""
+    spents = [[spent for spent, _ in r["curve"]] for r in runs]
+    xs = sorted({spent for s in spents for spent in s})
+    out = []
+    for x in xs:
+        total = 0.0
+        for r, s in zip(runs, spents):
+            k = bisect.bisect_right(s, x)
+            total += r["curve"][k - 1][1] if k else 0.0
+        out.append((x, total / len(runs)))
+    # Only the points where the mean changes, and the last: the same step line with far fewer points.
+    kept = [p for i, p in enumerate(out) if i == 0 or i == len(out) - 1 or p[1] != out[i - 1][1]]
+    return kept
+
+
+def gnuplot_quote(text):
+    return "'" + text.replace("'", "''") + "'"
+
+
+def plot_script(loaded, svg_path):
+    """The gnuplot script of the curves: one step line per configuration, data inline."""
+    lines = [
+        "set terminal svg size 760,460 noenhanced font 'Helvetica,12' background rgb 'white'",
+        f"set output {gnuplot_quote(svg_path)}",
+        "set xlabel 'trials spent (a run of Table 1: up to 6,200)'",
+        "set ylabel 'best fitness so far, mean over the runs'",
+        "set key right bottom box opaque",
+        "set grid ytics lc rgb '#dddddd'",
+        "set yrange [0:*]",
+        "set xrange [0:*]",
+    ]
+    plots = []
+    for i, (name, runs) in enumerate(loaded):
+        lines.append(f"$c{i} << EOD")
+        lines += [f"{x} {y:.6g}" for x, y in mean_curve(runs)]
+        lines.append("EOD")
+        plots.append(f"$c{i} using 1:2 with steps lw 2 title {gnuplot_quote(f'{name} ({len(runs)} runs)')}")
+    lines.append("plot " + ", \\\n     ".join(plots))
+    return "\n".join(lines) + "\n"
+
+
+def gnuplot_message(stderr):
+    """gnuplot's complaint on one line: without its echo of the script line and the caret under it."""
+    lines = [line.strip() for line in stderr.splitlines()]
+    kept = [line for line in lines if line and not line.startswith("gnuplot>") and line != "^"]
+    return "; ".join(" ".join(line.split()) for line in kept) or "no message"
+
+
+def plot(loaded, svg_path):
+    """Draws the curves into svg_path, whole or not at all (gnuplot writes a temporary file, renamed when it
+    succeeds); gnuplot's own message on failure."""
+    partial = svg_path + ".partial"
+    try:
+        done = subprocess.run(["gnuplot"], input=plot_script(loaded, partial), text=True, capture_output=True)
+    except OSError as e:
+        raise RuntimeError(f"gnuplot cannot be started ({e}); Debian: gnuplot-nox") from e
+    if done.returncode != 0 or not os.path.exists(partial):
+        if os.path.exists(partial):
+            os.remove(partial)
+        raise RuntimeError(f"gnuplot failed: {gnuplot_message(done.stderr)}")
+    os.replace(partial, svg_path)
 
 
 def mean_range(values, digits=2):
@@ -133,21 +201,28 @@ def waves_text(runs):
     return f"{sum(r['wave'] for r in runs)} / {sum(r['sidewinds'] and not r['wave'] for r in runs)}"
 
 
+def fail(message):
+    """A user error: one line on stderr, exit status 2 (the project's rule for bad input)."""
+    print(f"compare_gp: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--at", type=int, default=None, help="compare the best so far at this many trials")
     parser.add_argument("--level", type=float, default=None, help="also give the trials to reach this fitness")
+    parser.add_argument("--plot", default=None, metavar="FILE.svg", help="also draw the curves into this file")
     parser.add_argument("configs", nargs="+", metavar="NAME=DIR")
     args = parser.parse_args()
     loaded = []
     for spec in args.configs:
         if "=" not in spec:
-            sys.exit(f"compare_gp: {spec}: expected NAME=DIR")
+            fail(f"{spec}: expected NAME=DIR")
         name, directory = spec.split("=", 1)
         try:
             loaded.append((name, load(directory)))
         except (OSError, KeyError, ValueError) as e:
-            sys.exit(f"compare_gp: {directory}: {e}")
+            fail(f"{directory}: {e}")
     at = args.at or min(run["curve"][-1][0] for _, runs in loaded for run in runs)
     level_head = f" trials to reach {args.level:g} |" if args.level is not None else ""
     print(f"| configuration | runs | best-of-run, mean (range) | at the fine step | sideways (waves / rolling arcs) |"
@@ -163,6 +238,11 @@ def main():
         print(f"| {name} | {len(runs)} | {mean_range([r['best'] for r in runs])} | {mean_range(fine)} |"
               f" {sum(r['sidewinds'] for r in runs)}/{len(runs)} ({waves_text(runs)}) | {mean_range(trials, 0)} |"
               f" {mean_range([best_at(r['curve'], at) for r in runs])} |{level_cell}")
+    if args.plot:
+        try:
+            plot(loaded, args.plot)
+        except RuntimeError as e:
+            fail(f"{args.plot}: {e}")
 
 
 if __name__ == "__main__":

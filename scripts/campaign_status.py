@@ -20,6 +20,9 @@ import os
 import sys
 
 root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "results", "full")
+if not os.path.isdir(root):
+    print(f"campaign_status: {root}: no such directory", file=sys.stderr)
+    sys.exit(2)
 census_path = os.path.join(root, "population_census.csv")
 census = {}
 if os.path.exists(census_path):

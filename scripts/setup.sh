@@ -21,7 +21,7 @@ packages=(
   libmujoco-dev libqhull-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   openmpi-bin libopenmpi-dev
-  gnuplot-nox chromium
+  gnuplot-nox chromium python3
   clang-format
 )
 # clang-format: scripts/format.sh, whose --all --check CI runs (.ci/run).
