@@ -147,9 +147,10 @@ struct GpParams {  // seed Table 1
   double constant_sigma{};           // that step's standard deviation (constants live in [0, 2])
   int local_search_every{};          // every N generations, a (1+λ) search on the best genome's constants
   int local_search_trials{};         // λ: the trials of one such search
-  std::string local_search_method;   // "gaussian" (the (1+λ) search), "subplex" or "bobyqa" (NLopt, from the best)
+  std::string local_search_method;   // "gaussian" (the (1+λ) search), "subplex" / "bobyqa" (NLopt, local), "crs2"
   double local_search_shrink{};      // NLopt methods: first step x this per search since the best last improved
   int init_serpenoids{};             // generation 0 slots (after seed files) drawn as random compound serpenoids
+  long long max_trials{};            // stop once this many trials are spent (0: no such rule)
 };
 
 struct Config {

@@ -117,8 +117,16 @@ Maximization maximize(const std::function<double(const std::vector<double>&)>& o
                       const std::vector<Interval>& bounds, int budget, unsigned long seed, GlobalAlgorithm algorithm) {
   std::vector<double> centre;
   for (const Interval& b : bounds) centre.push_back((b.lo + b.hi) / 2);
+  return maximize(objective, bounds, std::move(centre), budget, seed, algorithm);
+}
+
+Maximization maximize(const std::function<double(const std::vector<double>&)>& objective,
+                      const std::vector<Interval>& bounds, std::vector<double> start, int budget, unsigned long seed,
+                      GlobalAlgorithm algorithm) {
+  if (start.size() != bounds.size()) throw std::invalid_argument("maximize: start and bounds differ in size");
+  for (std::size_t i = 0; i < start.size(); ++i) start[i] = std::clamp(start[i], bounds[i].lo, bounds[i].hi);
   nlopt::srand(seed);  // this thread's generator (see the header)
-  return spend_budget(objective, bounds, centre, 0, budget, nlopt_algorithm(algorithm),
+  return spend_budget(objective, bounds, std::move(start), 0, budget, nlopt_algorithm(algorithm),
                       nlopt_algorithm_name(algorithm));
 }
 

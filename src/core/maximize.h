@@ -47,6 +47,13 @@ struct Maximization {
 Maximization maximize(const std::function<double(const std::vector<double>&)>& objective,
                       const std::vector<Interval>& bounds, int budget, unsigned long seed, GlobalAlgorithm algorithm);
 
+// The same from `start` (clamped into the box) instead of the centre: NLopt's x0, which CRS2 makes the
+// first point of its initial population (evaluated first), the rest of it random in the box; the GP's
+// global search on a genome's constants starts from their values (gp/engine.h).
+Maximization maximize(const std::function<double(const std::vector<double>&)>& objective,
+                      const std::vector<Interval>& bounds, std::vector<double> start, int budget, unsigned long seed,
+                      GlobalAlgorithm algorithm);
+
 // The local derivative-free algorithms offered (NLopt's names): Rowan's Subplex, Nelder-Mead on a
 // sequence of subspaces (NLopt's advice for noisy objectives), and Powell's BOBYQA, a quadratic model
 // in a trust region. Both are deterministic: no seed.

@@ -106,7 +106,8 @@ int Engine::confirm(const std::vector<std::pair<std::string, const Genome*>>& ke
   }
 }
 
-Individual Engine::nlopt_search(const Individual& parent, double step, FitnessCache& cache, int& simulated) {
+Individual Engine::nlopt_search(const Individual& parent, double step, std::uint64_t seed, FitnessCache& cache,
+                                int& simulated) {
   simulated = 0;
   Individual best = parent;
   const auto objective = [&](const std::vector<double>& values) {
@@ -125,8 +126,11 @@ Individual Engine::nlopt_search(const Individual& parent, double step, FitnessCa
   };
   const std::vector<double> start = constants_of(parent.genome);
   const std::vector<Interval> range(start.size(), Interval{0.0, 2.0});  // the grammar's constants
-  maximize_from(objective, range, start, step, gp_.local_search_trials,
-                gp_.local_search_method == "bobyqa" ? LocalAlgorithm::Bobyqa : LocalAlgorithm::Subplex);
+  if (gp_.local_search_method == "crs2")
+    maximize(objective, range, start, gp_.local_search_trials, seed, GlobalAlgorithm::Crs2);
+  else
+    maximize_from(objective, range, start, step, gp_.local_search_trials,
+                  gp_.local_search_method == "bobyqa" ? LocalAlgorithm::Bobyqa : LocalAlgorithm::Subplex);
   return best;
 }
 
@@ -146,13 +150,17 @@ int Engine::local_search(RunState& state, std::vector<Individual>& pop) {
   if (constant_count(parent.genome) == 0) return 0;
   int simulated = 0;
   Individual child;
-  if (gp_.local_search_method == "subplex" || gp_.local_search_method == "bobyqa") {
+  if (gp_.local_search_method == "crs2") {
+    // CRS2 is random: its seed is the search's one draw from the run's stream, so the run stays one stream
+    // of draws on the main thread, and a search on an unchanged best is a new search, not a retraced one.
+    child = nlopt_search(parent, 0, state.rng.next(), state.cache, simulated);
+  } else if (gp_.local_search_method == "subplex" || gp_.local_search_method == "bobyqa") {
     // A deterministic search from an unchanged best with the same first step retraces its last path, every
     // point of it cached: free, and useless. So each search since the best last improved (state.stale
     // generations ago) starts with a step gp.local_search_shrink times the last one's (1: always sigma).
     const int searches_since = (state.stale + gp_.local_search_every - 1) / gp_.local_search_every;
     const double step = gp_.constant_sigma * std::pow(gp_.local_search_shrink, std::min(searches_since, 60));
-    child = nlopt_search(parent, step, state.cache, simulated);
+    child = nlopt_search(parent, step, 0, state.cache, simulated);
   } else {
     child = gaussian_search(state, parent, simulated);
   }
@@ -178,7 +186,8 @@ bool Engine::run(RunState& state, const Observer& observer, const std::function<
     }
     GenerationStats stats = summarize(state.generation, pop, best, simulated);
     stats.evaluations += searched;  // every trial the generation cost; cache_hits stays the population's
-    state.stopped = termination(gp_, state.generation, state.best->result, state.stale);
+    state.stopped = termination(gp_, state.generation, state.best->result, state.stale,
+                                trials_spent(state.history) + stats.evaluations);
     if (!state.stopped) {
       state.population = breed(state.rng, gp_, pop);
       ++state.generation;

@@ -67,7 +67,8 @@ class Engine {
   // The search on the best member's constants of docs/GP.md "Beyond Table 1", when gp.local_search_every
   // says this generation has one, by gp.local_search_method: "gaussian", the (1+λ) search (λ =
   // gp.local_search_trials copies with every constant moved, sigma gp.constant_sigma, scored like the
-  // population), or an NLopt local search from the best (nlopt_search). The best genome found, if better
+  // population), or an NLopt search from the best (nlopt_search: local, or CRS2 with one draw of the
+  // run's stream as its seed). The best genome found, if better
   // than its parent, replaces the worst member of `pop`. Returns the trials it simulated.
   int local_search(RunState& state, std::vector<Individual>& pop);
 
@@ -75,13 +76,16 @@ class Engine {
   // the population. Returns the best copy; `simulated` receives the trials it ran.
   Individual gaussian_search(RunState& state, const Individual& parent, int& simulated);
 
-  // λ evaluations of NLopt's local algorithm on the constants of `parent`, from their values, with first
-  // steps of `step` (local_search: gp.constant_sigma, shrunk by gp.local_search_shrink for each search
-  // since the best last improved), within the grammar's range [0, 2]. The search asks for one point at a time,
-  // so it runs on the calling thread; each point is scored as a genome of the population (the cache, then
-  // its first trial and, if pending, its confirming trial: exact whatever fitness.confirm_top). Returns
-  // the best genome it scored; `simulated` receives the trials it ran.
-  Individual nlopt_search(const Individual& parent, double step, FitnessCache& cache, int& simulated);
+  // λ evaluations of NLopt's algorithm of gp.local_search_method on the constants of `parent`, from their
+  // values, within the grammar's range [0, 2]: a local one (subplex, bobyqa) with first steps of `step`
+  // (local_search: gp.constant_sigma, shrunk by gp.local_search_shrink for each search since the best last
+  // improved), or CRS2, global over that range, its generator seeded with `seed` (its initial population:
+  // the parent's constants, then random points). The search asks for one point at a time, so it runs on
+  // the calling thread; each point is scored as a genome of the population (the cache, then its first
+  // trial and, if pending, its confirming trial: exact whatever fitness.confirm_top). Returns the best
+  // genome it scored; `simulated` receives the trials it ran.
+  Individual nlopt_search(const Individual& parent, double step, std::uint64_t seed, FitnessCache& cache,
+                          int& simulated);
 
   // Runs the confirming trials of evaluate_population() over the distinct genomes `keys` (first occurrence first).
   int confirm(const std::vector<std::pair<std::string, const Genome*>>& keys, FitnessCache& cache);

@@ -9,6 +9,12 @@
 
 namespace snakebot::gp {
 
+long long trials_spent(const std::vector<GenerationStats>& history) {
+  long long total = 0;
+  for (const GenerationStats& s : history) total += s.evaluations;
+  return total;
+}
+
 GenerationStats summarize(int generation, std::span<const Individual> pop, std::size_t best, int evaluations) {
   if (pop.empty()) throw std::invalid_argument("summarize: empty population");
   std::vector<double> fitness;

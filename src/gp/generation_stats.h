@@ -25,6 +25,9 @@ struct GenerationStats {
 // `best` is the index of the generation's best member (gp::ranking's first).
 GenerationStats summarize(int generation, std::span<const Individual> pop, std::size_t best, int evaluations);
 
+// The trials a run has spent over these generations: their evaluations summed (gp.max_trials counts these).
+long long trials_spent(const std::vector<GenerationStats>& history);
+
 // The JSON form of a row, as checkpoints and island reports store it; NaN (written as null) reads back as NaN.
 nlohmann::ordered_json to_json(const GenerationStats& s);
 GenerationStats generation_stats_from_json(const nlohmann::ordered_json& j);

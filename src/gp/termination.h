@@ -1,6 +1,7 @@
 #pragma once
 // The three termination rules of seed Table 1, "(Fitness > 100) or (Generations > 30) or (no improvement
-// of fitness for 16 generations)", with the limits of GpParams (docs/GP.md "Termination").
+// of fitness for 16 generations)", with the limits of GpParams, and a budget of trials of ours (off by
+// default; docs/GP.md "Termination").
 #include <optional>
 #include <string>
 #include <string_view>
@@ -10,15 +11,18 @@
 
 namespace snakebot::gp {
 
-enum class StopReason { Target, Generations, Stagnation };
+enum class StopReason { Target, Generations, Trials, Stagnation };
 
 // Checked after generation `generation` (0 = the initial population) has been evaluated, in this order:
 //   Target:      the best so far is valid and its fitness > gp.target_fitness;
 //   Generations: generation >= gp.generations, i.e. the next one would exceed the limit;
+//   Trials:      gp.max_trials > 0 and `trials` (spent by the run so far, this generation's included:
+//                history.csv's evaluations summed) >= gp.max_trials;
 //   Stagnation:  the best has not improved for gp.stagnation generations (`stale` counts them).
-std::optional<StopReason> termination(const GpParams& gp, int generation, const Score& best, int stale);
+std::optional<StopReason> termination(const GpParams& gp, int generation, const Score& best, int stale,
+                                      long long trials);
 
-std::string_view name(StopReason reason);  // "target", "generations", "stagnation"
+std::string_view name(StopReason reason);  // "target", "generations", "trials", "stagnation"
 std::optional<StopReason> stop_reason_named(std::string_view name);
 std::string describe(StopReason reason, const GpParams& gp);  // e.g. "no improvement for 16 generations"
 

@@ -204,6 +204,7 @@ TEST(Config, EmbeddedDefaultsDefineExactlyTheFields) {
 TEST(Config, TheLocalSearchMethodIsTheGaussianSearchUnlessANamedNloptOne) {
   EXPECT_EQ(load_config().gp.local_search_method, "gaussian");
   EXPECT_EQ(load_config({}, {"gp.local_search_method=\"bobyqa\""}).gp.local_search_method, "bobyqa");
+  EXPECT_EQ(load_config({}, {"gp.local_search_method=\"crs2\""}).gp.local_search_method, "crs2");
   EXPECT_THROW(load_config({}, {"gp.local_search_method=\"cmaes\""}), UserError);
 }
 
@@ -220,6 +221,13 @@ TEST(Config, InitSerpenoidsAreOffAndAtMostThePopulation) {
   EXPECT_EQ(load_config({}, {"gp.init_serpenoids=200"}).gp.init_serpenoids, 200);
   EXPECT_THROW(load_config({}, {"gp.init_serpenoids=201"}), UserError);
   EXPECT_THROW(load_config({}, {"gp.init_serpenoids=-1"}), UserError);
+}
+
+TEST(Config, TheTrialBudgetIsOffUnlessGiven) {
+  EXPECT_EQ(load_config().gp.max_trials, 0);
+  EXPECT_EQ(load_config({}, {"gp.max_trials=6200"}).gp.max_trials, 6200);
+  EXPECT_THROW(load_config({}, {"gp.max_trials=-1"}), UserError);
+  EXPECT_THROW(load_config({}, {"gp.max_trials=62.5"}), UserError);
 }
 
 }  // namespace

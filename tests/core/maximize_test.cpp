@@ -87,6 +87,21 @@ TEST(Maximize, SpendsExactlyItsBudgetInsideTheBoxAndRecordsTheFirstBest) {
   EXPECT_THROW(maximize(hill, kUnitBox, 0, 1, GlobalAlgorithm::Crs2), std::invalid_argument);
 }
 
+TEST(Maximize, Crs2FromAStartEvaluatesItFirstClampedIntoTheBoxAndStillSearchesTheWholeBox) {
+  const std::vector<double> start = {0.9, 0.1, 1.5, 0.2, -0.5};  // two coordinates outside the unit box
+  const Maximization m = maximize(ackley, kUnitBox, start, 3000, 3, GlobalAlgorithm::Crs2);
+  ASSERT_EQ(m.values.size(), 3000u);
+  EXPECT_EQ(m.points[0], (std::vector<double>{0.9, 0.1, 1.0, 0.2, 0.0}));
+  // From a start far from it, the global maximum all the same (a local search from there stays put:
+  // MaximizeFrom.StaysNearItsStartWhereTheFunctionHasManyLocalMaxima).
+  EXPECT_GT(m.values[m.best], -1e-2);
+  // The centre is the start of the overload without one: the same search as starting from it explicitly.
+  EXPECT_EQ(maximize(hill, kUnitBox, 200, 5, GlobalAlgorithm::Crs2).points,
+            maximize(hill, kUnitBox, std::vector<double>(5, 0.5), 200, 5, GlobalAlgorithm::Crs2).points);
+  EXPECT_THROW(maximize(hill, kUnitBox, std::vector<double>(4, 0.5), 10, 1, GlobalAlgorithm::Crs2),
+               std::invalid_argument);
+}
+
 TEST(Maximize, OneSeedGivesOneSearchAndAnotherSeedAnother) {
   for (GlobalAlgorithm a : kAll) {
     const Maximization first = maximize(rastrigin, kUnitBox, 300, 11, a);

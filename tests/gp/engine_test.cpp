@@ -2,6 +2,7 @@
 // The generational loop with a fake trial (no physics): each termination rule fires exactly when it
 // should, the fitness cache simulates every distinct genome once and counts the rest as hits, a stop
 // request leaves a state that continues to the same end, and seeding fills the first slots.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -91,6 +92,31 @@ TEST(GpEngine, GenerationLimitCountsGenerationZero) {
 
   gp.generations = 0;
   EXPECT_EQ(run_to_end(gp, SizeFitness{}).history.size(), 1u);
+}
+
+TEST(GpEngine, TheTrialBudgetStopsAfterTheGenerationThatSpendsIt) {
+  GpParams gp = small_gp();
+  gp.generations = 50;
+  gp.stagnation = 1000;
+  gp.max_trials = 5 * gp.population / 2;  // reached within generation 2, or later where the cache saves trials
+  SizeFitness fitness;
+  RunState state = run_to_end(gp, fitness);
+  ASSERT_EQ(state.stopped, StopReason::Trials);
+  const long long spent = trials_spent(state.history);
+  EXPECT_EQ(spent, fitness.calls->load());  // every trial is counted, none twice
+  EXPECT_GE(spent, gp.max_trials);
+  EXPECT_LT(spent - state.history.back().evaluations, gp.max_trials);  // the generation before had not
+  EXPECT_GE(state.history.size(), 3u);
+  EXPECT_EQ(describe(StopReason::Trials, gp), fmt::format("trial budget {} spent", gp.max_trials));
+  EXPECT_EQ(stop_reason_named("trials"), StopReason::Trials);
+
+  // The generation limit is checked first (both fire after generation 0 here), and 0 is no budget at all.
+  gp.generations = 0;
+  gp.max_trials = 1;
+  EXPECT_EQ(run_to_end(gp, SizeFitness{}).stopped, StopReason::Generations);
+  gp.generations = 4;
+  gp.max_trials = 0;
+  EXPECT_EQ(run_to_end(gp, SizeFitness{}).stopped, StopReason::Generations);
 }
 
 TEST(GpEngine, StagnationFiresAfterExactlyThatManyGenerationsWithoutImprovement) {
@@ -323,6 +349,52 @@ TEST(GpEngine, ANloptSearchOnAnUnchangedBestRetracesItselfUnlessItsStepShrinks) 
     EXPECT_EQ(same[k], 0) << k;    // retraced: nothing new, nothing spent
     EXPECT_GT(shrunk[k], 0) << k;  // a finer search: new points
   }
+}
+
+TEST(GpEngine, ACrs2SearchLeavesTheLocalHillOfTheBestGenomesConstantsOnOneStreamOfDraws) {
+  // Two hills in the seeded genome's one constant that counts (GenH's): a low one around its value 0.3
+  // and the high one at 1.6. Every other genome scores 1, so every search is on the seeded genome's
+  // structure. A local search from 0.3 climbs the low hill; CRS2, global over [0, 2], finds the high one.
+  Genome seed;
+  seed.h.nodes = {Node{Op::Mul}, Node{Op::Const, 0.3}, Node{Op::Time}};
+  seed.v.nodes = {Node{Op::Mul}, Node{Op::Const, 1.0}, Node{Op::Adf}};
+  const auto two_hills = [seed](const Genome& g) {
+    Score r;
+    r.fitness = 1;
+    if (g.h.nodes.size() != 3 || g.v.nodes.size() != 3 || g.h.nodes[0].op != Op::Mul || g.h.nodes[1].op != Op::Const ||
+        g.h.nodes[2].op != Op::Time || g.v.nodes[0].op != Op::Mul || g.v.nodes[1].op != Op::Const ||
+        g.v.nodes[2].op != Op::Adf)
+      return r;
+    const double c = g.h.nodes[1].value;
+    r.fitness = c < 0.8 ? 50 - 10 * std::abs(c - 0.3) : 100 - 50 * std::abs(c - 1.6);
+    return r;
+  };
+  GpParams gp = small_gp();
+  gp.generations = 3;
+  gp.local_search_every = 1;
+  gp.local_search_trials = 40;
+  const auto run = [&](const std::string& method, int threads) {
+    gp.local_search_method = method;
+    RunState state = new_run(gp, {seed});
+    Engine engine(gp, two_hills, threads);
+    EXPECT_TRUE(engine.run(
+        state, [](const RunState&, std::span<const Individual>) {}, [] { return false; }));
+    return state;
+  };
+  const RunState local = run("subplex", 1), global = run("crs2", 1);
+  EXPECT_LE(local.best->result.fitness, 50.0);
+  EXPECT_GT(global.best->result.fitness, 95.0);
+  EXPECT_GT(global.best->genome.h.nodes[1].value, 1.5);
+  // Every search is a new one (its seed a new draw): each generation spends new trials on it, even when
+  // the best has not changed.
+  for (const GenerationStats& row : global.history) EXPECT_GT(row.cache_hits + row.evaluations, gp.population);
+  // Its seeds come from the run's one stream on the main thread: the same run on two threads.
+  const RunState two = run("crs2", 2);
+  EXPECT_EQ(two.population, global.population);
+  EXPECT_EQ(two.rng, global.rng);
+  EXPECT_EQ(two.history.size(), global.history.size());
+  for (std::size_t g = 0; g < two.history.size(); ++g)
+    EXPECT_EQ(two.history[g].evaluations, global.history[g].evaluations) << g;
 }
 
 TEST(GpEngine, ConstantMutationClimbsAConstantLandscape) {
