@@ -285,6 +285,47 @@ TEST_F(GpEvolveCli, InitSerpenoidsStartTheRunWithRandomSerpenoidsTheSameOnAnyNum
   EXPECT_GT(score["fitness"].get<double>(), 0.0) << score.dump();
 }
 
+TEST_F(GpEvolveCli, ACrs2MemeticStepUnderATrialBudgetStopsOnItTheSameOnAnyNumberOfThreads) {
+  // Serpenoids, CRS2 on the best one's constants every generation (8 trials), and a budget of 30 trials:
+  // the run stops after the generation that reaches it, says so, and repeats itself on two threads.
+  const std::vector<std::string> args = {"--set",  "gp.population=6",
+                                         "--set",  "gp.init_serpenoids=6",
+                                         "--set",  "gp.local_search_every=1",
+                                         "--set",  "gp.local_search_trials=8",
+                                         "--set",  "gp.max_trials=30",
+                                         "--set",  "trial.steps=60",
+                                         "--set",  "gp.target_fitness=1e9",
+                                         "--set",  "gp.local_search_method=\"crs2\"",
+                                         "--seed", "7",
+                                         "--quiet"};
+  std::vector<std::string> one = args, two = args;
+  one.insert(one.end(), {"--out", (base / "budget1").string(), "--threads", "1"});
+  two.insert(two.end(), {"--out", (base / "budget2").string(), "--threads", "2"});
+  const Finished f1 = run(one), f2 = run(two);
+  ASSERT_EQ(f1.status, 0) << f1.err;
+  ASSERT_EQ(f2.status, 0) << f2.err;
+  EXPECT_NE(f1.out.find("(trial budget 30 spent)"), std::string::npos) << f1.out;
+  expect_same_run(base / "budget1", base / "budget2");
+  const auto stopped = nlohmann::json::parse(slurp(base / "budget1" / "stopped.json"));
+  EXPECT_EQ(stopped["stop"], "trial budget 30 spent");
+  std::istringstream history(slurp(base / "budget1" / "history.csv"));
+  std::string line;
+  std::getline(history, line);  // the header; evaluations is the 8th column
+  std::vector<int> evaluations;
+  while (std::getline(history, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (int column = 0; column < 8; ++column) std::getline(row, cell, ',');
+    evaluations.push_back(std::stoi(cell));
+  }
+  ASSERT_GE(evaluations.size(), 2u);
+  EXPECT_GT(evaluations[0], 6);  // generation 0's search spent trials beyond the population's
+  int spent = 0;
+  for (int e : evaluations) spent += e;
+  EXPECT_GE(spent, 30);
+  EXPECT_LT(spent - evaluations.back(), 30);  // the generation before had not reached the budget
+}
+
 TEST_F(GpEvolveCli, BadInputIsOneLineAndStatusTwo) {
   const fs::path empty = base / "empty";
   fs::create_directories(empty);
