@@ -212,6 +212,7 @@ const std::vector<Field>& fields() {
       int_field("gp.local_search_trials", &C::gp, &GpParams::local_search_trials, 1, 10000),
       choice_field("gp.local_search_method", &C::gp, &GpParams::local_search_method,
                    {"gaussian", "subplex", "bobyqa", "crs2"}),
+      choice_field("gp.local_search_constants", &C::gp, &GpParams::local_search_constants, {"each", "distinct"}),
       real_field("gp.local_search_shrink", &C::gp, &GpParams::local_search_shrink, 0.001, 1),
       int_field("gp.init_serpenoids", &C::gp, &GpParams::init_serpenoids, 0, 1000000),
       int_field("gp.max_trials", &C::gp, &GpParams::max_trials, 0, 1000000000000LL),

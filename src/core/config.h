@@ -143,14 +143,15 @@ struct GpParams {  // seed Table 1
   int max_nodes{};
   long long seed{};
   // Beyond Table 1 (issue 16, docs/GP.md "Beyond Table 1"): 0 turns each off, which is the seed's GP.
-  double constant_mutation_ratio{};  // per offspring: one constant moved by a Gaussian step
-  double constant_sigma{};           // that step's standard deviation (constants live in [0, 2])
-  int local_search_every{};          // every N generations, a (1+λ) search on the best genome's constants
-  int local_search_trials{};         // λ: the trials of one such search
-  std::string local_search_method;   // "gaussian" (the (1+λ) search), "subplex" / "bobyqa" (NLopt, local), "crs2"
-  double local_search_shrink{};      // NLopt methods: first step x this per search since the best last improved
-  int init_serpenoids{};             // generation 0 slots (after seed files) drawn as random compound serpenoids
-  long long max_trials{};            // stop once this many trials are spent (0: no such rule)
+  double constant_mutation_ratio{};    // per offspring: one constant moved by a Gaussian step
+  double constant_sigma{};             // that step's standard deviation (constants live in [0, 2])
+  int local_search_every{};            // every N generations, a (1+λ) search on the best genome's constants
+  int local_search_trials{};           // λ: the trials of one such search
+  std::string local_search_method;     // "gaussian" (the (1+λ) search), "subplex" / "bobyqa" (NLopt, local), "crs2"
+  double local_search_shrink{};        // NLopt methods: first step x this per search since the best last improved
+  std::string local_search_constants;  // NLopt methods: "each" constant a parameter, or "distinct" values
+  int init_serpenoids{};               // generation 0 slots (after seed files) drawn as random compound serpenoids
+  long long max_trials{};              // stop once this many trials are spent (0: no such rule)
 };
 
 struct Config {

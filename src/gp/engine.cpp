@@ -110,9 +110,13 @@ Individual Engine::nlopt_search(const Individual& parent, double step, std::uint
                                 int& simulated) {
   simulated = 0;
   Individual best = parent;
+  // With gp.local_search_constants = "distinct", equal constants (a frequency crossover copied into both
+  // expressions) are one parameter, so that the search keeps what they share.
+  const bool tie = gp_.local_search_constants == "distinct";
+  const TiedConstants tied = tie_equal(constants_of(parent.genome));
   const auto objective = [&](const std::vector<double>& values) {
     Individual ind;
-    ind.genome = with_constants(parent.genome, values);
+    ind.genome = with_constants(parent.genome, tie ? tied.expand(values) : values);
     ind.key = canonical(ind.genome);
     auto it = cache.find(ind.key);
     if (it == cache.end()) {
@@ -124,7 +128,7 @@ Individual Engine::nlopt_search(const Individual& parent, double step, std::uint
     if (better(ind.result, best.result)) best = ind;
     return ind.result.fitness;
   };
-  const std::vector<double> start = constants_of(parent.genome);
+  const std::vector<double> start = tie ? tied.values : constants_of(parent.genome);
   const std::vector<Interval> range(start.size(), Interval{0.0, 2.0});  // the grammar's constants
   if (gp_.local_search_method == "crs2")
     maximize(objective, range, start, gp_.local_search_trials, seed, GlobalAlgorithm::Crs2);

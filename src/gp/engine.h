@@ -80,10 +80,11 @@ class Engine {
   // values, within the grammar's range [0, 2]: a local one (subplex, bobyqa) with first steps of `step`
   // (local_search: gp.constant_sigma, shrunk by gp.local_search_shrink for each search since the best last
   // improved), or CRS2, global over that range, its generator seeded with `seed` (its initial population:
-  // the parent's constants, then random points). The search asks for one point at a time, so it runs on
-  // the calling thread; each point is scored as a genome of the population (the cache, then its first
-  // trial and, if pending, its confirming trial: exact whatever fitness.confirm_top). Returns the best
-  // genome it scored; `simulated` receives the trials it ran.
+  // the parent's constants, then random points). With gp.local_search_constants = "distinct" the search's
+  // parameters are the distinct constant values (gp::tie_equal), every copy of one moving with it. The
+  // search asks for one point at a time, so it runs on the calling thread; each point is scored as a
+  // genome of the population (the cache, then its first trial and, if pending, its confirming trial: exact
+  // whatever fitness.confirm_top). Returns the best genome it scored; `simulated` receives the trials it ran.
   Individual nlopt_search(const Individual& parent, double step, std::uint64_t seed, FitnessCache& cache,
                           int& simulated);
 

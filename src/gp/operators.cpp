@@ -142,4 +142,23 @@ Genome with_constants(const Genome& g, const std::vector<double>& values) {
   return child;
 }
 
+TiedConstants tie_equal(const std::vector<double>& constants) {
+  TiedConstants tied;
+  for (double c : constants) {
+    const auto at = std::find(tied.values.begin(), tied.values.end(), c);
+    tied.index.push_back(static_cast<std::size_t>(at - tied.values.begin()));
+    if (at == tied.values.end()) tied.values.push_back(c);
+  }
+  return tied;
+}
+
+std::vector<double> TiedConstants::expand(const std::vector<double>& tied) const {
+  if (tied.size() != values.size())
+    throw std::invalid_argument("TiedConstants::expand: one value per distinct constant");
+  std::vector<double> out;
+  out.reserve(index.size());
+  for (std::size_t i : index) out.push_back(tied[i]);
+  return out;
+}
+
 }  // namespace snakebot::gp

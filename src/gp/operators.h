@@ -59,4 +59,14 @@ Genome perturb_constants(Rng& rng, const Genome& g, double sigma);
 std::vector<double> constants_of(const Genome& g);
 Genome with_constants(const Genome& g, const std::vector<double>& values);
 
+// The distinct values among `constants` in order of first occurrence, and for each constant the index of
+// its value among them: a search that moves equal constants as one parameter works on `values` and
+// expands them back with expand(). Equal means bit for bit: copies that crossover made of one constant.
+struct TiedConstants {
+  std::vector<double> values;
+  std::vector<std::size_t> index;  // constants[i] == values[index[i]]
+  std::vector<double> expand(const std::vector<double>& tied) const;
+};
+TiedConstants tie_equal(const std::vector<double>& constants);
+
 }  // namespace snakebot::gp

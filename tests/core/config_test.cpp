@@ -206,6 +206,9 @@ TEST(Config, TheLocalSearchMethodIsTheGaussianSearchUnlessANamedNloptOne) {
   EXPECT_EQ(load_config({}, {"gp.local_search_method=\"bobyqa\""}).gp.local_search_method, "bobyqa");
   EXPECT_EQ(load_config({}, {"gp.local_search_method=\"crs2\""}).gp.local_search_method, "crs2");
   EXPECT_THROW(load_config({}, {"gp.local_search_method=\"cmaes\""}), UserError);
+  EXPECT_EQ(load_config().gp.local_search_constants, "each");
+  EXPECT_EQ(load_config({}, {"gp.local_search_constants=\"distinct\""}).gp.local_search_constants, "distinct");
+  EXPECT_THROW(load_config({}, {"gp.local_search_constants=\"tied\""}), UserError);
 }
 
 TEST(Config, TheLocalSearchsFirstStepShrinksOnlyWhenAsked) {

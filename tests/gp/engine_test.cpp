@@ -397,6 +397,42 @@ TEST(GpEngine, ACrs2SearchLeavesTheLocalHillOfTheBestGenomesConstantsOnOneStream
     EXPECT_EQ(two.history[g].evaluations, global.history[g].evaluations) << g;
 }
 
+TEST(GpEngine, ASearchOnDistinctConstantsMovesEqualOnesAsOne) {
+  // The seeded genome has one value, 0.3, in both expressions; the landscape wants GenH's at 1.3 and
+  // GenV's at 0.9. Searching each constant, they part; searching the distinct values, they stay equal.
+  Genome seed;
+  seed.h.nodes = {Node{Op::Mul}, Node{Op::Const, 0.3}, Node{Op::Time}};
+  seed.v.nodes = {Node{Op::Mul}, Node{Op::Const, 0.3}, Node{Op::Adf}};
+  const auto landscape = [](const Genome& g) {
+    Score r;
+    r.fitness = 1;
+    if (g.h.nodes.size() == 3 && g.v.nodes.size() == 3 && g.h.nodes[1].op == Op::Const &&
+        g.v.nodes[1].op == Op::Const && g.h.nodes[2].op == Op::Time && g.v.nodes[2].op == Op::Adf)
+      r.fitness = 100 - 50 * std::abs(g.h.nodes[1].value - 1.3) - 10 * std::abs(g.v.nodes[1].value - 0.9);
+    return r;
+  };
+  GpParams gp = small_gp();
+  gp.generations = 2;
+  gp.local_search_every = 1;
+  gp.local_search_trials = 40;
+  gp.constant_sigma = 0.2;
+  for (const std::string method : {"subplex", "crs2"}) {
+    gp.local_search_method = method;
+    const auto best = [&](const std::string& constants) {
+      gp.local_search_constants = constants;
+      RunState state = new_run(gp, {seed});
+      Engine engine(gp, landscape, 1);
+      EXPECT_TRUE(engine.run(
+          state, [](const RunState&, std::span<const Individual>) {}, [] { return false; }));
+      return state.best->genome;
+    };
+    const Genome each = best("each"), distinct = best("distinct");
+    EXPECT_NE(each.h.nodes[1].value, each.v.nodes[1].value) << method;
+    EXPECT_EQ(distinct.h.nodes[1].value, distinct.v.nodes[1].value) << method;
+    EXPECT_NE(distinct.h.nodes[1].value, 0.3) << method;  // it moved, as one
+  }
+}
+
 TEST(GpEngine, ConstantMutationClimbsAConstantLandscape) {
   ConstantLandscape landscape(10);
   GpParams gp = landscape.gp;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "core/config.h"
@@ -277,6 +278,18 @@ TEST(GpOperators, ConstantsAreReadAndReplacedInOneOrderGenHFirst) {
   EXPECT_EQ(with_constants(moved, constants_of(g)), g);  // the structure is untouched
   EXPECT_EQ(moved.h.nodes[4].op, Op::Time);
   EXPECT_THROW(with_constants(g, {1.0}), std::invalid_argument);
+}
+
+TEST(GpOperators, EqualConstantsAreTiedIntoOneValueInOrderOfFirstOccurrence) {
+  const TiedConstants tied = tie_equal({0.5, 1.0, 0.5, 2.0, 1.0});
+  EXPECT_EQ(tied.values, (std::vector<double>{0.5, 1.0, 2.0}));
+  EXPECT_EQ(tied.index, (std::vector<std::size_t>{0, 1, 0, 2, 1}));
+  EXPECT_EQ(tied.expand({0.1, 0.2, 0.3}), (std::vector<double>{0.1, 0.2, 0.1, 0.3, 0.2}));
+  EXPECT_EQ(tied.expand(tied.values), (std::vector<double>{0.5, 1.0, 0.5, 2.0, 1.0}));
+  EXPECT_THROW(tied.expand({0.1, 0.2}), std::invalid_argument);
+  // Equal means bit for bit: a constant one ulp apart is its own parameter.
+  EXPECT_EQ(tie_equal({1.0, std::nextafter(1.0, 2.0)}).values.size(), 2u);
+  EXPECT_TRUE(tie_equal({}).values.empty());
 }
 
 }  // namespace
