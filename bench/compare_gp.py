@@ -83,11 +83,12 @@ def gnuplot_quote(text):
 def plot_script(loaded, svg_path):
     """The gnuplot script of the curves: one step line per configuration, data inline."""
     lines = [
-        "set terminal svg size 760,460 noenhanced font 'Helvetica,12' background rgb 'white'",
+        "set terminal svg size 820,560 noenhanced font 'Helvetica,12' background rgb 'white'",
         f"set output {gnuplot_quote(svg_path)}",
         "set xlabel 'trials spent (a run of Table 1: up to 6,200)'",
         "set ylabel 'best fitness so far, mean over the runs'",
-        "set key right bottom box opaque",
+        "set key below box",
+        "set bmargin 11",  # the key under the x label (gnuplot underestimates its height in SVG)
         "set grid ytics lc rgb '#dddddd'",
         "set yrange [0:*]",
         "set xrange [0:*]",
