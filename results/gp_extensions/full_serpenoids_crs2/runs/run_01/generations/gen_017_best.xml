@@ -1,0 +1,53 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="17" fitness="119.67906477434491" valid="true" heading_deg="80.47554628979864"/>
+  <GenH>
+    <mul>
+      <const value="0.7126537093608833"/>
+      <mul>
+        <const value="0.7126537093608833"/>
+        <sin>
+          <add>
+            <mul>
+              <const value="0.996984399184946"/>
+              <time/>
+            </mul>
+            <mul>
+              <mul>
+                <const value="0.7202116307817418"/>
+                <Pi/>
+              </mul>
+              <segment_ID/>
+            </mul>
+          </add>
+        </sin>
+      </mul>
+    </mul>
+  </GenH>
+  <GenV>
+    <mul>
+      <const value="0.5146531299186364"/>
+      <sin>
+        <add>
+          <add>
+            <mul>
+              <const value="0.996984399184946"/>
+              <time/>
+            </mul>
+            <mul>
+              <mul>
+                <const value="0.7202116307817418"/>
+                <Pi/>
+              </mul>
+              <segment_ID/>
+            </mul>
+          </add>
+          <mul>
+            <const value="0.5624496740941752"/>
+            <Pi/>
+          </mul>
+        </add>
+      </sin>
+    </mul>
+  </GenV>
+</genome>
