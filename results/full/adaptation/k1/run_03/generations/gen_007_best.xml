@@ -1,0 +1,49 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="3" generation="7" fitness="11.719624394936366" valid="true" heading_deg="86.55656407969897"/>
+  <GenH>
+    <mul>
+      <mul>
+        <sin>
+          <add>
+            <sin>
+              <Pi/>
+            </sin>
+            <mul>
+              <const value="1.7515841784787296"/>
+              <time/>
+            </mul>
+          </add>
+        </sin>
+        <sub>
+          <add>
+            <sub>
+              <time/>
+              <time/>
+            </sub>
+            <sin>
+              <cos>
+                <time/>
+              </cos>
+            </sin>
+          </add>
+          <cos>
+            <cos>
+              <const value="1.7219489244306108"/>
+            </cos>
+          </cos>
+        </sub>
+      </mul>
+      <mul>
+        <Pi/>
+        <segment_ID/>
+      </mul>
+    </mul>
+  </GenH>
+  <GenV>
+    <sub>
+      <segment_ID/>
+      <Pi/>
+    </sub>
+  </GenV>
+</genome>

@@ -1,0 +1,131 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="3" generation="8" fitness="14.161501045576175" valid="true" heading_deg="65.22061638644553"/>
+  <GenH>
+    <div>
+      <add>
+        <div>
+          <mul>
+            <segment_ID/>
+            <const value="0.5382597097556456"/>
+          </mul>
+          <div>
+            <const value="1.8655661697537294"/>
+            <time/>
+          </div>
+        </div>
+        <mul>
+          <mul>
+            <segment_ID/>
+            <Pi/>
+          </mul>
+          <sub>
+            <time/>
+            <segment_ID/>
+          </sub>
+        </mul>
+      </add>
+      <div>
+        <mul>
+          <mul>
+            <segment_ID/>
+            <sin>
+              <time/>
+            </sin>
+          </mul>
+          <sin>
+            <add>
+              <add>
+                <sin>
+                  <time/>
+                </sin>
+                <Pi/>
+              </add>
+              <mul>
+                <const value="1.7515841784787296"/>
+                <time/>
+              </mul>
+            </add>
+          </sin>
+        </mul>
+        <sin>
+          <cos>
+            <time/>
+          </cos>
+        </sin>
+      </div>
+    </div>
+  </GenH>
+  <GenV>
+    <add>
+      <cos>
+        <sub>
+          <cos>
+            <const value="1.0871002108313212"/>
+          </cos>
+          <sub>
+            <segment_ID/>
+            <time/>
+          </sub>
+        </sub>
+      </cos>
+      <add>
+        <sub>
+          <add>
+            <Pi/>
+            <Pi/>
+          </add>
+          <cos>
+            <const value="1.51645541969388"/>
+          </cos>
+        </sub>
+        <add>
+          <mul>
+            <add>
+              <sub>
+                <add>
+                  <Pi/>
+                  <Pi/>
+                </add>
+                <cos>
+                  <const value="0.48963035883989825"/>
+                </cos>
+              </sub>
+              <add>
+                <mul>
+                  <ADF/>
+                  <add>
+                    <add>
+                      <const value="0.13761000183822492"/>
+                      <ADF/>
+                    </add>
+                    <mul>
+                      <Pi/>
+                      <const value="0.31318798620546495"/>
+                    </mul>
+                  </add>
+                </mul>
+                <sin>
+                  <time/>
+                </sin>
+              </add>
+            </add>
+            <add>
+              <add>
+                <const value="0.13761000183822492"/>
+                <ADF/>
+              </add>
+              <mul>
+                <Pi/>
+                <const value="0.31318798620546495"/>
+              </mul>
+            </add>
+          </mul>
+          <sin>
+            <time/>
+          </sin>
+        </add>
+      </add>
+    </add>
+  </GenV>
+</genome>
