@@ -1,22 +1,18 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <genome>
-  <meta seed="4" generation="0" fitness="9.098298952351627" valid="true" heading_deg="38.01451541025881"/>
+  <meta seed="4" generation="6" fitness="14.196925090432012" valid="true" heading_deg="85.10079349535945"/>
   <GenH>
-    <cos>
-      <add>
+    <sin>
+      <div>
+        <segment_ID/>
         <time/>
-        <time/>
-      </add>
-    </cos>
+      </div>
+    </sin>
   </GenH>
   <GenV>
-    <add>
-      <sin>
-        <segment_ID/>
-      </sin>
-      <sin>
-        <ADF/>
-      </sin>
-    </add>
+    <sub>
+      <time/>
+      <time/>
+    </sub>
   </GenV>
 </genome>
