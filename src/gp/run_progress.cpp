@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gp/generation_stats.h"
+
 namespace snakebot::gp {
 namespace {
 
@@ -49,11 +51,9 @@ Progress progress_of(const GpParams& gp, const RunState& state) {
 }
 
 std::string summary_line(const GpParams& gp, const RunState& state, const std::string& dir) {
-  long long trials = 0, hits = 0;
-  for (const auto& row : state.history) {
-    trials += row.evaluations;
-    hits += row.cache_hits;
-  }
+  long long hits = 0;
+  for (const auto& row : state.history) hits += row.cache_hits;
+  const long long trials = trials_spent(state.history);
   const Score& best = state.best->result;
   return fmt::format(
       "evolve: stopped after generation {} ({}); best fitness {:.2f} ({}, heading {:.1f} deg) from generation {} in "

@@ -91,6 +91,19 @@ class GpEvolveCli : public ::testing::Test {
   }
   Finished run(const std::vector<std::string>& args) { return wait(start(args)); }
 
+  // Runs `args` into NAME1 on one thread and NAME2 on two, expects both to succeed with the same run, and
+  // returns the one-thread run (its files are in base / NAME1).
+  Finished run_on_one_and_two_threads(const std::vector<std::string>& args, const std::string& name) {
+    std::vector<std::string> one = args, two = args;
+    one.insert(one.end(), {"--out", (base / (name + "1")).string(), "--threads", "1"});
+    two.insert(two.end(), {"--out", (base / (name + "2")).string(), "--threads", "2"});
+    const Finished f1 = run(one), f2 = run(two);
+    EXPECT_EQ(f1.status, 0) << f1.err;
+    EXPECT_EQ(f2.status, 0) << f2.err;
+    expect_same_run(base / (name + "1"), base / (name + "2"));
+    return f1;
+  }
+
   std::vector<std::string> small_run(const fs::path& out) {
     std::vector<std::string> args = kSmallRun;
     args.insert(args.end(), {"--out", out.string(), "--threads", "2", "--quiet"});
@@ -266,13 +279,8 @@ TEST_F(GpEvolveCli, InitSerpenoidsStartTheRunWithRandomSerpenoidsTheSameOnAnyNum
   const std::vector<std::string> args = {
       "--set",          "gp.population=6", "--set", "gp.generations=0", "--set", "gp.init_serpenoids=6", "--set",
       "trial.steps=60", "--seed",          "7",     "--quiet"};
-  std::vector<std::string> one = args, two = args;
-  one.insert(one.end(), {"--out", (base / "serpenoids1").string(), "--threads", "1"});
-  two.insert(two.end(), {"--out", (base / "serpenoids2").string(), "--threads", "2"});
-  const Finished f1 = run(one), f2 = run(two);
+  const Finished f1 = run_on_one_and_two_threads(args, "serpenoids");
   ASSERT_EQ(f1.status, 0) << f1.err;
-  ASSERT_EQ(f2.status, 0) << f2.err;
-  expect_same_run(base / "serpenoids1", base / "serpenoids2");
   const snakebot::gp::Genome best = snakebot::gp::read_genome_file((base / "serpenoids1" / "best.xml").string());
   // mul(a_h, sin(add(mul(w_t, time), mul(w_s, segment_ID)))), w_s above 2 as mul(c, Pi): 10 or 12 nodes
   ASSERT_TRUE(best.h.nodes.size() == 10u || best.h.nodes.size() == 12u) << best.h.nodes.size();
@@ -298,14 +306,9 @@ TEST_F(GpEvolveCli, ACrs2MemeticStepUnderATrialBudgetStopsOnItTheSameOnAnyNumber
                                          "--set",  "gp.local_search_method=\"crs2\"",
                                          "--seed", "7",
                                          "--quiet"};
-  std::vector<std::string> one = args, two = args;
-  one.insert(one.end(), {"--out", (base / "budget1").string(), "--threads", "1"});
-  two.insert(two.end(), {"--out", (base / "budget2").string(), "--threads", "2"});
-  const Finished f1 = run(one), f2 = run(two);
+  const Finished f1 = run_on_one_and_two_threads(args, "budget");
   ASSERT_EQ(f1.status, 0) << f1.err;
-  ASSERT_EQ(f2.status, 0) << f2.err;
   EXPECT_NE(f1.out.find("(trial budget 30 spent)"), std::string::npos) << f1.out;
-  expect_same_run(base / "budget1", base / "budget2");
   const auto stopped = nlohmann::json::parse(slurp(base / "budget1" / "stopped.json"));
   EXPECT_EQ(stopped["stop"], "trial budget 30 spent");
   std::istringstream history(slurp(base / "budget1" / "history.csv"));
