@@ -1,17 +1,17 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <genome>
-  <meta seed="4" generation="0" fitness="180.53650878333943" valid="true" heading_deg="79.22844478129723"/>
+  <meta seed="4" generation="16" fitness="182.08430127012878" valid="true" heading_deg="79.40704854017211"/>
   <GenH>
     <mul>
-      <const value="0.5003249884958287"/>
+      <const value="0.5831766779340285"/>
       <sin>
         <add>
           <mul>
-            <const value="0.9185353358970796"/>
+            <const value="0.98619628665459"/>
             <time/>
           </mul>
           <mul>
-            <const value="1.8315158332439876"/>
+            <const value="1.8632586217120413"/>
             <segment_ID/>
           </mul>
         </add>
@@ -20,21 +20,21 @@
   </GenH>
   <GenV>
     <mul>
-      <const value="0.4297792906250975"/>
+      <const value="0.46639343034848607"/>
       <sin>
         <add>
           <add>
             <mul>
-              <const value="0.9185353358970796"/>
+              <const value="0.98619628665459"/>
               <time/>
             </mul>
             <mul>
-              <const value="1.8315158332439876"/>
+              <const value="1.8632586217120413"/>
               <segment_ID/>
             </mul>
           </add>
           <mul>
-            <const value="0.43829763312538733"/>
+            <const value="0.5044472065916951"/>
             <Pi/>
           </mul>
         </add>
