@@ -1,18 +1,18 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <genome>
-  <meta seed="5" generation="0" fitness="164.02005074932893" valid="true" heading_deg="76.06709699348657"/>
+  <meta seed="5" generation="8" fitness="177.19889505467083" valid="true" heading_deg="73.34901257624583"/>
   <GenH>
     <mul>
-      <const value="0.47724359238140707"/>
+      <const value="0.4957417602642482"/>
       <sin>
         <add>
           <mul>
-            <const value="0.9656117496115512"/>
+            <const value="1.2626697113515786"/>
             <time/>
           </mul>
           <mul>
             <mul>
-              <const value="0.57379364938614"/>
+              <const value="0.6000057240734475"/>
               <Pi/>
             </mul>
             <segment_ID/>
@@ -23,24 +23,24 @@
   </GenH>
   <GenV>
     <mul>
-      <const value="0.3488189703071241"/>
+      <const value="0.3939303142157769"/>
       <sin>
         <add>
           <add>
             <mul>
-              <const value="0.9656117496115512"/>
+              <const value="1.2626697113515786"/>
               <time/>
             </mul>
             <mul>
               <mul>
-                <const value="0.57379364938614"/>
+                <const value="0.6000057240734475"/>
                 <Pi/>
               </mul>
               <segment_ID/>
             </mul>
           </add>
           <mul>
-            <const value="0.45342018148917224"/>
+            <const value="0.3962517701974688"/>
             <Pi/>
           </mul>
         </add>

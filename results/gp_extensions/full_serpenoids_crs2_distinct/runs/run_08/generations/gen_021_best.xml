@@ -1,0 +1,44 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="8" generation="21" fitness="186.11708863720537" valid="true" heading_deg="77.5124990084453"/>
+  <GenH>
+    <mul>
+      <const value="0.5744367704167053"/>
+      <sin>
+        <add>
+          <mul>
+            <const value="1.178271368874724"/>
+            <time/>
+          </mul>
+          <mul>
+            <const value="1.9968783816180935"/>
+            <segment_ID/>
+          </mul>
+        </add>
+      </sin>
+    </mul>
+  </GenH>
+  <GenV>
+    <mul>
+      <const value="0.4573277744126378"/>
+      <sin>
+        <add>
+          <add>
+            <mul>
+              <const value="1.178271368874724"/>
+              <time/>
+            </mul>
+            <mul>
+              <const value="1.9968783816180935"/>
+              <segment_ID/>
+            </mul>
+          </add>
+          <mul>
+            <const value="0.4652671508769526"/>
+            <Pi/>
+          </mul>
+        </add>
+      </sin>
+    </mul>
+  </GenV>
+</genome>
