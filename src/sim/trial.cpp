@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -54,6 +55,12 @@ void add_flag(TrialResult& r, const std::string& flag) {
 
 }  // namespace
 
+int airborne_substeps_allowed(double max_airborne_s, double dt) {
+  // A millionth of a sub-step absorbs the rounding of the quotient (0.05 / 0.005 = 10.000000000000002).
+  const double steps = std::floor(max_airborne_s / dt + 1e-6);
+  return steps >= std::numeric_limits<int>::max() ? std::numeric_limits<int>::max() : static_cast<int>(steps);
+}
+
 TrialResult run_trial(const Config& config, Controller& controller, FrameSink* sink, TrialOptions options) {
   TrialResult result;
   std::unique_ptr<Scene> built;
@@ -82,7 +89,8 @@ TrialResult run_trial(const Config& config, Controller& controller, FrameSink* s
   // Launch (docs/MODEL.md "Validity"): no segment supported for longer than max_airborne_s, or the centre
   // of mass risen above its start by more than max_com_rise.
   const double max_rise = config.validity.max_com_rise_diameters * diameter;
-  double airborne = 0;
+  const int airborne_allowed = airborne_substeps_allowed(config.validity.max_airborne_s, dt);
+  int airborne = 0;  // consecutive sub-steps with no segment supported
   // The first rule the trial broke decides its flag. The physics cannot go on after a non-finite state or
   // an explosion; after a launch it can, but the result is decided (fitness 0), so by default the trial
   // ends there (docs/PERFORMANCE.md "Exact savings"). With options.to_full_length it runs on for the record,
@@ -125,11 +133,10 @@ TrialResult run_trial(const Config& config, Controller& controller, FrameSink* s
         }
         for (int i = 0; i < scene.segments(); ++i) touched[i] |= scene.supported(i);
         if (failure) continue;  // launched, running on for the record: the figures stay frozen
-        airborne = scene.any_supported() ? 0 : airborne + dt;
-        result.max_airborne_s = std::max(result.max_airborne_s, airborne);
+        airborne = scene.any_supported() ? 0 : airborne + 1;
+        result.max_airborne_s = std::max(result.max_airborne_s, airborne * dt);
         result.max_com_rise = std::max(result.max_com_rise, centre_of_mass(scene)[2] - result.com_start[2]);
-        if (options.judge_launch &&
-            (result.max_airborne_s > config.validity.max_airborne_s || result.max_com_rise > max_rise)) {
+        if (options.judge_launch && (airborne > airborne_allowed || result.max_com_rise > max_rise)) {
           failure = "launch";
           at_launch = Snapshot{centre_of_mass(scene), scene.position(scene.segments() - 1)[2]};
         }

@@ -62,6 +62,12 @@ struct TrialOptions {
   bool judge_launch = true;
 };
 
+// The launch rule's airborne bound in sub-steps: the most consecutive physics steps of `dt` that a trial
+// may spend with no segment supported before it exceeds `max_airborne_s` (docs/MODEL.md "Validity"). It is
+// counted in whole sub-steps because a sum of dt drifts: 20 steps of 0.0025 s add up to a hair over 0.05 s,
+// which made one control step airborne a launch at 20 or 40 sub-steps but not at 5 or 10.
+int airborne_substeps_allowed(double max_airborne_s, double dt);
+
 // The trial of `config`. It takes the Config because it reads every section of the simulator's: the
 // scene's (world, body, actuator, contact, physics, mujoco, damage) and trial and validity, all but those of
 // the layers above (genome, fitness, gp); a struct of them would be the Config less three sections, built

@@ -4,9 +4,11 @@
 // rule is judged on flat ground; the confirming trial's flags come back as confirm:FLAG.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <numbers>
 
 #include "core/config.h"
+#include "gp/genome_controller.h"
 #include "gp/genome_xml.h"
 #include "sim/reference_gaits.h"
 #include "sim/trial.h"
@@ -39,6 +41,37 @@ TEST(TrialValidity, TheAirborneRuleAloneFlagsALaunch) {
   EXPECT_EQ(r.flags, std::vector<std::string>{"launch"});
   EXPECT_GT(r.max_airborne_s, 0.05);
   EXPECT_LT(r.max_com_rise, 1.5 * 0.4);
+}
+
+TEST(TrialValidity, TheAirborneBoundIsOneControlStepAtEveryNumberOfSubSteps) {
+  // 0.05 s is one control step: all n of its sub-steps may be airborne, not n + 1, whatever n is (a sum of
+  // n steps of dt lands a hair above or below 0.05 depending on n).
+  const double control_dt = load_config().trial.control_dt();
+  for (int n : {1, 2, 3, 5, 7, 10, 20, 30, 40, 80, 160, 1000})
+    EXPECT_EQ(sim::airborne_substeps_allowed(0.05, control_dt / n), n) << n << " sub-steps";
+  EXPECT_EQ(sim::airborne_substeps_allowed(0.12, 0.01), 12);
+  EXPECT_EQ(sim::airborne_substeps_allowed(0.0549, 0.005), 10);  // a bound between sub-steps rounds down
+  EXPECT_EQ(sim::airborne_substeps_allowed(0.0, 0.01), 0);
+  EXPECT_EQ(sim::airborne_substeps_allowed(1e6, 1e-12), std::numeric_limits<int>::max());
+}
+
+TEST(TrialValidity, ABodyAirborneForExactlyOneControlStepIsValidAtTwentyAndFortySubSteps) {
+  // A real trial on the bound: with the sum of dt it was a launch at 20 and 40 sub-steps (0.05000000000000001
+  // > 0.05) and valid at 5 and 10, so the fine-step re-check judged it by a stricter rule.
+  const gp::Genome hop =
+      gp::read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/tests/data/one_control_step_hop.xml");
+  for (const char* substeps : {"physics.substeps=20", "physics.substeps=40"}) {
+    const Config config = load_config({}, {substeps});
+    gp::GenomeController on_bound(hop, tasks::terminal_binding(config));
+    const auto r = sim::run_trial(config, on_bound);
+    EXPECT_TRUE(r.valid) << substeps;
+    EXPECT_EQ(r.max_airborne_s, 0.05) << substeps;
+    EXPECT_GT(r.distance, 10.0) << substeps;
+    gp::GenomeController under_bound(hop, tasks::terminal_binding(config));
+    const auto launched = sim::run_trial(load_config({}, {substeps, "validity.max_airborne_s=0.049"}), under_bound);
+    EXPECT_FALSE(launched.valid) << substeps;
+    EXPECT_EQ(launched.flags, std::vector<std::string>{"launch"}) << substeps;
+  }
 }
 
 TEST(TrialValidity, TheRiseRuleAloneFlagsALaunch) {
