@@ -8,7 +8,6 @@
 #include <numbers>
 
 #include "core/config.h"
-#include "gp/genome_controller.h"
 #include "gp/genome_xml.h"
 #include "sim/reference_gaits.h"
 #include "sim/trial.h"
@@ -61,14 +60,12 @@ TEST(TrialValidity, ABodyAirborneForExactlyOneControlStepIsValidAtTwentyAndForty
   const gp::Genome hop =
       gp::read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/tests/data/one_control_step_hop.xml");
   for (const char* substeps : {"physics.substeps=20", "physics.substeps=40"}) {
-    const Config config = load_config({}, {substeps});
-    gp::GenomeController on_bound(hop, tasks::terminal_binding(config));
-    const auto r = sim::run_trial(config, on_bound);
+    const sim::TrialResult r = tasks::first_trial(load_config({}, {substeps}), hop).trial;
     EXPECT_TRUE(r.valid) << substeps;
     EXPECT_EQ(r.max_airborne_s, 0.05) << substeps;
     EXPECT_GT(r.distance, 10.0) << substeps;
-    gp::GenomeController under_bound(hop, tasks::terminal_binding(config));
-    const auto launched = sim::run_trial(load_config({}, {substeps, "validity.max_airborne_s=0.049"}), under_bound);
+    const sim::TrialResult launched =
+        tasks::first_trial(load_config({}, {substeps, "validity.max_airborne_s=0.049"}), hop).trial;
     EXPECT_FALSE(launched.valid) << substeps;
     EXPECT_EQ(launched.flags, std::vector<std::string>{"launch"}) << substeps;
   }
