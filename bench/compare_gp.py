@@ -2,9 +2,10 @@
 """Sets GP configurations and the serpenoid optimizer side by side at an equal number of trials (issue 16,
 docs/RESULTS.md "GP against the human design").
 
-    python3 bench/compare_gp.py [--at N] [--level F] [--plot FILE.svg] NAME=DIR [NAME=DIR ...]
+    python3 bench/compare_gp.py [--at N] [--level F] [--plot FILE.svg] NAME=DIR[,DIR...] [NAME=DIR ...]
 
-Each DIR is a `snakebot experiment sidewinding` directory (its runs.csv and runs/run_*/history.csv) or a
+Several directories joined by commas are one configuration, their runs pooled (e.g. optimizer seeds run as
+separate experiments, `--seed K --optimizer-seeds 1`). Each DIR is a `snakebot experiment sidewinding` directory (its runs.csv and runs/run_*/history.csv) or a
 `snakebot experiment serpenoid --search optimizer|both` one (optimizer_seeds.csv, optimizer_curve.csv: each
 optimizer seed counts as a run, its trials one by one). An experiment still in progress has no runs.csv; then
 its finished runs (runs/run_*/stopped.json) are read from their best.json and history.csv, without the
@@ -213,17 +214,20 @@ def main():
     parser.add_argument("--at", type=int, default=None, help="compare the best so far at this many trials")
     parser.add_argument("--level", type=float, default=None, help="also give the trials to reach this fitness")
     parser.add_argument("--plot", default=None, metavar="FILE.svg", help="also draw the curves into this file")
-    parser.add_argument("configs", nargs="+", metavar="NAME=DIR")
+    parser.add_argument("configs", nargs="+", metavar="NAME=DIR[,DIR...]")
     args = parser.parse_args()
     loaded = []
     for spec in args.configs:
         if "=" not in spec:
             fail(f"{spec}: expected NAME=DIR")
-        name, directory = spec.split("=", 1)
-        try:
-            loaded.append((name, load(directory)))
-        except (OSError, KeyError, ValueError) as e:
-            fail(f"{directory}: {e}")
+        name, directories = spec.split("=", 1)
+        runs = []
+        for directory in directories.split(","):
+            try:
+                runs += load(directory)
+            except (OSError, KeyError, ValueError) as e:
+                fail(f"{directory}: {e}")
+        loaded.append((name, runs))
     at = args.at or min(run["curve"][-1][0] for _, runs in loaded for run in runs)
     level_head = f" trials to reach {args.level:g} |" if args.level is not None else ""
     print(f"| configuration | runs | best-of-run, mean (range) | at the fine step | sideways (waves / rolling arcs) |"

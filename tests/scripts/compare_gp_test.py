@@ -138,6 +138,18 @@ class Directories(unittest.TestCase):
         self.assertEqual(rows[3], "| opt | 2 | 140.00 (130.00–150.00) | 130.00 (120.00–140.00) | 1/2 (1 / 0) |"
                                   " 3 (3–3) | 140.00 (130.00–150.00) | 2 (1–2) (2/2 reached) |")  # trials 1 and 2
 
+    def test_directories_joined_by_commas_are_one_configuration_with_their_runs_pooled(self):
+        done = run(["--at", "3", f"opt={self.optimizer('opt')},{self.optimizer('opt_more')}"])
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertEqual(done.stdout.splitlines()[2], "| opt | 4 | 140.00 (130.00–150.00) | 130.00 (120.00–140.00) |"
+                                                      " 2/4 (2 / 0) | 3 (3–3) | 140.00 (130.00–150.00) |")
+
+    def test_a_missing_directory_among_pooled_ones_is_named_in_the_error(self):
+        done = run([f"opt={self.optimizer('opt')},{self.dir}/missing"])
+        self.assertEqual(done.returncode, 2)
+        self.assertTrue(done.stderr.startswith(f"compare_gp: {self.dir}/missing: "), done.stderr)
+        self.assertEqual(done.stdout, "")
+
     def test_the_plot_draws_one_titled_curve_per_configuration(self):
         if shutil.which("gnuplot") is None:
             self.skipTest("gnuplot is not installed (Debian gnuplot-nox; scripts/setup.sh installs it)")
