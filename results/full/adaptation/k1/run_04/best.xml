@@ -1,18 +1,88 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <genome>
-  <meta seed="4" generation="6" fitness="14.196925090432012" valid="true" heading_deg="85.10079349535945"/>
+  <meta seed="4" generation="27" fitness="34.4577357977303" valid="true" heading_deg="71.41936996608814"/>
   <GenH>
-    <sin>
-      <div>
-        <segment_ID/>
-        <time/>
-      </div>
-    </sin>
+    <mul>
+      <sin>
+        <div>
+          <time/>
+          <segment_ID/>
+        </div>
+      </sin>
+      <cos>
+        <sin>
+          <div>
+            <div>
+              <segment_ID/>
+              <Pi/>
+            </div>
+            <const value="1.2167967180068004"/>
+          </div>
+        </sin>
+      </cos>
+    </mul>
   </GenH>
   <GenV>
-    <sub>
-      <time/>
-      <time/>
-    </sub>
+    <mul>
+      <add>
+        <add>
+          <cos>
+            <cos>
+              <div>
+                <mul>
+                  <sub>
+                    <sub>
+                      <const value="1.547285104831014"/>
+                      <Pi/>
+                    </sub>
+                    <cos>
+                      <Pi/>
+                    </cos>
+                  </sub>
+                  <cos>
+                    <add>
+                      <segment_ID/>
+                      <const value="1.6828709727075717"/>
+                    </add>
+                  </cos>
+                </mul>
+                <time/>
+              </div>
+            </cos>
+          </cos>
+          <sub>
+            <time/>
+            <time/>
+          </sub>
+        </add>
+        <cos>
+          <cos>
+            <cos>
+              <segment_ID/>
+            </cos>
+          </cos>
+        </cos>
+      </add>
+      <mul>
+        <Pi/>
+        <cos>
+          <sub>
+            <sin>
+              <time/>
+            </sin>
+            <div>
+              <time/>
+              <sub>
+                <add>
+                  <Pi/>
+                  <segment_ID/>
+                </add>
+                <Pi/>
+              </sub>
+            </div>
+          </sub>
+        </cos>
+      </mul>
+    </mul>
   </GenV>
 </genome>

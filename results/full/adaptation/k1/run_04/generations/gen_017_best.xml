@@ -1,0 +1,100 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="4" generation="17" fitness="21.87740533408463" valid="true" heading_deg="13.412210838298293"/>
+  <GenH>
+    <mul>
+      <sin>
+        <div>
+          <time/>
+          <segment_ID/>
+        </div>
+      </sin>
+      <cos>
+        <sin>
+          <div>
+            <div>
+              <segment_ID/>
+              <Pi/>
+            </div>
+            <const value="1.2167967180068004"/>
+          </div>
+        </sin>
+      </cos>
+    </mul>
+  </GenH>
+  <GenV>
+    <mul>
+      <add>
+        <add>
+          <cos>
+            <cos>
+              <div>
+                <mul>
+                  <sub>
+                    <sub>
+                      <const value="1.547285104831014"/>
+                      <Pi/>
+                    </sub>
+                    <cos>
+                      <Pi/>
+                    </cos>
+                  </sub>
+                  <cos>
+                    <add>
+                      <segment_ID/>
+                      <const value="1.6828709727075717"/>
+                    </add>
+                  </cos>
+                </mul>
+                <time/>
+              </div>
+            </cos>
+          </cos>
+          <mul>
+            <time/>
+            <const value="0.8444875352343149"/>
+          </mul>
+        </add>
+        <sub>
+          <add>
+            <add>
+              <Pi/>
+              <segment_ID/>
+            </add>
+            <segment_ID/>
+          </add>
+          <div>
+            <time/>
+            <time/>
+          </div>
+        </sub>
+      </add>
+      <mul>
+        <sub>
+          <sub>
+            <const value="1.547285104831014"/>
+            <Pi/>
+          </sub>
+          <cos>
+            <Pi/>
+          </cos>
+        </sub>
+        <cos>
+          <sub>
+            <const value="1.7382129039755372"/>
+            <div>
+              <time/>
+              <sub>
+                <add>
+                  <Pi/>
+                  <segment_ID/>
+                </add>
+                <Pi/>
+              </sub>
+            </div>
+          </sub>
+        </cos>
+      </mul>
+    </mul>
+  </GenV>
+</genome>

@@ -1,0 +1,89 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="4" generation="20" fitness="25.480949831511" valid="true" heading_deg="78.2446196329437"/>
+  <GenH>
+    <mul>
+      <sin>
+        <div>
+          <time/>
+          <segment_ID/>
+        </div>
+      </sin>
+      <cos>
+        <sin>
+          <div>
+            <div>
+              <segment_ID/>
+              <Pi/>
+            </div>
+            <const value="1.2167967180068004"/>
+          </div>
+        </sin>
+      </cos>
+    </mul>
+  </GenH>
+  <GenV>
+    <mul>
+      <add>
+        <add>
+          <cos>
+            <cos>
+              <div>
+                <mul>
+                  <sub>
+                    <sub>
+                      <const value="1.547285104831014"/>
+                      <Pi/>
+                    </sub>
+                    <cos>
+                      <Pi/>
+                    </cos>
+                  </sub>
+                  <cos>
+                    <add>
+                      <segment_ID/>
+                      <const value="1.6828709727075717"/>
+                    </add>
+                  </cos>
+                </mul>
+                <time/>
+              </div>
+            </cos>
+          </cos>
+          <sub>
+            <time/>
+            <time/>
+          </sub>
+        </add>
+        <div>
+          <sub>
+            <const value="1.7382129039755372"/>
+            <div>
+              <time/>
+              <segment_ID/>
+            </div>
+          </sub>
+          <const value="1.0707798893289786"/>
+        </div>
+      </add>
+      <mul>
+        <Pi/>
+        <cos>
+          <sub>
+            <const value="1.7382129039755372"/>
+            <div>
+              <time/>
+              <sub>
+                <add>
+                  <Pi/>
+                  <segment_ID/>
+                </add>
+                <Pi/>
+              </sub>
+            </div>
+          </sub>
+        </cos>
+      </mul>
+    </mul>
+  </GenV>
+</genome>
