@@ -14,6 +14,7 @@
 #include "core/preset.h"
 #include "experiment/experiments.h"
 #include "experiment/gait_source.h"
+#include "experiment/runs.h"
 #include "experiment/summary.h"
 #include "gp/genome.h"
 #include "gp/genome_xml.h"
@@ -130,10 +131,10 @@ void claim_directory(const ExperimentOptions& o, const Config& config, const std
   write_file_atomically(path, settings.dump(2) + "\n");
 }
 
-// What the result of an experiment computed whole depends on beyond its settings (which claim_directory
-// holds to): the genome of every gait it reads from --from, by name. The gaits' run configurations belong
-// to finished runs, which cannot change without their genomes.
-nlohmann::ordered_json whole_inputs(const ExperimentOptions& o) {
+// What the result of a completed experiment depends on beyond its settings (which claim_directory holds to)
+// and its own finished runs: the genome of every gait it reads from --from, by name. The gaits' run
+// configurations belong to finished runs, which cannot change without their genomes.
+nlohmann::ordered_json section_inputs(const ExperimentOptions& o) {
   nlohmann::ordered_json gaits = nlohmann::ordered_json::object();
   if (!o.from.empty())
     for (const Gait& g : gaits_from(o.from)) gaits[g.name] = gp::canonical(gp::read_genome_file(g.genome_path));
@@ -209,12 +210,15 @@ void run_experiment(const ExperimentOptions& o) {
   const Config config = experiment_config(e, o);
   claim_directory(o, config, e.adopts);
   if (!o.quiet) fmt::print(stderr, "experiment {}: in {}\n", o.name, o.out);
-  const bool whole = !e.evolves && !e.takes_runs;  // robustness, serpenoid, transfer
+  // A section with runs is complete once all of them finished (its summary is written only then, and a
+  // finished run never changes); one computed whole, once its summary is written. Either is kept as it is
+  // while its settings and the gaits it reads are the same.
   std::optional<nlohmann::ordered_json> inputs;
-  if (whole && o.keep_complete) {
-    inputs = whole_inputs(o);
+  if (o.keep_complete) {
+    inputs = section_inputs(o);
     if (complete_on(o, *inputs)) {
       if (!o.quiet) fmt::print(stderr, "experiment {}: complete on the same gaits and settings; kept\n", o.name);
+      write_missing_run_reports(o.out);  // the replays its page links to, not kept in git
       return;
     }
   }

@@ -24,8 +24,8 @@ struct ExperimentOptions {
   std::optional<std::string> algorithm;  // serpenoid optimizer: crs2, isres or esch (core/maximize.h)
   int threads = 1;
   bool quiet = false;
-  // paper: a section computed whole on every call (no runs, no checkpoint: robustness, serpenoid) is not
-  // computed again when it completed before on the same inputs (experiment.cpp, "complete.json").
+  // paper: a section that completed before on the same inputs (all its runs finished, or computed whole:
+  // robustness, serpenoid) is not computed again (experiment.cpp, "complete.json").
   bool keep_complete = false;
   std::vector<std::string> config_files;  // --config
   std::vector<std::string> overrides;     // --set

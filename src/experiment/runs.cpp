@@ -53,6 +53,15 @@ bool finished(const std::string& dir) {
 
 }  // namespace
 
+void write_missing_run_reports(const std::string& dir) {
+  std::vector<fs::path> runs;
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    if (entry.path().filename() == "stopped.json") runs.push_back(entry.path().parent_path());
+  std::sort(runs.begin(), runs.end());  // the same order on every file system
+  for (const fs::path& run : runs)
+    if (!fs::exists(run / "report.html")) report::write_run_report(run.string());
+}
+
 std::string run_dir(const std::string& base, int index) { return fmt::format("{}/run_{:02d}", base, index + 1); }
 
 Config fine_step_config(const Config& config) {

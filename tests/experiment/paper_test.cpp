@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -167,6 +168,8 @@ TEST_F(PaperCli, AKilledCampaignAndItsLightFilesContinueToTheUninterruptedSummar
       it.disable_recursion_pending();
     }
   }
+  // Its completion record removed, the section is summarized again from its runs' light files.
+  fs::remove(light / "sidewinding/complete.json");
   // A finished run keeps its stopped record instead of its checkpoint (megabytes of population and cache).
   for (int i = 1; i <= 10; ++i) {
     const fs::path run = light / "sidewinding/runs" / fmt::format("run_{:02d}", i);
@@ -182,20 +185,32 @@ TEST_F(PaperCli, AKilledCampaignAndItsLightFilesContinueToTheUninterruptedSummar
   EXPECT_TRUE(fs::exists(light / "sidewinding/runs/run_01/replay/report.html"));  // rebuilt for the page's links
 }
 
-// Run again on a finished campaign, the sections computed whole (robustness, serpenoid) are kept as they
-// are; robustness is computed again once one of its gaits differs.
-TEST_F(PaperCli, AFinishedSectionComputedWholeIsKeptUntilItsGaitsChange) {
+// Run again on a finished campaign, every section is kept as it is: those computed whole (robustness,
+// serpenoid) and those whose runs all finished (their summaries, fine-step re-checks and the sidewinding
+// section's grid are not computed again), the run reports a campaign in git does not keep rewritten for the
+// page's links. Robustness is computed again once one of its gaits differs.
+TEST_F(PaperCli, AFinishedSectionIsKeptUntilItsGaitsChange) {
   ASSERT_EQ(first_.status, 0) << first_.err;
   // (Each test runs in a process of its own, with its own campaign: this one may change it.)
-  for (const char* s : {"robustness", "serpenoid"}) ASSERT_TRUE(fs::exists(whole_ / s / "complete.json")) << s;
+  for (const auto& s : experiment::paper_sections()) ASSERT_TRUE(fs::exists(whole_ / s / "complete.json")) << s;
+  std::map<std::string, fs::file_time_type> summary_times;
+  for (const auto& s : experiment::paper_sections())
+    summary_times[s] = fs::last_write_time(whole_ / s / "summary.json");
   const auto robustness_time = fs::last_write_time(whole_ / "robustness/robustness.csv");
   const auto grid_time = fs::last_write_time(whole_ / "serpenoid/grid.csv");
+  const auto side_grid_time = fs::last_write_time(whole_ / "sidewinding/serpenoid/grid.csv");
   const auto robustness_figures = figures_without_time(whole_ / "robustness/summary.json");
+  fs::remove_all(whole_ / "adaptation/k2/run_03/replay");
+  fs::remove(whole_ / "adaptation/k2/run_03/report.html");
   const auto r = run_snakebot(paper_command(whole_));
   ASSERT_EQ(r.status, 0) << r.err;
+  for (const auto& s : experiment::paper_sections())
+    EXPECT_EQ(fs::last_write_time(whole_ / s / "summary.json"), summary_times[s]) << s;
   EXPECT_EQ(fs::last_write_time(whole_ / "robustness/robustness.csv"), robustness_time);
   EXPECT_EQ(fs::last_write_time(whole_ / "serpenoid/grid.csv"), grid_time);
+  EXPECT_EQ(fs::last_write_time(whole_ / "sidewinding/serpenoid/grid.csv"), side_grid_time);
   EXPECT_EQ(figures_without_time(whole_ / "robustness/summary.json"), robustness_figures);
+  EXPECT_TRUE(fs::exists(whole_ / "adaptation/k2/run_03/replay/report.html"));
 
   // Run 1's best gait replaced by run 2's: robustness measures the gaits anew, and its record says so.
   fs::copy_file(whole_ / "sidewinding/runs/run_02/best.xml", whole_ / "sidewinding/runs/run_01/best.xml",
