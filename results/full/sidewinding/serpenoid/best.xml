@@ -1,13 +1,13 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <genome>
-  <meta name="tuned-serpenoid" note="amp_h 0.475, amp_v 0.475, omega_t 1.571/step, omega_s 1.771/joint, phase 1.571" fitness="119.10983322695809" heading_deg="77.15234244338254"/>
+  <meta name="tuned-serpenoid" note="amp_h 0.662, amp_v 0.475, omega_t 0.835/step, omega_s 1.771/joint, phase 1.571" fitness="160.38703454556574" heading_deg="74.926046605557"/>
   <GenH>
     <mul>
-      <const value="0.475"/>
+      <const value="0.6625"/>
       <sin>
         <add>
           <mul>
-            <const value="1.5707963267948966"/>
+            <const value="0.8353981633974482"/>
             <time/>
           </mul>
           <mul>
@@ -25,7 +25,7 @@
         <add>
           <add>
             <mul>
-              <const value="1.5707963267948966"/>
+              <const value="0.8353981633974482"/>
               <time/>
             </mul>
             <mul>
