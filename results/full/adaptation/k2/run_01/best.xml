@@ -1,20 +1,21 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <genome>
-  <meta seed="1" generation="10" fitness="24.761186929757642" valid="true" heading_deg="77.85964004729358"/>
+  <meta seed="1" generation="17" fitness="43.60713154941674" valid="true" heading_deg="51.78776964970511"/>
   <GenH>
     <div>
       <sin>
-        <time/>
+        <sub>
+          <sub>
+            <Pi/>
+            <time/>
+          </sub>
+          <sin>
+            <segment_ID/>
+          </sin>
+        </sub>
       </sin>
       <mul>
-        <mul>
-          <Pi/>
-          <cos>
-            <sin>
-              <Pi/>
-            </sin>
-          </cos>
-        </mul>
+        <Pi/>
         <Pi/>
       </mul>
     </div>
@@ -27,10 +28,10 @@
             <segment_ID/>
             <ADF/>
           </div>
-          <sub>
-            <ADF/>
+          <mul>
+            <const value="1.200607253687936"/>
             <Pi/>
-          </sub>
+          </mul>
         </sub>
         <const value="0.1128413254000411"/>
       </add>

@@ -1,0 +1,85 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="6" fitness="17.4616850841434" valid="true" heading_deg="58.795851134366295"/>
+  <GenH>
+    <add>
+      <add>
+        <cos>
+          <sub>
+            <time/>
+            <const value="1.710903883163895"/>
+          </sub>
+        </cos>
+        <div>
+          <mul>
+            <add>
+              <add>
+                <Pi/>
+                <Pi/>
+              </add>
+              <sub>
+                <Pi/>
+                <time/>
+              </sub>
+            </add>
+            <cos>
+              <sub>
+                <segment_ID/>
+                <segment_ID/>
+              </sub>
+            </cos>
+          </mul>
+          <cos>
+            <time/>
+          </cos>
+        </div>
+      </add>
+      <add>
+        <sin>
+          <cos>
+            <const value="1.1043258535067202"/>
+          </cos>
+        </sin>
+        <div>
+          <Pi/>
+          <add>
+            <Pi/>
+            <const value="0.5736327777676651"/>
+          </add>
+        </div>
+      </add>
+    </add>
+  </GenH>
+  <GenV>
+    <div>
+      <sin>
+        <sin>
+          <cos>
+            <time/>
+          </cos>
+        </sin>
+      </sin>
+      <sub>
+        <mul>
+          <sub>
+            <segment_ID/>
+            <Pi/>
+          </sub>
+          <mul>
+            <Pi/>
+            <const value="0.9070250028990965"/>
+          </mul>
+        </mul>
+        <sub>
+          <div>
+            <ADF/>
+            <ADF/>
+          </div>
+          <sin>
+            <segment_ID/>
+          </sin>
+        </sub>
+      </sub>
+    </div>
+  </GenV>
+</genome>

@@ -1,0 +1,126 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="24" fitness="39.504274732968874" valid="true" heading_deg="87.44030219116516"/>
+  <GenH>
+    <sin>
+      <add>
+        <div>
+          <add>
+            <cos>
+              <Pi/>
+            </cos>
+            <const value="0.4808206867364766"/>
+          </add>
+          <div>
+            <mul>
+              <sin>
+                <cos>
+                  <sin>
+                    <time/>
+                  </sin>
+                </cos>
+              </sin>
+              <add>
+                <const value="0.3092001059769838"/>
+                <Pi/>
+              </add>
+            </mul>
+            <segment_ID/>
+          </div>
+        </div>
+        <sub>
+          <mul>
+            <Pi/>
+            <segment_ID/>
+          </mul>
+          <sin>
+            <time/>
+          </sin>
+        </sub>
+      </add>
+    </sin>
+  </GenH>
+  <GenV>
+    <div>
+      <sub>
+        <segment_ID/>
+        <const value="1.685687504085013"/>
+      </sub>
+      <add>
+        <mul>
+          <add>
+            <mul>
+              <const value="1.6015178040595588"/>
+              <const value="1.1413111149209172"/>
+            </mul>
+            <sub>
+              <segment_ID/>
+              <const value="1.541036389834451"/>
+            </sub>
+          </add>
+          <mul>
+            <add>
+              <add>
+                <div>
+                  <ADF/>
+                  <time/>
+                </div>
+                <div>
+                  <time/>
+                  <Pi/>
+                </div>
+              </add>
+              <cos>
+                <ADF/>
+              </cos>
+            </add>
+            <sub>
+              <time/>
+              <const value="0.36339391464364423"/>
+            </sub>
+          </mul>
+        </mul>
+        <mul>
+          <div>
+            <Pi/>
+            <ADF/>
+          </div>
+          <sin>
+            <sin>
+              <add>
+                <add>
+                  <div>
+                    <ADF/>
+                    <time/>
+                  </div>
+                  <div>
+                    <time/>
+                    <sub>
+                      <add>
+                        <div>
+                          <ADF/>
+                          <time/>
+                        </div>
+                        <div>
+                          <time/>
+                          <Pi/>
+                        </div>
+                      </add>
+                      <sub>
+                        <segment_ID/>
+                        <const value="1.685687504085013"/>
+                      </sub>
+                    </sub>
+                  </div>
+                </add>
+                <cos>
+                  <ADF/>
+                </cos>
+              </add>
+            </sin>
+          </sin>
+        </mul>
+      </add>
+    </div>
+  </GenV>
+</genome>

@@ -1,0 +1,56 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="3" generation="14" fitness="23.739760741" valid="true" heading_deg="62.4629332797823"/>
+  <GenH>
+    <mul>
+      <cos>
+        <cos>
+          <time/>
+        </cos>
+      </cos>
+      <cos>
+        <Pi/>
+      </cos>
+    </mul>
+  </GenH>
+  <GenV>
+    <cos>
+      <add>
+        <mul>
+          <sub>
+            <add>
+              <time/>
+              <segment_ID/>
+            </add>
+            <sin>
+              <segment_ID/>
+            </sin>
+          </sub>
+          <sin>
+            <div>
+              <const value="1.9256230203866476"/>
+              <Pi/>
+            </div>
+          </sin>
+        </mul>
+        <mul>
+          <add>
+            <sin>
+              <Pi/>
+            </sin>
+            <add>
+              <Pi/>
+              <ADF/>
+            </add>
+          </add>
+          <sin>
+            <add>
+              <Pi/>
+              <const value="1.557015334716969"/>
+            </add>
+          </sin>
+        </mul>
+      </add>
+    </cos>
+  </GenV>
+</genome>

@@ -1,0 +1,45 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="4" generation="3" fitness="14.584039645537198" valid="true" heading_deg="36.92095816968344"/>
+  <GenH>
+    <sub>
+      <div>
+        <cos>
+          <mul>
+            <Pi/>
+            <time/>
+          </mul>
+        </cos>
+        <cos>
+          <sub>
+            <segment_ID/>
+            <Pi/>
+          </sub>
+        </cos>
+      </div>
+      <cos>
+        <Pi/>
+      </cos>
+    </sub>
+  </GenH>
+  <GenV>
+    <add>
+      <cos>
+        <div>
+          <Pi/>
+          <time/>
+        </div>
+      </cos>
+      <mul>
+        <sub>
+          <Pi/>
+          <time/>
+        </sub>
+        <mul>
+          <time/>
+          <segment_ID/>
+        </mul>
+      </mul>
+    </add>
+  </GenV>
+</genome>

@@ -1,0 +1,36 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="4" generation="9" fitness="17.865479497538264" valid="true" heading_deg="87.6385645502172"/>
+  <GenH>
+    <sub>
+      <div>
+        <cos>
+          <mul>
+            <Pi/>
+            <time/>
+          </mul>
+        </cos>
+        <cos>
+          <cos>
+            <sin>
+              <segment_ID/>
+            </sin>
+          </cos>
+        </cos>
+      </div>
+      <cos>
+        <sin>
+          <mul>
+            <segment_ID/>
+            <segment_ID/>
+          </mul>
+        </sin>
+      </cos>
+    </sub>
+  </GenH>
+  <GenV>
+    <cos>
+      <segment_ID/>
+    </cos>
+  </GenV>
+</genome>

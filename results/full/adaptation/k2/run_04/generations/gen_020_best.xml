@@ -1,0 +1,44 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="4" generation="20" fitness="21.237010825724045" valid="true" heading_deg="86.14336901908534"/>
+  <GenH>
+    <sub>
+      <div>
+        <cos>
+          <mul>
+            <Pi/>
+            <time/>
+          </mul>
+        </cos>
+        <cos>
+          <cos>
+            <div>
+              <cos>
+                <mul>
+                  <Pi/>
+                  <time/>
+                </mul>
+              </cos>
+              <cos>
+                <div>
+                  <segment_ID/>
+                  <const value="0.8999479767705332"/>
+                </div>
+              </cos>
+            </div>
+          </cos>
+        </cos>
+      </div>
+      <cos>
+        <cos>
+          <time/>
+        </cos>
+      </cos>
+    </sub>
+  </GenH>
+  <GenV>
+    <cos>
+      <segment_ID/>
+    </cos>
+  </GenV>
+</genome>
