@@ -1,14 +1,180 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <genome>
-  <meta seed="1" generation="4" fitness="17.280202573152813" valid="true" heading_deg="39.23708631091168"/>
+  <meta seed="1" generation="13" fitness="19.083976735516288" valid="true" heading_deg="37.18303638110581"/>
   <GenH>
-    <cos>
-      <const value="0.976850732900203"/>
-    </cos>
+    <mul>
+      <add>
+        <mul>
+          <sin>
+            <add>
+              <time/>
+              <time/>
+            </add>
+          </sin>
+          <mul>
+            <div>
+              <div>
+                <div>
+                  <mul>
+                    <segment_ID/>
+                    <const value="0.52326620593773"/>
+                  </mul>
+                  <mul>
+                    <cos>
+                      <sin>
+                        <const value="1.1653726529865114"/>
+                      </sin>
+                    </cos>
+                    <mul>
+                      <time/>
+                      <Pi/>
+                    </mul>
+                  </mul>
+                </div>
+                <segment_ID/>
+              </div>
+              <div>
+                <mul>
+                  <sub>
+                    <add>
+                      <sub>
+                        <div>
+                          <const value="0.3064266734389516"/>
+                          <const value="0.19164623465589625"/>
+                        </div>
+                        <segment_ID/>
+                      </sub>
+                      <cos>
+                        <mul>
+                          <time/>
+                          <Pi/>
+                        </mul>
+                      </cos>
+                    </add>
+                    <cos>
+                      <const value="0.23829680477200466"/>
+                    </cos>
+                  </sub>
+                  <const value="0.52326620593773"/>
+                </mul>
+                <mul>
+                  <time/>
+                  <const value="1.811606786732081"/>
+                </mul>
+              </div>
+            </div>
+            <segment_ID/>
+          </mul>
+        </mul>
+        <add>
+          <div>
+            <segment_ID/>
+            <mul>
+              <div>
+                <cos>
+                  <div>
+                    <time/>
+                    <Pi/>
+                  </div>
+                </cos>
+                <mul>
+                  <const value="1.2886883339286934"/>
+                  <div>
+                    <segment_ID/>
+                    <const value="1.3455938661297233"/>
+                  </div>
+                </mul>
+              </div>
+              <segment_ID/>
+            </mul>
+          </div>
+          <cos>
+            <const value="0.23829680477200466"/>
+          </cos>
+        </add>
+      </add>
+      <segment_ID/>
+    </mul>
   </GenH>
   <GenV>
-    <sin>
-      <time/>
-    </sin>
+    <sub>
+      <segment_ID/>
+      <cos>
+        <cos>
+          <div>
+            <mul>
+              <div>
+                <sub>
+                  <const value="0.721452838748905"/>
+                  <Pi/>
+                </sub>
+                <add>
+                  <segment_ID/>
+                  <segment_ID/>
+                </add>
+              </div>
+              <add>
+                <mul>
+                  <ADF/>
+                  <sin>
+                    <segment_ID/>
+                  </sin>
+                </mul>
+                <mul>
+                  <time/>
+                  <const value="0.5228150164390035"/>
+                </mul>
+              </add>
+            </mul>
+            <add>
+              <sub>
+                <sub>
+                  <Pi/>
+                  <sin>
+                    <sin>
+                      <div>
+                        <sin>
+                          <sin>
+                            <mul>
+                              <ADF/>
+                              <add>
+                                <time/>
+                                <mul>
+                                  <const value="0.4087422788650348"/>
+                                  <add>
+                                    <Pi/>
+                                    <segment_ID/>
+                                  </add>
+                                </mul>
+                              </add>
+                            </mul>
+                          </sin>
+                        </sin>
+                        <mul>
+                          <ADF/>
+                          <sin>
+                            <segment_ID/>
+                          </sin>
+                        </mul>
+                      </div>
+                    </sin>
+                  </sin>
+                </sub>
+                <add>
+                  <const value="1.372381244648505"/>
+                  <ADF/>
+                </add>
+              </sub>
+              <sin>
+                <mul>
+                  <time/>
+                  <Pi/>
+                </mul>
+              </sin>
+            </add>
+          </div>
+        </cos>
+      </cos>
+    </sub>
   </GenV>
 </genome>

@@ -1,0 +1,118 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="2" fitness="11.468685349798157" valid="true" heading_deg="5.9020581667035"/>
+  <GenH>
+    <cos>
+      <div>
+        <div>
+          <sin>
+            <div>
+              <const value="0.9066955057817834"/>
+              <Pi/>
+            </div>
+          </sin>
+          <mul>
+            <add>
+              <Pi/>
+              <segment_ID/>
+            </add>
+            <sin>
+              <segment_ID/>
+            </sin>
+          </mul>
+        </div>
+        <sin>
+          <add>
+            <add>
+              <segment_ID/>
+              <const value="1.3248397662733606"/>
+            </add>
+            <sub>
+              <const value="1.187825741930866"/>
+              <segment_ID/>
+            </sub>
+          </add>
+        </sin>
+      </div>
+    </cos>
+  </GenH>
+  <GenV>
+    <mul>
+      <sub>
+        <div>
+          <add>
+            <div>
+              <const value="0.4637331423213644"/>
+              <Pi/>
+            </div>
+            <mul>
+              <segment_ID/>
+              <segment_ID/>
+            </mul>
+          </add>
+          <cos>
+            <sub>
+              <sin>
+                <Pi/>
+              </sin>
+              <div>
+                <time/>
+                <Pi/>
+              </div>
+            </sub>
+          </cos>
+        </div>
+        <add>
+          <sin>
+            <div>
+              <segment_ID/>
+              <time/>
+            </div>
+          </sin>
+          <sub>
+            <sin>
+              <const value="0.6077415109542619"/>
+            </sin>
+            <sin>
+              <time/>
+            </sin>
+          </sub>
+        </add>
+      </sub>
+      <sub>
+        <sin>
+          <sin>
+            <sin>
+              <const value="1.8273217352056477"/>
+            </sin>
+          </sin>
+        </sin>
+        <add>
+          <mul>
+            <add>
+              <const value="1.8411078294870924"/>
+              <ADF/>
+            </add>
+            <add>
+              <ADF/>
+              <segment_ID/>
+            </add>
+          </mul>
+          <sub>
+            <div>
+              <segment_ID/>
+              <const value="0.1294523900743838"/>
+            </div>
+            <div>
+              <segment_ID/>
+              <add>
+                <segment_ID/>
+                <Pi/>
+              </add>
+            </div>
+          </sub>
+        </add>
+      </sub>
+    </mul>
+  </GenV>
+</genome>

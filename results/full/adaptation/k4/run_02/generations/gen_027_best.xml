@@ -1,0 +1,104 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="27" fitness="25.014756508384902" valid="true" heading_deg="52.28838000293887"/>
+  <GenH>
+    <cos>
+      <sin>
+        <add>
+          <add>
+            <add>
+              <segment_ID/>
+              <const value="1.3248397662733606"/>
+            </add>
+            <Pi/>
+          </add>
+          <sub>
+            <const value="1.187825741930866"/>
+            <segment_ID/>
+          </sub>
+        </add>
+      </sin>
+    </cos>
+  </GenH>
+  <GenV>
+    <mul>
+      <sub>
+        <div>
+          <add>
+            <div>
+              <const value="0.4637331423213644"/>
+              <Pi/>
+            </div>
+            <mul>
+              <segment_ID/>
+              <segment_ID/>
+            </mul>
+          </add>
+          <cos>
+            <sub>
+              <cos>
+                <cos>
+                  <add>
+                    <ADF/>
+                    <Pi/>
+                  </add>
+                </cos>
+              </cos>
+              <div>
+                <time/>
+                <Pi/>
+              </div>
+            </sub>
+          </cos>
+        </div>
+        <div>
+          <segment_ID/>
+          <add>
+            <segment_ID/>
+            <Pi/>
+          </add>
+        </div>
+      </sub>
+      <sub>
+        <sin>
+          <mul>
+            <div>
+              <segment_ID/>
+              <time/>
+            </div>
+            <div>
+              <add>
+                <Pi/>
+                <ADF/>
+              </add>
+              <div>
+                <ADF/>
+                <Pi/>
+              </div>
+            </div>
+          </mul>
+        </sin>
+        <add>
+          <sin>
+            <sin>
+              <const value="1.8273217352056477"/>
+            </sin>
+          </sin>
+          <sub>
+            <div>
+              <segment_ID/>
+              <const value="0.1294523900743838"/>
+            </div>
+            <div>
+              <segment_ID/>
+              <add>
+                <segment_ID/>
+                <Pi/>
+              </add>
+            </div>
+          </sub>
+        </add>
+      </sub>
+    </mul>
+  </GenV>
+</genome>

@@ -1,0 +1,65 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="3" generation="30" fitness="20.309536018025053" valid="true" heading_deg="42.52012068794269"/>
+  <GenH>
+    <add>
+      <cos>
+        <cos>
+          <sub>
+            <sin>
+              <const value="1.3491958095506573"/>
+            </sin>
+            <sin>
+              <cos>
+                <cos>
+                  <sub>
+                    <div>
+                      <Pi/>
+                      <Pi/>
+                    </div>
+                    <div>
+                      <const value="1.4382161642638929"/>
+                      <const value="1.1595967364203619"/>
+                    </div>
+                  </sub>
+                </cos>
+              </cos>
+            </sin>
+          </sub>
+        </cos>
+      </cos>
+      <mul>
+        <cos>
+          <sub>
+            <sin>
+              <time/>
+            </sin>
+            <time/>
+          </sub>
+        </cos>
+        <mul>
+          <cos>
+            <cos>
+              <sin>
+                <segment_ID/>
+              </sin>
+            </cos>
+          </cos>
+          <sin>
+            <cos>
+              <segment_ID/>
+            </cos>
+          </sin>
+        </mul>
+      </mul>
+    </add>
+  </GenH>
+  <GenV>
+    <cos>
+      <sub>
+        <segment_ID/>
+        <Pi/>
+      </sub>
+    </cos>
+  </GenV>
+</genome>

@@ -1,0 +1,39 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="4" generation="20" fitness="18.77734671953922" valid="true" heading_deg="72.7850033354696"/>
+  <GenH>
+    <cos>
+      <mul>
+        <sin>
+          <cos>
+            <sin>
+              <time/>
+            </sin>
+          </cos>
+        </sin>
+        <sub>
+          <Pi/>
+          <sin>
+            <div>
+              <sin>
+                <sub>
+                  <Pi/>
+                  <segment_ID/>
+                </sub>
+              </sin>
+              <sin>
+                <time/>
+              </sin>
+            </div>
+          </sin>
+        </sub>
+      </mul>
+    </cos>
+  </GenH>
+  <GenV>
+    <sub>
+      <time/>
+      <ADF/>
+    </sub>
+  </GenV>
+</genome>

@@ -1,0 +1,118 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="4" generation="24" fitness="22.343797268318653" valid="true" heading_deg="63.1273569255847"/>
+  <GenH>
+    <sin>
+      <div>
+        <div>
+          <sin>
+            <add>
+              <segment_ID/>
+              <time/>
+            </add>
+          </sin>
+          <mul>
+            <div>
+              <segment_ID/>
+              <const value="1.308286996228072"/>
+            </div>
+            <sub>
+              <add>
+                <const value="1.8605898662794702"/>
+                <segment_ID/>
+              </add>
+              <segment_ID/>
+            </sub>
+          </mul>
+        </div>
+        <sin>
+          <cos>
+            <sin>
+              <div>
+                <sin>
+                  <add>
+                    <segment_ID/>
+                    <time/>
+                  </add>
+                </sin>
+                <mul>
+                  <div>
+                    <segment_ID/>
+                    <const value="1.308286996228072"/>
+                  </div>
+                  <sub>
+                    <Pi/>
+                    <segment_ID/>
+                  </sub>
+                </mul>
+              </div>
+            </sin>
+          </cos>
+        </sin>
+      </div>
+    </sin>
+  </GenH>
+  <GenV>
+    <add>
+      <ADF/>
+      <mul>
+        <cos>
+          <sin>
+            <mul>
+              <const value="0.8071299810163135"/>
+              <segment_ID/>
+            </mul>
+          </sin>
+        </cos>
+        <add>
+          <cos>
+            <add>
+              <add>
+                <sub>
+                  <sub>
+                    <const value="1.547285104831014"/>
+                    <Pi/>
+                  </sub>
+                  <cos>
+                    <Pi/>
+                  </cos>
+                </sub>
+                <div>
+                  <segment_ID/>
+                  <Pi/>
+                </div>
+              </add>
+              <sin>
+                <add>
+                  <const value="1.7476190734622168"/>
+                  <Pi/>
+                </add>
+              </sin>
+            </add>
+          </cos>
+          <mul>
+            <cos>
+              <sin>
+                <mul>
+                  <const value="0.8071299810163135"/>
+                  <segment_ID/>
+                </mul>
+              </sin>
+            </cos>
+            <add>
+              <sin>
+                <sin>
+                  <add>
+                    <const value="1.7476190734622168"/>
+                    <Pi/>
+                  </add>
+                </sin>
+              </sin>
+              <ADF/>
+            </add>
+          </mul>
+        </add>
+      </mul>
+    </add>
+  </GenV>
+</genome>

@@ -1,0 +1,43 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="7" fitness="17.57018447143076" valid="true" heading_deg="77.64950334182682"/>
+  <GenH>
+    <sin>
+      <add>
+        <add>
+          <time/>
+          <mul>
+            <sin>
+              <segment_ID/>
+            </sin>
+            <cos>
+              <segment_ID/>
+            </cos>
+          </mul>
+        </add>
+        <sin>
+          <segment_ID/>
+        </sin>
+      </add>
+    </sin>
+  </GenH>
+  <GenV>
+    <add>
+      <cos>
+        <time/>
+      </cos>
+      <sin>
+        <div>
+          <mul>
+            <segment_ID/>
+            <Pi/>
+          </mul>
+          <div>
+            <ADF/>
+            <Pi/>
+          </div>
+        </div>
+      </sin>
+    </add>
+  </GenV>
+</genome>

@@ -1,0 +1,167 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="19" fitness="18.30185810422228" valid="true" heading_deg="77.40665153733009"/>
+  <GenH>
+    <div>
+      <sub>
+        <div>
+          <const value="1.0535568301584681"/>
+          <const value="1.3432957489073025"/>
+        </div>
+        <mul>
+          <sin>
+            <sub>
+              <time/>
+              <segment_ID/>
+            </sub>
+          </sin>
+          <div>
+            <div>
+              <time/>
+              <const value="0.9888064611267888"/>
+            </div>
+            <cos>
+              <segment_ID/>
+            </cos>
+          </div>
+        </mul>
+      </sub>
+      <div>
+        <mul>
+          <sin>
+            <div>
+              <time/>
+              <segment_ID/>
+            </div>
+          </sin>
+          <mul>
+            <cos>
+              <segment_ID/>
+            </cos>
+            <cos>
+              <segment_ID/>
+            </cos>
+          </mul>
+        </mul>
+        <sub>
+          <cos>
+            <div>
+              <segment_ID/>
+              <const value="0.5100443273756858"/>
+            </div>
+          </cos>
+          <cos>
+            <div>
+              <const value="0.3064266734389516"/>
+              <const value="0.19164623465589625"/>
+            </div>
+          </cos>
+        </sub>
+      </div>
+    </div>
+  </GenH>
+  <GenV>
+    <cos>
+      <div>
+        <add>
+          <mul>
+            <const value="0.40539146167764084"/>
+            <segment_ID/>
+          </mul>
+          <sin>
+            <ADF/>
+          </sin>
+        </add>
+        <div>
+          <sub>
+            <add>
+              <sub>
+                <mul>
+                  <mul>
+                    <add>
+                      <div>
+                        <const value="1.6134875322764712"/>
+                        <Pi/>
+                      </div>
+                      <sin>
+                        <time/>
+                      </sin>
+                    </add>
+                    <mul>
+                      <sub>
+                        <add>
+                          <ADF/>
+                          <div>
+                            <mul>
+                              <segment_ID/>
+                              <segment_ID/>
+                            </mul>
+                            <mul>
+                              <time/>
+                              <const value="1.982077632971387"/>
+                            </mul>
+                          </div>
+                        </add>
+                        <sub>
+                          <time/>
+                          <time/>
+                        </sub>
+                      </sub>
+                      <sub>
+                        <segment_ID/>
+                        <segment_ID/>
+                      </sub>
+                    </mul>
+                  </mul>
+                  <add>
+                    <cos>
+                      <add>
+                        <time/>
+                        <Pi/>
+                      </add>
+                    </cos>
+                    <ADF/>
+                  </add>
+                </mul>
+                <sub>
+                  <mul>
+                    <cos>
+                      <add>
+                        <Pi/>
+                        <segment_ID/>
+                      </add>
+                    </cos>
+                    <mul>
+                      <div>
+                        <Pi/>
+                        <const value="0.4032780923459369"/>
+                      </div>
+                      <sin>
+                        <ADF/>
+                      </sin>
+                    </mul>
+                  </mul>
+                  <sin>
+                    <cos>
+                      <sin>
+                        <ADF/>
+                      </sin>
+                    </cos>
+                  </sin>
+                </sub>
+              </sub>
+              <cos>
+                <Pi/>
+              </cos>
+            </add>
+            <segment_ID/>
+          </sub>
+          <add>
+            <const value="1.6670071586450976"/>
+            <time/>
+          </add>
+        </div>
+      </div>
+    </cos>
+  </GenV>
+</genome>

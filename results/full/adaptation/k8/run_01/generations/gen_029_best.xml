@@ -1,0 +1,79 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="29" fitness="21.29704702133785" valid="true" heading_deg="77.14823160215039"/>
+  <GenH>
+    <sin>
+      <mul>
+        <add>
+          <cos>
+            <mul>
+              <segment_ID/>
+              <segment_ID/>
+            </mul>
+          </cos>
+          <div>
+            <segment_ID/>
+            <const value="0.5100443273756858"/>
+          </div>
+        </add>
+        <div>
+          <time/>
+          <const value="0.9888064611267888"/>
+        </div>
+      </mul>
+    </sin>
+  </GenH>
+  <GenV>
+    <cos>
+      <div>
+        <add>
+          <mul>
+            <div>
+              <segment_ID/>
+              <Pi/>
+            </div>
+            <add>
+              <segment_ID/>
+              <ADF/>
+            </add>
+          </mul>
+          <sub>
+            <mul>
+              <cos>
+                <time/>
+              </cos>
+              <cos>
+                <mul>
+                  <segment_ID/>
+                  <time/>
+                </mul>
+              </cos>
+            </mul>
+            <add>
+              <add>
+                <mul>
+                  <const value="1.4755635707809898"/>
+                  <time/>
+                </mul>
+                <Pi/>
+              </add>
+              <sin>
+                <mul>
+                  <ADF/>
+                  <time/>
+                </mul>
+              </sin>
+            </add>
+          </sub>
+        </add>
+        <div>
+          <Pi/>
+          <sub>
+            <time/>
+            <segment_ID/>
+          </sub>
+        </div>
+      </div>
+    </cos>
+  </GenV>
+</genome>

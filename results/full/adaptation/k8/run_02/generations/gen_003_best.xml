@@ -1,0 +1,145 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="3" fitness="20.10963637319012" valid="true" heading_deg="25.729214691337702"/>
+  <GenH>
+    <div>
+      <sub>
+        <add>
+          <cos>
+            <time/>
+          </cos>
+          <sin>
+            <sin>
+              <Pi/>
+            </sin>
+          </sin>
+        </add>
+        <sin>
+          <div>
+            <div>
+              <const value="1.464694004251873"/>
+              <segment_ID/>
+            </div>
+            <add>
+              <const value="1.1782680368995928"/>
+              <const value="0.13385218888352934"/>
+            </add>
+          </div>
+        </sin>
+      </sub>
+      <div>
+        <sin>
+          <cos>
+            <sin>
+              <Pi/>
+            </sin>
+          </cos>
+        </sin>
+        <mul>
+          <sin>
+            <div>
+              <const value="0.6030029673399986"/>
+              <time/>
+            </div>
+          </sin>
+          <sub>
+            <div>
+              <const value="1.4510905403608454"/>
+              <Pi/>
+            </div>
+            <div>
+              <Pi/>
+              <Pi/>
+            </div>
+          </sub>
+        </mul>
+      </div>
+    </div>
+  </GenH>
+  <GenV>
+    <mul>
+      <mul>
+        <sub>
+          <sub>
+            <sin>
+              <time/>
+            </sin>
+            <mul>
+              <time/>
+              <segment_ID/>
+            </mul>
+          </sub>
+          <sin>
+            <div>
+              <Pi/>
+              <segment_ID/>
+            </div>
+          </sin>
+        </sub>
+        <cos>
+          <sub>
+            <add>
+              <segment_ID/>
+              <const value="1.182197830102476"/>
+            </add>
+            <add>
+              <Pi/>
+              <time/>
+            </add>
+          </sub>
+        </cos>
+      </mul>
+      <sub>
+        <add>
+          <mul>
+            <sin>
+              <Pi/>
+            </sin>
+            <mul>
+              <time/>
+              <segment_ID/>
+            </mul>
+          </mul>
+          <sub>
+            <div>
+              <ADF/>
+              <segment_ID/>
+            </div>
+            <div>
+              <const value="0.13156568808540614"/>
+              <segment_ID/>
+            </div>
+          </sub>
+        </add>
+        <mul>
+          <sin>
+            <mul>
+              <sin>
+                <div>
+                  <ADF/>
+                  <const value="0.5425866290130943"/>
+                </div>
+              </sin>
+              <div>
+                <add>
+                  <Pi/>
+                  <ADF/>
+                </add>
+                <div>
+                  <ADF/>
+                  <Pi/>
+                </div>
+              </div>
+            </mul>
+          </sin>
+          <sin>
+            <sub>
+              <Pi/>
+              <const value="1.0787581306964569"/>
+            </sub>
+          </sin>
+        </mul>
+      </sub>
+    </mul>
+  </GenV>
+</genome>

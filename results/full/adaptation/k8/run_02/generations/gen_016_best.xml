@@ -1,0 +1,51 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="16" fitness="22.980632343875072" valid="true" heading_deg="0.4142957875791854"/>
+  <GenH>
+    <sub>
+      <sin>
+        <sub>
+          <time/>
+          <time/>
+        </sub>
+      </sin>
+      <cos>
+        <add>
+          <sin>
+            <segment_ID/>
+          </sin>
+          <add>
+            <time/>
+            <segment_ID/>
+          </add>
+        </add>
+      </cos>
+    </sub>
+  </GenH>
+  <GenV>
+    <mul>
+      <div>
+        <div>
+          <const value="0.4637331423213644"/>
+          <Pi/>
+        </div>
+        <segment_ID/>
+      </div>
+      <sub>
+        <add>
+          <segment_ID/>
+          <const value="1.182197830102476"/>
+        </add>
+        <add>
+          <add>
+            <ADF/>
+            <Pi/>
+          </add>
+          <cos>
+            <ADF/>
+          </cos>
+        </add>
+      </sub>
+    </mul>
+  </GenV>
+</genome>

@@ -1,0 +1,97 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="29" fitness="23.237275181299964" valid="true" heading_deg="43.62493240061231"/>
+  <GenH>
+    <mul>
+      <sin>
+        <div>
+          <const value="0.6030029673399986"/>
+          <time/>
+        </div>
+      </sin>
+      <sub>
+        <div>
+          <const value="1.4510905403608454"/>
+          <Pi/>
+        </div>
+        <cos>
+          <add>
+            <sin>
+              <segment_ID/>
+            </sin>
+            <add>
+              <time/>
+              <segment_ID/>
+            </add>
+          </add>
+        </cos>
+      </sub>
+    </mul>
+  </GenH>
+  <GenV>
+    <mul>
+      <mul>
+        <add>
+          <segment_ID/>
+          <const value="1.182197830102476"/>
+        </add>
+        <cos>
+          <sub>
+            <add>
+              <segment_ID/>
+              <const value="1.182197830102476"/>
+            </add>
+            <add>
+              <Pi/>
+              <time/>
+            </add>
+          </sub>
+        </cos>
+      </mul>
+      <sub>
+        <add>
+          <mul>
+            <time/>
+            <segment_ID/>
+          </mul>
+          <sub>
+            <div>
+              <ADF/>
+              <segment_ID/>
+            </div>
+            <div>
+              <const value="0.13156568808540614"/>
+              <segment_ID/>
+            </div>
+          </sub>
+        </add>
+        <mul>
+          <sin>
+            <mul>
+              <sin>
+                <div>
+                  <ADF/>
+                  <const value="0.5425866290130943"/>
+                </div>
+              </sin>
+              <div>
+                <sin>
+                  <sin>
+                    <segment_ID/>
+                  </sin>
+                </sin>
+                <div>
+                  <ADF/>
+                  <Pi/>
+                </div>
+              </div>
+            </mul>
+          </sin>
+          <sin>
+            <Pi/>
+          </sin>
+        </mul>
+      </sub>
+    </mul>
+  </GenV>
+</genome>
