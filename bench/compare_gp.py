@@ -5,7 +5,8 @@ docs/RESULTS.md "GP against the human design").
     python3 bench/compare_gp.py [--at N] [--level F] [--plot FILE.svg] NAME=DIR[,DIR...] [NAME=DIR ...]
 
 Several directories joined by commas are one configuration, their runs pooled (e.g. optimizer seeds run as
-separate experiments, `--seed K --optimizer-seeds 1`). Each DIR is a `snakebot experiment sidewinding` directory (its runs.csv and runs/run_*/history.csv) or a
+separate experiments, `--seed K --optimizer-seeds 1`). Each DIR is a `snakebot experiment sidewinding`
+directory (its runs.csv and runs/run_*/history.csv) or a
 `snakebot experiment serpenoid --search optimizer|both` one (optimizer_seeds.csv, optimizer_curve.csv: each
 optimizer seed counts as a run, its trials one by one). An experiment still in progress has no runs.csv; then
 its finished runs (runs/run_*/stopped.json) are read from their best.json and history.csv, without the

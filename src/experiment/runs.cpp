@@ -35,6 +35,10 @@ nlohmann::json read_json(const std::string& path) {
   }
 }
 
+void write_report_if_missing(const std::string& dir) {
+  if (!fs::exists(dir + "/report.html")) report::write_run_report(dir);
+}
+
 // A run with a stopped record, or whose checkpoint says a termination rule fired (then the record is
 // written now: a run finished by an older version, or killed between the two). If it was stopped while
 // writing its report, or its report is not kept (a campaign in git), the report is written now.
@@ -47,7 +51,7 @@ bool finished(const std::string& dir) {
     gp::write_stopped_record(dir, gp::describe(*c.state.stopped, load_recorded_config(dir + "/config.toml").gp),
                              c.state.history.back().generation);
   }
-  if (!fs::exists(dir + "/report.html")) report::write_run_report(dir);
+  write_report_if_missing(dir);
   return true;
 }
 
@@ -58,8 +62,7 @@ void write_missing_run_reports(const std::string& dir) {
   for (const auto& entry : fs::recursive_directory_iterator(dir))
     if (entry.path().filename() == "stopped.json") runs.push_back(entry.path().parent_path());
   std::sort(runs.begin(), runs.end());  // the same order on every file system
-  for (const fs::path& run : runs)
-    if (!fs::exists(run / "report.html")) report::write_run_report(run.string());
+  for (const fs::path& run : runs) write_report_if_missing(run.string());
 }
 
 std::string run_dir(const std::string& base, int index) { return fmt::format("{}/run_{:02d}", base, index + 1); }

@@ -53,7 +53,7 @@ struct RunSeries {
 std::vector<RunRecord> run_series(const RunSeries& series, const ExperimentOptions& options);
 
 // Writes the report (report.html, replay/) of every finished run under `dir`, at any depth, that has none:
-// the runs of a section kept whole (experiment.cpp, "complete.json") carried over in git without them.
+// the runs of a kept section (experiment.cpp, "complete.json") carried over in git without them.
 void write_missing_run_reports(const std::string& dir);
 
 // A finished run's record from its directory (best.json, history.csv, checkpoint.json, config.toml), without
