@@ -171,8 +171,12 @@ std::string best_gait_block(const std::string& dir, const SectionText& s, const 
   return fmt::format(
       "<h3>The best gait: {}</h3>\n<p><a class=\"replay\" href=\"{}/replay/report.html\">Open its 3D replay</a> · "
       "<a href=\"{}/best.xml\">best.xml</a> · <a href=\"{}/report.html\">its run's report</a></p>\n"
+      // A campaign kept in git has neither page (bulky, rebuilt from the run's files), so say how to get them.
+      "<p class=\"note\">A campaign kept in git has no replays or run reports: <code>snakebot report {}</code> "
+      "writes both (as does the paper command, run again with the same --out).</p>\n"
       "<div class=\"figures\">\n{}</div>\n",
-      html::escape(relative), html::escape(relative), html::escape(relative), html::escape(relative), figures);
+      html::escape(relative), html::escape(relative), html::escape(relative), html::escape(relative),
+      html::escape(*run), figures);
 }
 
 std::string section_html(const std::string& dir, const SectionText& s, const std::vector<Verdict>& verdicts) {

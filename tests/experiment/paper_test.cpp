@@ -79,6 +79,16 @@ TEST_F(PaperCli, RunsEverySectionAndWritesThePageWithVerdictsRecomputedFromTheRu
   for (const auto& section : experiment::paper_sections())
     EXPECT_NE(page.find("id=\"section-" + section + "\""), std::string::npos) << section;
   EXPECT_EQ(page.find("Not run yet"), std::string::npos);
+  // Each best gait says how to write the replay and report a campaign kept in git lacks, naming its run.
+  const std::string report_command = "<code>snakebot report ";
+  std::size_t gaits_with_command = 0;
+  for (std::size_t at = page.find(report_command); at != std::string::npos; at = page.find(report_command, at + 1)) {
+    const std::size_t from = at + report_command.size();
+    const fs::path run = page.substr(from, page.find("</code>", from) - from);
+    EXPECT_TRUE(fs::exists(run / "best.xml")) << run;
+    ++gaits_with_command;
+  }
+  EXPECT_GT(gaits_with_command, 0u);
   // The paper's own summary: one row per verdict, each graded.
   const auto verdicts = experiment::paper_verdicts(whole_.string());
   const auto figures = json_of(whole_ / "summary.json").at("figures");
