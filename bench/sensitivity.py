@@ -11,6 +11,9 @@ GENOME defaults to the shipped evolved sidewinder and the shipped serpenoid; pas
   segment_mass 0.3 / 0.5 / 1.0    the gaits on flat ground, and the whip check of docs/MODEL.md at each mass
   servo                           gain 20 (ours) / 5 / the literal Fig. 2 velocity = difference of angles
   damage.mode limp / frozen       velocity kept with 1, 2, 4, 8 dead joints (no adaptation)
+  adaptation                      the start of `experiment adaptation`: the gaits damaged (1, 2, 4, 8), the
+                                  fittest valid one against the fittest healthy gait (its recovery at
+                                  generation 0 before the random genomes), with our launch rule and without
   world.box_mass, box_size        velocity kept in boxes and burial
   world.rugged_obstacles          static / dynamic, velocity kept in rugged
   world.pen_margin_diameters      1 / 2 / 4, velocity kept in pen
@@ -102,8 +105,9 @@ def main():
     p.add_argument('--seeds', type=int, default=3)
     p.add_argument('--binary', default=os.path.join(ROOT, 'build', 'snakebot'))
     p.add_argument('--jobs', type=int, default=os.cpu_count() or 2)
-    p.add_argument('--only', nargs='*', default=['mass', 'servo', 'damage', 'obstacles', 'head', 'tunnel'],
-                   help='sections to run: mass servo damage obstacles head tunnel')
+    p.add_argument('--only', nargs='*',
+                   default=['mass', 'servo', 'damage', 'adaptation', 'obstacles', 'head', 'tunnel'],
+                   help='sections to run: mass servo damage adaptation obstacles head tunnel')
     a = p.parse_args()
     sys.stdout.reconfigure(line_buffering=True)  # tables appear as they are measured
     sb = Snakebot(a.binary, a.jobs)
@@ -122,6 +126,8 @@ def main():
         servo_section(sb, a, names)
     if 'damage' in a.only:
         damage_section(sb, a, names, flat)
+    if 'adaptation' in a.only:
+        adaptation_section(sb, a, names, flat)
     if 'obstacles' in a.only:
         obstacles_section(sb, a, names, flat)
     if 'head' in a.only:
@@ -181,6 +187,42 @@ def damage_section(sb, a, names, flat):
             label = f'`--set damage.mode={mode} --damage k:{k}' + ''.join(f' --set {e}' for e in extra) + '`'
             rows.append([label] + [kept_cell(r, flat[n]) for n, r in zip(names, rs)])
     table(['setting'] + [f'{n}: velocity kept %' for n in names], rows)
+
+
+def fittest(results):
+    """(name, result) of the fittest valid result of {name: result}, or None when none is valid."""
+    valid = [(n, r) for n, r in results.items() if r['valid']]
+    return max(valid, key=lambda nr: nr[1]['fitness']) if valid else None
+
+
+def damaged_start(healthy, damaged):
+    """The recovery `experiment adaptation` starts from, before its random genomes: the fittest valid damaged
+    gait against the fittest healthy one, by fitness (ours) and by whole-trial velocity (the seed's), in %,
+    and how many damaged gaits are invalid. healthy, damaged: {name: eval --json result}."""
+    best_healthy, best_damaged = fittest(healthy), fittest(damaged)
+    invalid = sum(not r['valid'] for r in damaged.values())
+    if best_healthy is None:
+        return None, 'n/a', 'n/a', invalid
+    if best_damaged is None:
+        return None, '0.0', '0.0', invalid
+    _, h = best_healthy
+    name, d = best_damaged
+    return name, pct(d['fitness'], h['fitness']), pct(d['velocity'], h['velocity']), invalid
+
+
+def adaptation_section(sb, a, names, flat):
+    print('## The start of adaptation: the gaits damaged, the fittest valid one against the fittest healthy\n')
+    rows = []
+    # Our launch rule (no support for 0.05 s) against none: damaged bodies hop briefly.
+    for extra in ((), ('validity.max_airborne_s=100',)):
+        for k in (1, 2, 4, 8):
+            sets = (f'damage.spec=k:{k}',) + extra
+            damaged = dict(zip(names, sb.many([(g, sets, None, False) for g in a.genomes])))
+            name, fitness, speed, invalid = damaged_start(flat, damaged)
+            label = f'`--damage k:{k}' + ''.join(f' --set {e}' for e in extra) + '`'
+            rows.append([label, f'{invalid}/{len(names)}', name or 'none valid', fitness, speed])
+    table(['setting', 'damaged gaits invalid', 'fittest valid damaged gait', 'fitness recovery %',
+           'velocity recovery % (the seed\'s measure)'], rows)
 
 
 def obstacles_section(sb, a, names, flat):
