@@ -1,0 +1,44 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="19" fitness="34.53100191414511" valid="true" heading_deg="36.260742987778116"/>
+  <GenH>
+    <mul>
+      <div>
+        <sin>
+          <const value="0.3568792196306929"/>
+        </sin>
+        <Pi/>
+      </div>
+      <cos>
+        <sub>
+          <add>
+            <add>
+              <time/>
+              <segment_ID/>
+            </add>
+            <sin>
+              <Pi/>
+            </sin>
+          </add>
+          <sin>
+            <Pi/>
+          </sin>
+        </sub>
+      </cos>
+    </mul>
+  </GenH>
+  <GenV>
+    <mul>
+      <mul>
+        <div>
+          <segment_ID/>
+          <time/>
+        </div>
+        <segment_ID/>
+      </mul>
+      <sin>
+        <ADF/>
+      </sin>
+    </mul>
+  </GenV>
+</genome>

@@ -1,0 +1,77 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="30" fitness="67.34962832516867" valid="true" heading_deg="41.06784093592129"/>
+  <GenH>
+    <mul>
+      <div>
+        <sin>
+          <const value="0.3568792196306929"/>
+        </sin>
+        <Pi/>
+      </div>
+      <cos>
+        <sub>
+          <add>
+            <add>
+              <time/>
+              <segment_ID/>
+            </add>
+            <mul>
+              <div>
+                <sin>
+                  <const value="0.3568792196306929"/>
+                </sin>
+                <Pi/>
+              </div>
+              <cos>
+                <sub>
+                  <add>
+                    <add>
+                      <time/>
+                      <segment_ID/>
+                    </add>
+                    <sin>
+                      <Pi/>
+                    </sin>
+                  </add>
+                  <sin>
+                    <cos>
+                      <sin>
+                        <const value="0.3568792196306929"/>
+                      </sin>
+                    </cos>
+                  </sin>
+                </sub>
+              </cos>
+            </mul>
+          </add>
+          <sin>
+            <Pi/>
+          </sin>
+        </sub>
+      </cos>
+    </mul>
+  </GenH>
+  <GenV>
+    <mul>
+      <mul>
+        <div>
+          <sin>
+            <const value="1.4276510484329434"/>
+          </sin>
+          <sin>
+            <sin>
+              <sin>
+                <sin>
+                  <ADF/>
+                </sin>
+              </sin>
+            </sin>
+          </sin>
+        </div>
+        <segment_ID/>
+      </mul>
+      <segment_ID/>
+    </mul>
+  </GenV>
+</genome>

@@ -1,0 +1,12 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="9" fitness="10.505253453192841" valid="true" heading_deg="35.344541575895846"/>
+  <GenH>
+    <sin>
+      <time/>
+    </sin>
+  </GenH>
+  <GenV>
+    <ADF/>
+  </GenV>
+</genome>

@@ -1,0 +1,107 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="19" fitness="14.078856783396851" valid="true" heading_deg="21.06920077926371"/>
+  <GenH>
+    <div>
+      <div>
+        <add>
+          <mul>
+            <const value="0.5807846852820708"/>
+            <sin>
+              <div>
+                <div>
+                  <segment_ID/>
+                  <mul>
+                    <cos>
+                      <Pi/>
+                    </cos>
+                    <Pi/>
+                  </mul>
+                </div>
+                <time/>
+              </div>
+            </sin>
+          </mul>
+          <mul>
+            <sin>
+              <sub>
+                <sub>
+                  <div>
+                    <const value="1.713546725520896"/>
+                    <const value="1.366703849211514"/>
+                  </div>
+                  <add>
+                    <time/>
+                    <const value="0.1440391429700827"/>
+                  </add>
+                </sub>
+                <sin>
+                  <sin>
+                    <time/>
+                  </sin>
+                </sin>
+              </sub>
+            </sin>
+            <cos>
+              <Pi/>
+            </cos>
+          </mul>
+        </add>
+        <add>
+          <const value="0.7703584742827272"/>
+          <add>
+            <Pi/>
+            <sub>
+              <sub>
+                <Pi/>
+                <segment_ID/>
+              </sub>
+              <div>
+                <segment_ID/>
+                <time/>
+              </div>
+            </sub>
+          </add>
+        </add>
+      </div>
+      <Pi/>
+    </div>
+  </GenH>
+  <GenV>
+    <sin>
+      <sin>
+        <sin>
+          <add>
+            <sub>
+              <cos>
+                <add>
+                  <segment_ID/>
+                  <Pi/>
+                </add>
+              </cos>
+              <div>
+                <sub>
+                  <ADF/>
+                  <time/>
+                </sub>
+                <sub>
+                  <Pi/>
+                  <sin>
+                    <div>
+                      <const value="0.2757362261630443"/>
+                      <sub>
+                        <time/>
+                        <const value="0.36339391464364423"/>
+                      </sub>
+                    </div>
+                  </sin>
+                </sub>
+              </div>
+            </sub>
+            <segment_ID/>
+          </add>
+        </sin>
+      </sin>
+    </sin>
+  </GenV>
+</genome>

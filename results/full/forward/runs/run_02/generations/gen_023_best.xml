@@ -1,0 +1,115 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="23" fitness="16.10205042794607" valid="true" heading_deg="33.476814994930756"/>
+  <GenH>
+    <sub>
+      <sin>
+        <mul>
+          <cos>
+            <Pi/>
+          </cos>
+          <mul>
+            <add>
+              <cos>
+                <Pi/>
+              </cos>
+              <sub>
+                <Pi/>
+                <sin>
+                  <sub>
+                    <sin>
+                      <cos>
+                        <mul>
+                          <const value="0.2509239241512977"/>
+                          <const value="0.6059273295384149"/>
+                        </mul>
+                      </cos>
+                    </sin>
+                    <sub>
+                      <Pi/>
+                      <time/>
+                    </sub>
+                  </sub>
+                </sin>
+              </sub>
+            </add>
+            <cos>
+              <sub>
+                <segment_ID/>
+                <segment_ID/>
+              </sub>
+            </cos>
+          </mul>
+        </mul>
+      </sin>
+      <sin>
+        <div>
+          <cos>
+            <mul>
+              <Pi/>
+              <add>
+                <segment_ID/>
+                <sin>
+                  <mul>
+                    <Pi/>
+                    <segment_ID/>
+                  </mul>
+                </sin>
+              </add>
+            </mul>
+          </cos>
+          <sin>
+            <div>
+              <add>
+                <mul>
+                  <const value="0.5807846852820708"/>
+                  <segment_ID/>
+                </mul>
+                <cos>
+                  <time/>
+                </cos>
+              </add>
+              <add>
+                <const value="0.7703584742827272"/>
+                <add>
+                  <Pi/>
+                  <mul>
+                    <div>
+                      <cos>
+                        <mul>
+                          <Pi/>
+                          <add>
+                            <segment_ID/>
+                            <sin>
+                              <mul>
+                                <Pi/>
+                                <segment_ID/>
+                              </mul>
+                            </sin>
+                          </add>
+                        </mul>
+                      </cos>
+                      <sin>
+                        <div>
+                          <segment_ID/>
+                          <const value="1.9262222075683784"/>
+                        </div>
+                      </sin>
+                    </div>
+                    <mul>
+                      <const value="0.2509239241512977"/>
+                      <const value="0.6059273295384149"/>
+                    </mul>
+                  </mul>
+                </add>
+              </add>
+            </div>
+          </sin>
+        </div>
+      </sin>
+    </sub>
+  </GenH>
+  <GenV>
+    <const value="1.3722515528139978"/>
+  </GenV>
+</genome>

@@ -1,0 +1,65 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="24" fitness="24.736075609385832" valid="true" heading_deg="36.76240675788564"/>
+  <GenH>
+    <div>
+      <div>
+        <Pi/>
+        <add>
+          <const value="0.7703584742827272"/>
+          <add>
+            <Pi/>
+            <sub>
+              <sub>
+                <Pi/>
+                <segment_ID/>
+              </sub>
+              <div>
+                <segment_ID/>
+                <time/>
+              </div>
+            </sub>
+          </add>
+        </add>
+      </div>
+      <Pi/>
+    </div>
+  </GenH>
+  <GenV>
+    <sin>
+      <sin>
+        <sin>
+          <add>
+            <sub>
+              <cos>
+                <add>
+                  <segment_ID/>
+                  <Pi/>
+                </add>
+              </cos>
+              <div>
+                <sub>
+                  <ADF/>
+                  <time/>
+                </sub>
+                <sub>
+                  <Pi/>
+                  <sin>
+                    <div>
+                      <const value="0.2757362261630443"/>
+                      <sub>
+                        <time/>
+                        <const value="0.36339391464364423"/>
+                      </sub>
+                    </div>
+                  </sin>
+                </sub>
+              </div>
+            </sub>
+            <segment_ID/>
+          </add>
+        </sin>
+      </sin>
+    </sin>
+  </GenV>
+</genome>

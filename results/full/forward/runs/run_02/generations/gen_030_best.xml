@@ -1,0 +1,82 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="30" fitness="29.204998792847828" valid="true" heading_deg="0.41416807179355547"/>
+  <GenH>
+    <add>
+      <mul>
+        <const value="0.5807846852820708"/>
+        <mul>
+          <sin>
+            <sub>
+              <sub>
+                <const value="0.6059273295384149"/>
+                <add>
+                  <time/>
+                  <const value="0.1440391429700827"/>
+                </add>
+              </sub>
+              <sin>
+                <sin>
+                  <time/>
+                </sin>
+              </sin>
+            </sub>
+          </sin>
+          <cos>
+            <Pi/>
+          </cos>
+        </mul>
+      </mul>
+      <cos>
+        <mul>
+          <Pi/>
+          <add>
+            <segment_ID/>
+            <sin>
+              <sin>
+                <div>
+                  <sub>
+                    <Pi/>
+                    <segment_ID/>
+                  </sub>
+                  <sin>
+                    <div>
+                      <segment_ID/>
+                      <const value="1.9262222075683784"/>
+                    </div>
+                  </sin>
+                </div>
+              </sin>
+            </sin>
+          </add>
+        </mul>
+      </cos>
+    </add>
+  </GenH>
+  <GenV>
+    <sin>
+      <sin>
+        <sin>
+          <add>
+            <sub>
+              <segment_ID/>
+              <div>
+                <sub>
+                  <ADF/>
+                  <time/>
+                </sub>
+                <sub>
+                  <Pi/>
+                  <sin>
+                    <const value="1.3722515528139978"/>
+                  </sin>
+                </sub>
+              </div>
+            </sub>
+            <segment_ID/>
+          </add>
+        </sin>
+      </sin>
+    </sin>
+  </GenV>
+</genome>

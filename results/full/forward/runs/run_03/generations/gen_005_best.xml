@@ -1,0 +1,177 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="3" generation="5" fitness="11.512760829579141" valid="true" heading_deg="3.543870367750621"/>
+  <GenH>
+    <add>
+      <sub>
+        <add>
+          <cos>
+            <mul>
+              <const value="1.186875801983432"/>
+              <segment_ID/>
+            </mul>
+          </cos>
+          <sin>
+            <segment_ID/>
+          </sin>
+        </add>
+        <div>
+          <div>
+            <mul>
+              <segment_ID/>
+              <time/>
+            </mul>
+            <sub>
+              <const value="0.07355692350526466"/>
+              <const value="0.9785565209955343"/>
+            </sub>
+          </div>
+          <mul>
+            <sin>
+              <const value="1.3491958095506573"/>
+            </sin>
+            <add>
+              <time/>
+              <time/>
+            </add>
+          </mul>
+        </div>
+      </sub>
+      <mul>
+        <div>
+          <mul>
+            <add>
+              <segment_ID/>
+              <const value="1.5448463705645956"/>
+            </add>
+            <add>
+              <const value="0.5864930171108782"/>
+              <segment_ID/>
+            </add>
+          </mul>
+          <sin>
+            <cos>
+              <segment_ID/>
+            </cos>
+          </sin>
+        </div>
+        <div>
+          <mul>
+            <div>
+              <cos>
+                <time/>
+              </cos>
+              <sub>
+                <mul>
+                  <add>
+                    <add>
+                      <mul>
+                        <time/>
+                        <time/>
+                      </mul>
+                      <const value="0.7282448097587553"/>
+                    </add>
+                    <time/>
+                  </add>
+                  <const value="0.13828093870833635"/>
+                </mul>
+                <div>
+                  <Pi/>
+                  <const value="0.8298647251588105"/>
+                </div>
+              </sub>
+            </div>
+            <cos>
+              <segment_ID/>
+            </cos>
+          </mul>
+          <add>
+            <mul>
+              <const value="0.9751998393983339"/>
+              <time/>
+            </mul>
+            <cos>
+              <segment_ID/>
+            </cos>
+          </add>
+        </div>
+      </mul>
+    </add>
+  </GenH>
+  <GenV>
+    <div>
+      <sub>
+        <mul>
+          <sin>
+            <sub>
+              <time/>
+              <ADF/>
+            </sub>
+          </sin>
+          <sin>
+            <div>
+              <segment_ID/>
+              <segment_ID/>
+            </div>
+          </sin>
+        </mul>
+        <div>
+          <div>
+            <sin>
+              <Pi/>
+            </sin>
+            <mul>
+              <ADF/>
+              <time/>
+            </mul>
+          </div>
+          <mul>
+            <sub>
+              <time/>
+              <Pi/>
+            </sub>
+            <sin>
+              <segment_ID/>
+            </sin>
+          </mul>
+        </div>
+      </sub>
+      <sub>
+        <sub>
+          <sub>
+            <add>
+              <const value="1.994147949264604"/>
+              <Pi/>
+            </add>
+            <sin>
+              <ADF/>
+            </sin>
+          </sub>
+          <div>
+            <sin>
+              <time/>
+            </sin>
+            <sub>
+              <ADF/>
+              <time/>
+            </sub>
+          </div>
+        </sub>
+        <mul>
+          <sin>
+            <div>
+              <const value="0.026843888739489064"/>
+              <ADF/>
+            </div>
+          </sin>
+          <sin>
+            <sub>
+              <segment_ID/>
+              <ADF/>
+            </sub>
+          </sin>
+        </mul>
+      </sub>
+    </div>
+  </GenV>
+</genome>

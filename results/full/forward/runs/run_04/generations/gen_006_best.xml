@@ -1,0 +1,35 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="4" generation="6" fitness="8.966941853730075" valid="true" heading_deg="49.63327712429115"/>
+  <GenH>
+    <div>
+      <segment_ID/>
+      <sin>
+        <time/>
+      </sin>
+    </div>
+  </GenH>
+  <GenV>
+    <add>
+      <add>
+        <mul>
+          <sin>
+            <div>
+              <segment_ID/>
+              <mul>
+                <time/>
+                <ADF/>
+              </mul>
+            </div>
+          </sin>
+          <segment_ID/>
+        </mul>
+        <ADF/>
+      </add>
+      <mul>
+        <Pi/>
+        <time/>
+      </mul>
+    </add>
+  </GenV>
+</genome>

@@ -1,0 +1,56 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="4" generation="9" fitness="11.764614004433582" valid="true" heading_deg="50.695494916005444"/>
+  <GenH>
+    <sub>
+      <sin>
+        <cos>
+          <sin>
+            <segment_ID/>
+          </sin>
+        </cos>
+      </sin>
+      <sin>
+        <sin>
+          <add>
+            <segment_ID/>
+            <time/>
+          </add>
+        </sin>
+      </sin>
+    </sub>
+  </GenH>
+  <GenV>
+    <div>
+      <sub>
+        <mul>
+          <time/>
+          <ADF/>
+        </mul>
+        <add>
+          <sub>
+            <time/>
+            <time/>
+          </sub>
+          <div>
+            <add>
+              <sin>
+                <time/>
+              </sin>
+              <sin>
+                <Pi/>
+              </sin>
+            </add>
+            <add>
+              <segment_ID/>
+              <const value="1.6828709727075717"/>
+            </add>
+          </div>
+        </add>
+      </sub>
+      <cos>
+        <const value="0.13079156674419612"/>
+      </cos>
+    </div>
+  </GenV>
+</genome>

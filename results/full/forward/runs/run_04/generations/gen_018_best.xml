@@ -1,0 +1,31 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="4" generation="18" fitness="24.574771540866255" valid="true" heading_deg="12.65649712357297"/>
+  <GenH>
+    <div>
+      <sin>
+        <add>
+          <segment_ID/>
+          <time/>
+        </add>
+      </sin>
+      <segment_ID/>
+    </div>
+  </GenH>
+  <GenV>
+    <add>
+      <sin>
+        <time/>
+      </sin>
+      <sin>
+        <mul>
+          <segment_ID/>
+          <add>
+            <Pi/>
+            <time/>
+          </add>
+        </mul>
+      </sin>
+    </add>
+  </GenV>
+</genome>
