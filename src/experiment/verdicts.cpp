@@ -166,22 +166,25 @@ std::vector<Verdict> paper_verdicts(const std::string& dir) {
   {
     Verdict v{"3.1 tunnel", paper::kTunnelAfter, "", "", Outcome::NotRun};
     v.rule =
-        "among the runs whose best leaves the tunnel, mean velocity after / inside: <= 0.5 reproduced, < 1 "
-        "partly; no run leaving it: not reproduced";
+        "among the runs whose best leaves the tunnel through its end (not over a wall), mean velocity after / "
+        "inside: <= 0.5 reproduced, < 1 partly; no run leaving it so: not reproduced";
     if (tunnel && tunnel->size() > 0 && tunnel->has("tunnel_inside_velocity")) {
       double inside = 0, after = 0;
       int left = 0;
       for (std::size_t i = 0; i < tunnel->size(); ++i) {
         const auto a = tunnel->has("tunnel_after_velocity") ? tunnel->number(i, "tunnel_after_velocity") : std::nullopt;
-        if (!a) continue;
+        // A body that climbed a wall and so got past the tunnel's end is not the seed's Fig. 6c.
+        const bool over_wall = tunnel->has("tunnel_over_wall") && tunnel->number(i, "tunnel_over_wall").value_or(0) > 0;
+        if (!a || over_wall) continue;
         after += *a, inside += tunnel->number(i, "tunnel_inside_velocity").value_or(0), ++left;
       }
       if (left == 0 || inside <= 0) {
-        v.ours = fmt::format("no run's best left the tunnel ({} runs)", tunnel->size());
+        v.ours = fmt::format("no run's best left the tunnel through its end ({} runs)", tunnel->size());
         v.outcome = Outcome::Not;
       } else {
         const double ratio = after / inside;
-        v.ours = fmt::format("{} of {} left; after / inside = {}", left, tunnel->size(), fixed(ratio, 2));
+        v.ours =
+            fmt::format("{} of {} left through its end; after / inside = {}", left, tunnel->size(), fixed(ratio, 2));
         v.outcome = ratio <= 0.5 ? Outcome::Reproduced : ratio < 1 ? Outcome::Partly : Outcome::Not;
       }
     }

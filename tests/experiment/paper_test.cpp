@@ -270,9 +270,12 @@ TEST(PaperVerdicts, EachRuleOnSummariesWrittenForIt) {
   write("forward", fwd);  // 40 / 80 = 0.5: much inferior
   experiment::Table tun{"runs",
                         "",
-                        {"run", "best_fitness", "tunnel_inside_velocity", "tunnel_after_velocity"},
-                        {{"runs/run_01", "50", "0.4", "0.1"}, {"runs/run_02", "50", "0.6", ""}}};
-  write("tunnel", tun);  // above forward, 50/80 >= 0.5; the one that left: 0.1 / 0.4
+                        {"run", "best_fitness", "tunnel_inside_velocity", "tunnel_after_velocity", "tunnel_over_wall"},
+                        {{"runs/run_01", "50", "0.4", "0.1", "0"},
+                         {"runs/run_02", "50", "0.6", "", "0"},
+                         {"runs/run_03", "50", "0.5", "0.9", "1"}}};
+  // Above forward, 50/80 >= 0.5; the one that left through the end: 0.1 / 0.4 (run 3 climbed a wall: not counted).
+  write("tunnel", tun);
   write("head", {"runs", "", {"run", "best_fitness", "head_elevation_diameters"}, {{"runs/run_01", "70", "2.0"}}});
   write("robustness",
         {"robustness", "", {"gait", "mean_pct"}, {{"run_01", "50"}, {"run_02", "n/a"}, {"run_03", "80"}}});
@@ -288,7 +291,7 @@ TEST(PaperVerdicts, EachRuleOnSummariesWrittenForIt) {
   EXPECT_EQ(v[1].outcome, Outcome::Reproduced);  // loop 0.7
   EXPECT_EQ(v[2].outcome, Outcome::Reproduced);  // forward / sidewinding 0.5
   EXPECT_EQ(v[3].outcome, Outcome::Reproduced);  // tunnel 50 > 40 and 50 / 80 >= 0.5
-  EXPECT_EQ(v[4].ours, "1 of 2 left; after / inside = 0.25");
+  EXPECT_EQ(v[4].ours, "1 of 3 left through its end; after / inside = 0.25");
   EXPECT_EQ(v[4].outcome, Outcome::Reproduced);
   EXPECT_EQ(v[5].outcome, Outcome::Partly);  // 2.0 diameters
   EXPECT_EQ(v[6].ours, "65.0 %");            // n/a skipped
