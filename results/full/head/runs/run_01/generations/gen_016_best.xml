@@ -1,0 +1,40 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="16" fitness="62.64837402182006" valid="true" heading_deg="89.99992860902115"/>
+  <GenH>
+    <cos>
+      <sub>
+        <cos>
+          <sub>
+            <sin>
+              <sin>
+                <sub>
+                  <segment_ID/>
+                  <segment_ID/>
+                </sub>
+              </sin>
+            </sin>
+            <Pi/>
+          </sub>
+        </cos>
+        <sub>
+          <sin>
+            <sin>
+              <sub>
+                <segment_ID/>
+                <segment_ID/>
+              </sub>
+            </sin>
+          </sin>
+          <Pi/>
+        </sub>
+      </sub>
+    </cos>
+  </GenH>
+  <GenV>
+    <sub>
+      <segment_ID/>
+      <segment_ID/>
+    </sub>
+  </GenV>
+</genome>

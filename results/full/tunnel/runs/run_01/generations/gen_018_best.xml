@@ -1,0 +1,46 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="18" fitness="35.17686827656023" valid="true" heading_deg="1.2020744729091493"/>
+  <GenH>
+    <cos>
+      <add>
+        <add>
+          <sub>
+            <add>
+              <segment_ID/>
+              <const value="0.07102656917925376"/>
+            </add>
+            <div>
+              <time/>
+              <Pi/>
+            </div>
+          </sub>
+          <segment_ID/>
+        </add>
+        <Pi/>
+      </add>
+    </cos>
+  </GenH>
+  <GenV>
+    <add>
+      <cos>
+        <ADF/>
+      </cos>
+      <sin>
+        <mul>
+          <sub>
+            <sin>
+              <ADF/>
+            </sin>
+            <sin>
+              <time/>
+            </sin>
+          </sub>
+          <sin>
+            <time/>
+          </sin>
+        </mul>
+      </sin>
+    </add>
+  </GenV>
+</genome>

@@ -1,0 +1,53 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="21" fitness="35.761857092786336" valid="true" heading_deg="0.6459846601089444"/>
+  <GenH>
+    <cos>
+      <add>
+        <add>
+          <sub>
+            <add>
+              <segment_ID/>
+              <const value="0.07102656917925376"/>
+            </add>
+            <div>
+              <time/>
+              <Pi/>
+            </div>
+          </sub>
+          <segment_ID/>
+        </add>
+        <Pi/>
+      </add>
+    </cos>
+  </GenH>
+  <GenV>
+    <add>
+      <div>
+        <add>
+          <time/>
+          <Pi/>
+        </add>
+        <div>
+          <ADF/>
+          <Pi/>
+        </div>
+      </div>
+      <sin>
+        <mul>
+          <sub>
+            <sin>
+              <ADF/>
+            </sin>
+            <sin>
+              <time/>
+            </sin>
+          </sub>
+          <sin>
+            <time/>
+          </sin>
+        </mul>
+      </sin>
+    </add>
+  </GenV>
+</genome>

@@ -1,0 +1,95 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="25" fitness="38.213265307680054" valid="true" heading_deg="2.233812331766261"/>
+  <GenH>
+    <cos>
+      <add>
+        <add>
+          <sub>
+            <add>
+              <sub>
+                <add>
+                  <segment_ID/>
+                  <const value="0.07102656917925376"/>
+                </add>
+                <div>
+                  <time/>
+                  <Pi/>
+                </div>
+              </sub>
+              <segment_ID/>
+            </add>
+            <div>
+              <time/>
+              <Pi/>
+            </div>
+          </sub>
+          <segment_ID/>
+        </add>
+        <Pi/>
+      </add>
+    </cos>
+  </GenH>
+  <GenV>
+    <div>
+      <mul>
+        <mul>
+          <add>
+            <div>
+              <const value="1.6134875322764712"/>
+              <Pi/>
+            </div>
+            <div>
+              <Pi/>
+              <const value="1.0229166215024985"/>
+            </div>
+          </add>
+          <cos>
+            <add>
+              <div>
+                <const value="1.6134875322764712"/>
+                <Pi/>
+              </div>
+              <sin>
+                <time/>
+              </sin>
+            </add>
+          </cos>
+        </mul>
+        <mul>
+          <mul>
+            <sin>
+              <time/>
+            </sin>
+            <sin>
+              <sin>
+                <const value="0.32715355518419487"/>
+              </sin>
+            </sin>
+          </mul>
+          <add>
+            <sin>
+              <time/>
+            </sin>
+            <div>
+              <sin>
+                <add>
+                  <Pi/>
+                  <time/>
+                </add>
+              </sin>
+              <div>
+                <const value="0.33435934287308866"/>
+                <segment_ID/>
+              </div>
+            </div>
+          </add>
+        </mul>
+      </mul>
+      <add>
+        <time/>
+        <Pi/>
+      </add>
+    </div>
+  </GenV>
+</genome>

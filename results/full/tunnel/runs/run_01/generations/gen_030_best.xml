@@ -1,0 +1,110 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="30" fitness="42.80648057292181" valid="true" heading_deg="1.4154146130427485"/>
+  <GenH>
+    <cos>
+      <add>
+        <add>
+          <add>
+            <add>
+              <add>
+                <sub>
+                  <add>
+                    <sub>
+                      <add>
+                        <segment_ID/>
+                        <const value="0.07102656917925376"/>
+                      </add>
+                      <div>
+                        <time/>
+                        <Pi/>
+                      </div>
+                    </sub>
+                    <segment_ID/>
+                  </add>
+                  <div>
+                    <time/>
+                    <Pi/>
+                  </div>
+                </sub>
+                <segment_ID/>
+              </add>
+              <Pi/>
+            </add>
+            <Pi/>
+          </add>
+          <segment_ID/>
+        </add>
+        <Pi/>
+      </add>
+    </cos>
+  </GenH>
+  <GenV>
+    <div>
+      <mul>
+        <mul>
+          <add>
+            <div>
+              <const value="1.6134875322764712"/>
+              <Pi/>
+            </div>
+            <div>
+              <Pi/>
+              <const value="1.0229166215024985"/>
+            </div>
+          </add>
+          <cos>
+            <add>
+              <div>
+                <const value="1.6134875322764712"/>
+                <add>
+                  <sub>
+                    <segment_ID/>
+                    <time/>
+                  </sub>
+                  <time/>
+                </add>
+              </div>
+              <sin>
+                <time/>
+              </sin>
+            </add>
+          </cos>
+        </mul>
+        <mul>
+          <mul>
+            <sin>
+              <time/>
+            </sin>
+            <sin>
+              <sin>
+                <const value="0.32715355518419487"/>
+              </sin>
+            </sin>
+          </mul>
+          <add>
+            <sin>
+              <time/>
+            </sin>
+            <div>
+              <sin>
+                <add>
+                  <Pi/>
+                  <time/>
+                </add>
+              </sin>
+              <div>
+                <const value="0.33435934287308866"/>
+                <segment_ID/>
+              </div>
+            </div>
+          </add>
+        </mul>
+      </mul>
+      <add>
+        <time/>
+        <Pi/>
+      </add>
+    </div>
+  </GenV>
+</genome>

@@ -1,0 +1,49 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="3" generation="11" fitness="25.81121579144965" valid="true" heading_deg="0.6852868284307426"/>
+  <GenH>
+    <cos>
+      <div>
+        <cos>
+          <sub>
+            <time/>
+            <time/>
+          </sub>
+        </cos>
+        <sin>
+          <sub>
+            <segment_ID/>
+            <time/>
+          </sub>
+        </sin>
+      </div>
+    </cos>
+  </GenH>
+  <GenV>
+    <cos>
+      <sub>
+        <sub>
+          <sin>
+            <sin>
+              <ADF/>
+            </sin>
+          </sin>
+          <add>
+            <Pi/>
+            <time/>
+          </add>
+        </sub>
+        <add>
+          <add>
+            <time/>
+            <const value="1.0602672748190036"/>
+          </add>
+          <div>
+            <const value="0.3415123144063108"/>
+            <time/>
+          </div>
+        </add>
+      </sub>
+    </cos>
+  </GenV>
+</genome>

@@ -1,0 +1,46 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="3" generation="15" fitness="28.361205064935675" valid="true" heading_deg="2.546421753727305"/>
+  <GenH>
+    <cos>
+      <div>
+        <cos>
+          <sub>
+            <time/>
+            <time/>
+          </sub>
+        </cos>
+        <sin>
+          <sub>
+            <segment_ID/>
+            <time/>
+          </sub>
+        </sin>
+      </div>
+    </cos>
+  </GenH>
+  <GenV>
+    <cos>
+      <sub>
+        <sub>
+          <sin>
+            <sin>
+              <ADF/>
+            </sin>
+          </sin>
+          <add>
+            <Pi/>
+            <time/>
+          </add>
+        </sub>
+        <add>
+          <add>
+            <time/>
+            <const value="1.0602672748190036"/>
+          </add>
+          <ADF/>
+        </add>
+      </sub>
+    </cos>
+  </GenV>
+</genome>

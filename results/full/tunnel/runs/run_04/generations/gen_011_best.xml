@@ -1,0 +1,49 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="4" generation="11" fitness="30.65425339880204" valid="true" heading_deg="0.4503684017532408"/>
+  <GenH>
+    <cos>
+      <add>
+        <segment_ID/>
+        <add>
+          <time/>
+          <segment_ID/>
+        </add>
+      </add>
+    </cos>
+  </GenH>
+  <GenV>
+    <mul>
+      <add>
+        <div>
+          <sin>
+            <time/>
+          </sin>
+          <cos>
+            <segment_ID/>
+          </cos>
+        </div>
+        <cos>
+          <time/>
+        </cos>
+      </add>
+      <mul>
+        <sub>
+          <sub>
+            <const value="1.547285104831014"/>
+            <Pi/>
+          </sub>
+          <cos>
+            <Pi/>
+          </cos>
+        </sub>
+        <cos>
+          <add>
+            <Pi/>
+            <const value="1.3283834032305026"/>
+          </add>
+        </cos>
+      </mul>
+    </mul>
+  </GenV>
+</genome>

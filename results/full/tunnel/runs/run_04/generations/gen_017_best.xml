@@ -1,0 +1,56 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="4" generation="17" fitness="49.06620459516015" valid="true" heading_deg="9.465207325304766"/>
+  <GenH>
+    <cos>
+      <add>
+        <segment_ID/>
+        <add>
+          <time/>
+          <segment_ID/>
+        </add>
+      </add>
+    </cos>
+  </GenH>
+  <GenV>
+    <mul>
+      <add>
+        <div>
+          <sin>
+            <time/>
+          </sin>
+          <cos>
+            <segment_ID/>
+          </cos>
+        </div>
+        <sub>
+          <add>
+            <Pi/>
+            <segment_ID/>
+          </add>
+          <div>
+            <time/>
+            <time/>
+          </div>
+        </sub>
+      </add>
+      <mul>
+        <sub>
+          <mul>
+            <Pi/>
+            <ADF/>
+          </mul>
+          <cos>
+            <Pi/>
+          </cos>
+        </sub>
+        <cos>
+          <add>
+            <Pi/>
+            <const value="1.3283834032305026"/>
+          </add>
+        </cos>
+      </mul>
+    </mul>
+  </GenV>
+</genome>
