@@ -1,23 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <genome>
-  <meta seed="2" generation="1" fitness="46.38185095456639" valid="true" heading_deg="88.35565130161389"/>
+  <meta seed="2" generation="2" fitness="71.54746516684484" valid="true" heading_deg="47.16331888758945"/>
   <GenH>
-    <mul>
-      <Pi/>
-      <sin>
-        <sub>
-          <sin>
-            <const value="1.40599692914404"/>
-          </sin>
-          <Pi/>
-        </sub>
-      </sin>
-    </mul>
+    <sin>
+      <cos>
+        <Pi/>
+      </cos>
+    </sin>
   </GenH>
   <GenV>
-    <sub>
-      <ADF/>
-      <ADF/>
-    </sub>
+    <sin>
+      <Pi/>
+    </sin>
   </GenV>
 </genome>
