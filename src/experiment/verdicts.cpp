@@ -172,10 +172,9 @@ std::vector<Verdict> paper_verdicts(const std::string& dir) {
       double inside = 0, after = 0;
       int left = 0;
       for (std::size_t i = 0; i < tunnel->size(); ++i) {
+        // The task gives a velocity after the tunnel only to a body that left through its end (tasks/tunnel.h).
         const auto a = tunnel->has("tunnel_after_velocity") ? tunnel->number(i, "tunnel_after_velocity") : std::nullopt;
-        // A body that climbed a wall and so got past the tunnel's end is not the seed's Fig. 6c.
-        const bool over_wall = tunnel->has("tunnel_over_wall") && tunnel->number(i, "tunnel_over_wall").value_or(0) > 0;
-        if (!a || over_wall) continue;
+        if (!a) continue;
         after += *a, inside += tunnel->number(i, "tunnel_inside_velocity").value_or(0), ++left;
       }
       if (left == 0 || inside <= 0) {

@@ -25,10 +25,13 @@ gp::Score Tunnel::score(const sim::TrialResult& trial) const {
   }
   const std::size_t inside_end = exit > last ? last : exit;  // > 0: the COM starts in the tunnel's middle
   r.extra["tunnel_inside_velocity"] = std::abs(com_[inside_end][1] - com_[0][1]) / (inside_end * control_dt_);
-  if (exit < last) {
+  // Only a body that stayed between the walls has cleared the tunnel as the seed's Fig. 6c does; one that climbed
+  // a wall and got past the end's Y from beside the tunnel has not, so it has no exit and no velocity after it.
+  const bool left_through_end = exit <= last && !over_wall;
+  if (left_through_end && exit < last) {
     r.extra["tunnel_after_velocity"] = std::abs(com_[last][1] - com_[exit][1]) / ((last - exit) * control_dt_);
   }
-  if (exit <= last) r.extra["tunnel_exit_s"] = exit * control_dt_;
+  if (left_through_end) r.extra["tunnel_exit_s"] = exit * control_dt_;
   r.extra["tunnel_over_wall"] = over_wall ? 1.0 : 0.0;
   return r;
 }

@@ -4,9 +4,10 @@
 // mass at every control step:
 //   tunnel_inside_velocity  |dy| / time from the start to the first step the COM is outside the tunnel's
 //                           Y extent (or to the end, if it never leaves)               units/s
-//   tunnel_after_velocity   |dy| / time from that step to the end; absent if it never leaves (or leaves
-//                           at the last step)                                          units/s
-//   tunnel_exit_s           when the COM left the tunnel's Y extent; absent if it never did
+//   tunnel_after_velocity   |dy| / time from that step to the end; absent unless it left through the end
+//                           (below), or if it left at the last step                    units/s
+//   tunnel_exit_s           when the COM left the tunnel's Y extent through its end; absent if it never did,
+//                           or if it had climbed over a wall first (it got past the end from beside the tunnel)
 //   tunnel_over_wall        1 if the COM was ever beside the tunnel (beyond a wall's inner face while
 //                           within its Y extent): the body climbed out sideways; else 0
 // The config requires world.name = "tunnel" with this task (core/config.cpp).

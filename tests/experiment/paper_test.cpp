@@ -273,8 +273,9 @@ TEST(PaperVerdicts, EachRuleOnSummariesWrittenForIt) {
                         {"run", "best_fitness", "tunnel_inside_velocity", "tunnel_after_velocity", "tunnel_over_wall"},
                         {{"runs/run_01", "50", "0.4", "0.1", "0"},
                          {"runs/run_02", "50", "0.6", "", "0"},
-                         {"runs/run_03", "50", "0.5", "0.9", "1"}}};
-  // Above forward, 50/80 >= 0.5; the one that left through the end: 0.1 / 0.4 (run 3 climbed a wall: not counted).
+                         {"runs/run_03", "50", "0.5", "", "1"}}};
+  // Above forward, 50/80 >= 0.5; the one that left through the end: 0.1 / 0.4 (run 3 climbed a wall, so the task
+  // gave it no velocity after the tunnel).
   write("tunnel", tun);
   write("head", {"runs", "", {"run", "best_fitness", "head_elevation_diameters"}, {{"runs/run_01", "70", "2.0"}}});
   write("robustness",

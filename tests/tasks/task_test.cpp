@@ -76,18 +76,26 @@ TEST(Tasks, TunnelGivesTheVelocityInsideAndAfter) {
 
 TEST(Tasks, TunnelWithoutAnExitOrOverAWall) {
   const Config c = load_config({}, {"world.name=tunnel", "fitness.task=tunnel"});
-  auto stays = make_task(c), climbs = make_task(c);
+  auto stays = make_task(c), climbs = make_task(c), passes_beside = make_task(c);
   for (int t = 0; t <= 180; ++t) {
     stays->frame(frame(t, {0, 2.8 - 0.01 * t, 0.2}));
     climbs->frame(frame(t, {0.01 * t, 2.8, 0.2}));  // sideways through x = 0.6, the inner face of a wall
+    // Onto a wall by step 60 (x = 1.2), then along it past the tunnel's end (y = 8.8) at step 81.
+    passes_beside->frame(frame(t, {0.02 * std::min(t, 60), 2.8 + 0.3 * std::max(t - 60, 0), 0.2}));
   }
   const auto r = stays->score(moved({0, 2.8, 0.2}, {0, 2.8 - 1.8, 0.2}));
   const auto q = climbs->score(moved({0, 2.8, 0.2}, {1.8, 2.8, 0.2}));
+  const auto p = passes_beside->score(moved({0, 2.8, 0.2}, {1.2, 2.8 + 36, 0.2}));
   EXPECT_NEAR(r.extra.at("tunnel_inside_velocity"), 0.2, 1e-9);
   EXPECT_FALSE(r.extra.contains("tunnel_after_velocity"));
   EXPECT_FALSE(r.extra.contains("tunnel_exit_s"));
   EXPECT_EQ(q.extra.at("tunnel_over_wall"), 1.0);
   EXPECT_DOUBLE_EQ(q.fitness, 0.0);
+  // Past the end's Y from beside the tunnel is not leaving through its end: no exit, no velocity after it.
+  EXPECT_EQ(p.extra.at("tunnel_over_wall"), 1.0);
+  EXPECT_FALSE(p.extra.contains("tunnel_after_velocity"));
+  EXPECT_FALSE(p.extra.contains("tunnel_exit_s"));
+  EXPECT_GT(p.fitness, 0.0);  // the forward fitness still counts it (the seed's measure; flagged by the column)
 }
 
 TEST(Tasks, TheMeasuredPartStartsAtMeasureFromAndIsScaledToTheWholeTrial) {
