@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <genome>
-  <meta seed="3" generation="10" fitness="66.05741923025326" valid="true" heading_deg="75.2131957286898"/>
+  <meta seed="3" generation="14" fitness="71.54746516684484" valid="true" heading_deg="47.16331888758945"/>
   <GenH>
     <sin>
       <cos>
@@ -9,9 +9,8 @@
     </sin>
   </GenH>
   <GenV>
-    <sub>
+    <sin>
       <Pi/>
-      <Pi/>
-    </sub>
+    </sin>
   </GenV>
 </genome>

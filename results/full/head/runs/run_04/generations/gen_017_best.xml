@@ -1,0 +1,43 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="4" generation="17" fitness="68.8796803183137" valid="true" heading_deg="14.69111330083316"/>
+  <GenH>
+    <sub>
+      <sub>
+        <sub>
+          <Pi/>
+          <time/>
+        </sub>
+        <time/>
+      </sub>
+      <time/>
+    </sub>
+  </GenH>
+  <GenV>
+    <mul>
+      <mul>
+        <sin>
+          <Pi/>
+        </sin>
+        <sin>
+          <const value="1.5738677090770015"/>
+        </sin>
+      </mul>
+      <cos>
+        <div>
+          <mul>
+            <Pi/>
+            <sub>
+              <time/>
+              <time/>
+            </sub>
+          </mul>
+          <div>
+            <time/>
+            <ADF/>
+          </div>
+        </div>
+      </cos>
+    </mul>
+  </GenV>
+</genome>
