@@ -6,7 +6,7 @@
 // logs no errors. Keeps a screenshot in OUT_DIR. Set-up: support.mjs.
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { existsSync, rmSync } from 'node:fs';
+import { existsSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -66,7 +66,23 @@ await check('no network, no console errors', async () => {
   assert.deepEqual(problems, []);
 });
 
-await page.screenshot({ path: join(outDir, 'paper.png'), fullPage: false });
 await browser.close();
+
+// The README's picture of the campaign's page is drawn by scripts/page_screenshot.mjs: it draws this page,
+// and refuses one that asks the network for anything.
+await check('scripts/page_screenshot.mjs draws the page, and refuses one that fetches', async () => {
+  const script = join(sourceDir, 'scripts', 'page_screenshot.mjs');
+  const png = join(outDir, 'paper.png');
+  rmSync(png, { force: true });
+  execFileSync(process.execPath, [script, pagePath, png, '1300', '1000'], { stdio: 'pipe' });
+  assert.deepEqual([...readFileSync(png).subarray(0, 4)], [0x89, 0x50, 0x4e, 0x47], 'not a PNG');
+  const fetching = join(outDir, 'fetching.html');
+  writeFileSync(fetching, '<!doctype html><title>x</title><img src="http://example.invalid/x.png">');
+  const refused = join(outDir, 'fetching.png');
+  rmSync(refused, { force: true });
+  assert.throws(() => execFileSync(process.execPath, [script, fetching, refused], { stdio: 'pipe' }),
+    (e) => e.status === 1 && /network request/.test(e.stderr.toString()));
+  assert.ok(!existsSync(refused), 'a picture of a page that fetched');
+});
 if (failed()) process.exit(1);
 console.log(`paper page: ${pagePath}`);
