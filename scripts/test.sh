@@ -31,8 +31,9 @@ case $kind in
       shift
       # The long real-run tests (minutes each: whole experiments, evolutions, MPI jobs, browsers) run only
       # in the default build; so do DocumentedFigures, the docs' figures as the default build prints them
-      # (15 processes of real trials). Every other test runs here.
-      selection=(-E '^(PaperCli|WorldTrial|ExperimentCli|GpEvolveCli|GpEvolveSim|ScoringSavings|DocumentedFigures|islands\.mpi|browser_)')
+      # (15 processes of real trials), and CommittedCampaign*, the kept campaign's numbers as the default
+      # build gives them (a trial per run). Every other test runs here.
+      selection=(-E '^(PaperCli|WorldTrial|ExperimentCli|GpEvolveCli|GpEvolveSim|ScoringSavings|DocumentedFigures|CommittedCampaign|Sections/CommittedCampaign|islands\.mpi|browser_)')
     fi
     cd build-asan ;;
   thread)
