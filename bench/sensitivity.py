@@ -20,8 +20,8 @@ GENOME defaults to the shipped evolved sidewinder and the shipped serpenoid; pas
   the central segment's loop      seed Fig. 4a: up / along of its loop around the centre of mass
   head                            the highest head of a family of standstill postures (genomes/head.xml's),
                                   at segment_mass 0.3 / 0.5 / 1.0 and max_force 12 / 24 / 48
-  tunnel                          tunnel_length_bodies 0.5 / 1 / 2: does a fixed gait leave, and the
-                                  velocity leaving would take
+  tunnel                          tunnel_length_bodies 0.5 / 1 / 2: does a fixed gait leave, the
+                                  velocity leaving would take, and after / inside for those that leave
 """
 import argparse
 import json
@@ -282,6 +282,20 @@ def head_section(sb):
     table(['setting', 'highest head (diameters)', '% of length', 'posture', 'valid postures'], rows)
 
 
+def tunnel_cell(r):
+    """Velocity inside; for a gait that left through the end (the task gives it a velocity after), that
+    velocity and after / inside, the seed's Fig. 6c drop."""
+    e = r['extra']
+    cell = f"{e.get('tunnel_inside_velocity', 0.0):.3f}"
+    if 'tunnel_after_velocity' in e:
+        after = e['tunnel_after_velocity']
+        ratio = f"{after / e['tunnel_inside_velocity']:.2f}" if e.get('tunnel_inside_velocity', 0) > 0 else 'n/a'
+        cell += f", left at {e['tunnel_exit_s']:.2f} s, after {after:.3f} (after / inside {ratio})"
+    elif e.get('tunnel_over_wall', 0) > 0:
+        cell += ' (over a wall)'
+    return cell + ('' if r['valid'] else ' INVALID')
+
+
 def tunnel_section(sb, a, names):
     """The tunnel is centred on the body's start (docs/WORLDS.md), so the centre of mass leaves it after half
     its length. A fixed gait at each length: does it leave, and what leaving would take."""
@@ -295,9 +309,7 @@ def tunnel_section(sb, a, names):
     for length in (0.5, 1, 2):
         sets = (f'world.tunnel_length_bodies={length}', 'fitness.task=tunnel')
         rs = sb.many([(g, sets, 'tunnel', False) for g in gaits])
-        cells = [f"{r['extra'].get('tunnel_inside_velocity', 0.0):.3f}" +
-                 (' (left)' if 'tunnel_after_velocity' in r['extra'] else '') + ('' if r['valid'] else ' INVALID')
-                 for r in rs]
+        cells = [tunnel_cell(r) for r in rs]
         need = length * body_length / 2 / trial_s
         rows.append([f'`--set world.tunnel_length_bodies={length}`' + (' (ours)' if length == 2 else ''),
                      f'{need:.3f}'] + cells)
