@@ -1,0 +1,31 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="0" fitness="9.784470391882868" valid="true" heading_deg="53.6320344928121"/>
+  <GenH>
+    <cos>
+      <mul>
+        <div>
+          <Pi/>
+          <segment_ID/>
+        </div>
+        <add>
+          <time/>
+          <segment_ID/>
+        </add>
+      </mul>
+    </cos>
+  </GenH>
+  <GenV>
+    <sin>
+      <mul>
+        <sin>
+          <Pi/>
+        </sin>
+        <add>
+          <ADF/>
+          <time/>
+        </add>
+      </mul>
+    </sin>
+  </GenV>
+</genome>

@@ -1,0 +1,71 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="5" fitness="10.613221697922892" valid="true" heading_deg="54.57276948389257"/>
+  <GenH>
+    <cos>
+      <mul>
+        <div>
+          <Pi/>
+          <segment_ID/>
+        </div>
+        <add>
+          <time/>
+          <segment_ID/>
+        </add>
+      </mul>
+    </cos>
+  </GenH>
+  <GenV>
+    <sin>
+      <mul>
+        <sin>
+          <Pi/>
+        </sin>
+        <sub>
+          <add>
+            <cos>
+              <Pi/>
+            </cos>
+            <mul>
+              <div>
+                <time/>
+                <const value="0.15542357619131075"/>
+              </div>
+              <div>
+                <sub>
+                  <const value="0.721452838748905"/>
+                  <Pi/>
+                </sub>
+                <add>
+                  <segment_ID/>
+                  <segment_ID/>
+                </add>
+              </div>
+            </mul>
+          </add>
+          <sub>
+            <mul>
+              <add>
+                <segment_ID/>
+                <Pi/>
+              </add>
+              <sin>
+                <const value="0.32715355518419487"/>
+              </sin>
+            </mul>
+            <div>
+              <sub>
+                <segment_ID/>
+                <time/>
+              </sub>
+              <sub>
+                <Pi/>
+                <time/>
+              </sub>
+            </div>
+          </sub>
+        </sub>
+      </mul>
+    </sin>
+  </GenV>
+</genome>

@@ -1,0 +1,62 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="6" fitness="16.584057181205015" valid="true" heading_deg="9.38497595162293"/>
+  <GenH>
+    <cos>
+      <sub>
+        <cos>
+          <sub>
+            <add>
+              <mul>
+                <sin>
+                  <segment_ID/>
+                </sin>
+                <add>
+                  <const value="0.682589254219816"/>
+                  <segment_ID/>
+                </add>
+              </mul>
+              <div>
+                <mul>
+                  <segment_ID/>
+                  <segment_ID/>
+                </mul>
+                <add>
+                  <segment_ID/>
+                  <const value="1.4516483080982991"/>
+                </add>
+              </div>
+            </add>
+            <sin>
+              <Pi/>
+            </sin>
+          </sub>
+        </cos>
+        <add>
+          <Pi/>
+          <time/>
+        </add>
+      </sub>
+    </cos>
+  </GenH>
+  <GenV>
+    <div>
+      <sin>
+        <cos>
+          <ADF/>
+        </cos>
+      </sin>
+      <sub>
+        <sin>
+          <cos>
+            <Pi/>
+          </cos>
+        </sin>
+        <sub>
+          <ADF/>
+          <segment_ID/>
+        </sub>
+      </sub>
+    </div>
+  </GenV>
+</genome>

@@ -1,0 +1,41 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="17" fitness="17.10282392221694" valid="true" heading_deg="2.7969875401965565"/>
+  <GenH>
+    <cos>
+      <sub>
+        <cos>
+          <sub>
+            <cos>
+              <sub>
+                <Pi/>
+                <segment_ID/>
+              </sub>
+            </cos>
+            <sin>
+              <Pi/>
+            </sin>
+          </sub>
+        </cos>
+        <add>
+          <Pi/>
+          <time/>
+        </add>
+      </sub>
+    </cos>
+  </GenH>
+  <GenV>
+    <sin>
+      <mul>
+        <sub>
+          <const value="0.721452838748905"/>
+          <Pi/>
+        </sub>
+        <sub>
+          <segment_ID/>
+          <time/>
+        </sub>
+      </mul>
+    </sin>
+  </GenV>
+</genome>
