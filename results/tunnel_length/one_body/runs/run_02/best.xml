@@ -1,24 +1,43 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <genome>
-  <meta seed="2" generation="1" fitness="10.753769910078995" valid="true" heading_deg="3.106246296443494"/>
+  <meta seed="2" generation="23" fitness="14.521897551256957" valid="true" heading_deg="4.159423102029411"/>
   <GenH>
     <div>
-      <add>
+      <sin>
         <mul>
-          <sin>
-            <Pi/>
-          </sin>
-          <sin>
-            <Pi/>
-          </sin>
+          <add>
+            <cos>
+              <mul>
+                <sin>
+                  <sub>
+                    <segment_ID/>
+                    <segment_ID/>
+                  </sub>
+                </sin>
+                <const value="0.21757606432391174"/>
+              </mul>
+            </cos>
+            <cos>
+              <sub>
+                <sin>
+                  <sin>
+                    <segment_ID/>
+                  </sin>
+                </sin>
+                <cos>
+                  <time/>
+                </cos>
+              </sub>
+            </cos>
+          </add>
+          <cos>
+            <add>
+              <time/>
+              <Pi/>
+            </add>
+          </cos>
         </mul>
-        <sin>
-          <sub>
-            <const value="0.4348844777387928"/>
-            <time/>
-          </sub>
-        </sin>
-      </add>
+      </sin>
       <sin>
         <mul>
           <add>

@@ -1,0 +1,63 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="2" fitness="13.351417962086524" valid="true" heading_deg="4.936168920667549"/>
+  <GenH>
+    <div>
+      <sin>
+        <mul>
+          <add>
+            <cos>
+              <mul>
+                <Pi/>
+                <const value="0.21757606432391174"/>
+              </mul>
+            </cos>
+            <cos>
+              <cos>
+                <time/>
+              </cos>
+            </cos>
+          </add>
+          <cos>
+            <add>
+              <time/>
+              <Pi/>
+            </add>
+          </cos>
+        </mul>
+      </sin>
+      <sin>
+        <mul>
+          <add>
+            <segment_ID/>
+            <Pi/>
+          </add>
+          <cos>
+            <segment_ID/>
+          </cos>
+        </mul>
+      </sin>
+    </div>
+  </GenH>
+  <GenV>
+    <sin>
+      <mul>
+        <div>
+          <sin>
+            <segment_ID/>
+          </sin>
+          <cos>
+            <Pi/>
+          </cos>
+        </div>
+        <mul>
+          <Pi/>
+          <sub>
+            <Pi/>
+            <const value="0.7689477831278704"/>
+          </sub>
+        </mul>
+      </mul>
+    </sin>
+  </GenV>
+</genome>

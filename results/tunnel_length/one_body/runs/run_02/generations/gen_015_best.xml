@@ -1,0 +1,60 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="15" fitness="13.982969559806483" valid="true" heading_deg="2.268267708721595"/>
+  <GenH>
+    <div>
+      <add>
+        <mul>
+          <mul>
+            <time/>
+            <div>
+              <time/>
+              <Pi/>
+            </div>
+          </mul>
+          <sin>
+            <Pi/>
+          </sin>
+        </mul>
+        <sin>
+          <sub>
+            <const value="0.4348844777387928"/>
+            <time/>
+          </sub>
+        </sin>
+      </add>
+      <sin>
+        <mul>
+          <add>
+            <segment_ID/>
+            <Pi/>
+          </add>
+          <cos>
+            <segment_ID/>
+          </cos>
+        </mul>
+      </sin>
+    </div>
+  </GenH>
+  <GenV>
+    <sin>
+      <mul>
+        <div>
+          <sin>
+            <segment_ID/>
+          </sin>
+          <cos>
+            <Pi/>
+          </cos>
+        </div>
+        <mul>
+          <Pi/>
+          <sub>
+            <Pi/>
+            <const value="0.7689477831278704"/>
+          </sub>
+        </mul>
+      </mul>
+    </sin>
+  </GenV>
+</genome>

@@ -1,0 +1,68 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="22" fitness="14.183049547172972" valid="true" heading_deg="7.3530777020650175"/>
+  <GenH>
+    <div>
+      <sin>
+        <mul>
+          <add>
+            <cos>
+              <mul>
+                <Pi/>
+                <const value="0.21757606432391174"/>
+              </mul>
+            </cos>
+            <cos>
+              <const value="1.1791196247440265"/>
+            </cos>
+          </add>
+          <cos>
+            <time/>
+          </cos>
+        </mul>
+      </sin>
+      <sin>
+        <mul>
+          <add>
+            <segment_ID/>
+            <Pi/>
+          </add>
+          <cos>
+            <segment_ID/>
+          </cos>
+        </mul>
+      </sin>
+    </div>
+  </GenH>
+  <GenV>
+    <sin>
+      <mul>
+        <sin>
+          <mul>
+            <div>
+              <sin>
+                <segment_ID/>
+              </sin>
+              <cos>
+                <Pi/>
+              </cos>
+            </div>
+            <mul>
+              <Pi/>
+              <cos>
+                <Pi/>
+              </cos>
+            </mul>
+          </mul>
+        </sin>
+        <mul>
+          <Pi/>
+          <sub>
+            <Pi/>
+            <const value="0.7689477831278704"/>
+          </sub>
+        </mul>
+      </mul>
+    </sin>
+  </GenV>
+</genome>

@@ -1,0 +1,75 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="23" fitness="14.521897551256957" valid="true" heading_deg="4.159423102029411"/>
+  <GenH>
+    <div>
+      <sin>
+        <mul>
+          <add>
+            <cos>
+              <mul>
+                <sin>
+                  <sub>
+                    <segment_ID/>
+                    <segment_ID/>
+                  </sub>
+                </sin>
+                <const value="0.21757606432391174"/>
+              </mul>
+            </cos>
+            <cos>
+              <sub>
+                <sin>
+                  <sin>
+                    <segment_ID/>
+                  </sin>
+                </sin>
+                <cos>
+                  <time/>
+                </cos>
+              </sub>
+            </cos>
+          </add>
+          <cos>
+            <add>
+              <time/>
+              <Pi/>
+            </add>
+          </cos>
+        </mul>
+      </sin>
+      <sin>
+        <mul>
+          <add>
+            <segment_ID/>
+            <Pi/>
+          </add>
+          <cos>
+            <segment_ID/>
+          </cos>
+        </mul>
+      </sin>
+    </div>
+  </GenH>
+  <GenV>
+    <sin>
+      <mul>
+        <div>
+          <sin>
+            <segment_ID/>
+          </sin>
+          <cos>
+            <Pi/>
+          </cos>
+        </div>
+        <mul>
+          <Pi/>
+          <sub>
+            <Pi/>
+            <const value="0.7689477831278704"/>
+          </sub>
+        </mul>
+      </mul>
+    </sin>
+  </GenV>
+</genome>

@@ -1,0 +1,61 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="3" generation="13" fitness="30.155177673882392" valid="true" heading_deg="7.701501675154555"/>
+  <GenH>
+    <cos>
+      <div>
+        <cos>
+          <div>
+            <Pi/>
+            <const value="1.3837389697878295"/>
+          </div>
+        </cos>
+        <sin>
+          <sub>
+            <segment_ID/>
+            <time/>
+          </sub>
+        </sin>
+      </div>
+    </cos>
+  </GenH>
+  <GenV>
+    <div>
+      <add>
+        <sin>
+          <sin>
+            <Pi/>
+          </sin>
+        </sin>
+        <sub>
+          <sin>
+            <Pi/>
+          </sin>
+          <add>
+            <add>
+              <ADF/>
+              <time/>
+            </add>
+            <const value="1.2578861775560826"/>
+          </add>
+        </sub>
+      </add>
+      <mul>
+        <cos>
+          <mul>
+            <time/>
+            <Pi/>
+          </mul>
+        </cos>
+        <mul>
+          <sin>
+            <ADF/>
+          </sin>
+          <cos>
+            <ADF/>
+          </cos>
+        </mul>
+      </mul>
+    </div>
+  </GenV>
+</genome>

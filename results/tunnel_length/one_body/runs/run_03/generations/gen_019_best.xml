@@ -1,0 +1,63 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="3" generation="19" fitness="33.41190429152759" valid="true" heading_deg="11.615232280110877"/>
+  <GenH>
+    <cos>
+      <div>
+        <cos>
+          <cos>
+            <div>
+              <Pi/>
+              <const value="1.3837389697878295"/>
+            </div>
+          </cos>
+        </cos>
+        <sin>
+          <sub>
+            <segment_ID/>
+            <time/>
+          </sub>
+        </sin>
+      </div>
+    </cos>
+  </GenH>
+  <GenV>
+    <div>
+      <add>
+        <sin>
+          <sin>
+            <Pi/>
+          </sin>
+        </sin>
+        <sub>
+          <sin>
+            <Pi/>
+          </sin>
+          <add>
+            <add>
+              <ADF/>
+              <time/>
+            </add>
+            <const value="1.2578861775560826"/>
+          </add>
+        </sub>
+      </add>
+      <mul>
+        <cos>
+          <mul>
+            <time/>
+            <Pi/>
+          </mul>
+        </cos>
+        <mul>
+          <sin>
+            <ADF/>
+          </sin>
+          <cos>
+            <ADF/>
+          </cos>
+        </mul>
+      </mul>
+    </div>
+  </GenV>
+</genome>

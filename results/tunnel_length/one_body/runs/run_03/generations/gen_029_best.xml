@@ -1,0 +1,66 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="3" generation="29" fitness="34.56269339395484" valid="true" heading_deg="6.646901701015188"/>
+  <GenH>
+    <cos>
+      <div>
+        <cos>
+          <div>
+            <Pi/>
+            <const value="1.3837389697878295"/>
+          </div>
+        </cos>
+        <sin>
+          <sin>
+            <sub>
+              <segment_ID/>
+              <time/>
+            </sub>
+          </sin>
+        </sin>
+      </div>
+    </cos>
+  </GenH>
+  <GenV>
+    <div>
+      <add>
+        <mul>
+          <segment_ID/>
+          <sin>
+            <sin>
+              <Pi/>
+            </sin>
+          </sin>
+        </mul>
+        <sub>
+          <const value="1.2578861775560826"/>
+          <add>
+            <add>
+              <ADF/>
+              <time/>
+            </add>
+            <const value="1.2578861775560826"/>
+          </add>
+        </sub>
+      </add>
+      <mul>
+        <cos>
+          <mul>
+            <time/>
+            <Pi/>
+          </mul>
+        </cos>
+        <mul>
+          <sin>
+            <ADF/>
+          </sin>
+          <cos>
+            <cos>
+              <time/>
+            </cos>
+          </cos>
+        </mul>
+      </mul>
+    </div>
+  </GenV>
+</genome>
