@@ -11,6 +11,7 @@
 #include "experiment/paper_figures.h"
 #include "experiment/runs.h"
 #include "experiment/serpenoid.h"
+#include "experiment/verdicts.h"
 #include "report/convergence.h"
 #include "tasks/task.h"
 
@@ -198,8 +199,17 @@ void tunnel_experiment(const ExperimentOptions& o, const Config& config, Summary
       {"velocity inside the tunnel (units/s)", mean_sd_range(inside, 3), "fast (Fig. 6b)", "tunnel_inside_velocity"});
   s.figure({"velocity after clearing it (units/s)", mean_sd_range(after, 3), paper::kTunnelAfter,
             fmt::format("tunnel_after_velocity, {} of {} runs left the tunnel", after.n, series.count)});
-  s.figure({"after / inside", after.n > 0 && inside.mean > 0 ? fixed(after.mean / inside.mean, 3) : "n/a",
-            paper::kTunnelAfter, "mean over mean"});
+  // The drop of the runs that left, after over inside of the same runs, as the paper's verdict: the inside
+  // velocity of runs that never left is not the one anything dropped from.
+  std::vector<TunnelVelocities> velocities;
+  for (const RunRecord& r : runs) {
+    const auto after_it = r.extra.find("tunnel_after_velocity");
+    velocities.push_back({r.extra.count("tunnel_inside_velocity") ? r.extra.at("tunnel_inside_velocity") : 0,
+                          after_it == r.extra.end() ? std::nullopt : std::optional<double>(after_it->second)});
+  }
+  const std::optional<double> drop = tunnel_drop(velocities);
+  s.figure({"after / inside, runs that left", drop ? fixed(*drop, 3) : "n/a", paper::kTunnelAfter,
+            "their mean velocity after over their mean velocity inside (tunnel_drop)"});
   s.figure({"best gaits that climbed over a wall", fmt::format("{}/{}", over, series.count), "not in the seed", ""});
   compare_with_sidewinding(o, series.best, paper::kTunnelVsSidewinding, s);
   s.table(runs_table(runs, o.out));

@@ -87,6 +87,14 @@ Outcome grade_at_most(double value, double reproduced_at, double partly_at) {
   return value <= reproduced_at ? Outcome::Reproduced : value <= partly_at ? Outcome::Partly : Outcome::Not;
 }
 
+std::optional<double> tunnel_drop(const std::vector<TunnelVelocities>& runs) {
+  double inside = 0, after = 0;
+  for (const TunnelVelocities& r : runs)
+    if (r.after) inside += r.inside, after += *r.after;
+  if (inside <= 0) return std::nullopt;
+  return after / inside;  // the runs' means: the same count divides both sums
+}
+
 const std::vector<std::string>& paper_sections() {
   static const std::vector<std::string> sections = {"sidewinding", "robustness", "adaptation", "forward",
                                                     "tunnel",      "head",       "serpenoid"};
@@ -169,19 +177,20 @@ std::vector<Verdict> paper_verdicts(const std::string& dir) {
         "among the runs whose best leaves the tunnel through its end (not over a wall), mean velocity after / "
         "inside: <= 0.5 reproduced, < 1 partly; no run leaving it so: not reproduced";
     if (tunnel && tunnel->size() > 0 && tunnel->has("tunnel_inside_velocity")) {
-      double inside = 0, after = 0;
+      std::vector<TunnelVelocities> runs;
       int left = 0;
       for (std::size_t i = 0; i < tunnel->size(); ++i) {
         // The task gives a velocity after the tunnel only to a body that left through its end (tasks/tunnel.h).
         const auto a = tunnel->has("tunnel_after_velocity") ? tunnel->number(i, "tunnel_after_velocity") : std::nullopt;
-        if (!a) continue;
-        after += *a, inside += tunnel->number(i, "tunnel_inside_velocity").value_or(0), ++left;
+        runs.push_back({tunnel->number(i, "tunnel_inside_velocity").value_or(0), a});
+        left += a.has_value();
       }
-      if (left == 0 || inside <= 0) {
+      const std::optional<double> drop = tunnel_drop(runs);
+      if (!drop) {
         v.ours = fmt::format("no run's best left the tunnel through its end ({} runs)", tunnel->size());
         v.outcome = Outcome::Not;
       } else {
-        const double ratio = after / inside;
+        const double ratio = *drop;
         v.ours =
             fmt::format("{} of {} left through its end; after / inside = {}", left, tunnel->size(), fixed(ratio, 2));
         v.outcome = ratio <= 0.5 ? Outcome::Reproduced : ratio < 1 ? Outcome::Partly : Outcome::Not;

@@ -25,6 +25,15 @@ Outcome grade_at_least(double value, double reproduced_at, double partly_at);
 // A value that should be small: <= reproduced_at Reproduced, <= partly_at Partly, else Not.
 Outcome grade_at_most(double value, double reproduced_at, double partly_at);
 
+// The drop of the seed's Fig. 6c: over the runs whose best left the tunnel through its end (those with a
+// velocity after it; tasks/tunnel.h), their mean velocity after over their mean velocity inside. nullopt if
+// none left (or none moved inside). The tunnel section's summary and the paper's verdict both use it.
+struct TunnelVelocities {
+  double inside = 0;
+  std::optional<double> after;  // absent: the run's best did not leave through the end
+};
+std::optional<double> tunnel_drop(const std::vector<TunnelVelocities>& runs);
+
 // The sections of `experiment paper`, in the order it runs them; each is DIR/NAME.
 const std::vector<std::string>& paper_sections();
 

@@ -251,6 +251,17 @@ TEST(PaperVerdicts, GradesAndAnEmptyDirectory) {
 }
 
 // Each rule on summaries written for it: the thresholds as docs/RESULTS.md states them.
+// The drop after the tunnel is over the runs that left, both velocities of the same runs: the two that
+// left here moved 0.4 and 0.6 inside and 0.1 and 0.3 after, so (0.1 + 0.3) / (0.4 + 0.6), whatever the run
+// that stayed inside moved (mixing it in, 0.2 / (1.9 / 3), was the section summary's old figure).
+TEST(PaperVerdicts, TheDropAfterTheTunnelIsOfTheRunsThatLeft) {
+  using experiment::tunnel_drop;
+  EXPECT_DOUBLE_EQ(*tunnel_drop({{0.4, 0.1}, {0.9, std::nullopt}, {0.6, 0.3}}), 0.4);
+  EXPECT_FALSE(tunnel_drop({{0.5, std::nullopt}, {0.7, std::nullopt}}).has_value());  // none left
+  EXPECT_FALSE(tunnel_drop({}).has_value());
+  EXPECT_FALSE(tunnel_drop({{0.0, 0.2}}).has_value());  // it left without moving inside: no ratio
+}
+
 TEST(PaperVerdicts, EachRuleOnSummariesWrittenForIt) {
   const test::ScratchDir dir("paper_rules");
   const auto write = [&](const std::string& section, experiment::Table t) {
