@@ -1,0 +1,61 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="4" generation="20" fitness="16.97386353996922" valid="true" heading_deg="5.165002450537425"/>
+  <GenH>
+    <sub>
+      <const value="0.7181172849732314"/>
+      <mul>
+        <div>
+          <div>
+            <Pi/>
+            <sub>
+              <const value="0.2083885191243089"/>
+              <const value="1.4735401799131764"/>
+            </sub>
+          </div>
+          <sub>
+            <cos>
+              <cos>
+                <sin>
+                  <sin>
+                    <sin>
+                      <Pi/>
+                    </sin>
+                  </sin>
+                </sin>
+              </cos>
+            </cos>
+            <segment_ID/>
+          </sub>
+        </div>
+        <const value="1.909605811959928"/>
+      </mul>
+    </sub>
+  </GenH>
+  <GenV>
+    <sin>
+      <sub>
+        <time/>
+        <sub>
+          <const value="1.7382129039755372"/>
+          <div>
+            <time/>
+            <sub>
+              <div>
+                <time/>
+                <sub>
+                  <add>
+                    <Pi/>
+                    <segment_ID/>
+                  </add>
+                  <Pi/>
+                </sub>
+              </div>
+              <Pi/>
+            </sub>
+          </div>
+        </sub>
+      </sub>
+    </sin>
+  </GenV>
+</genome>
