@@ -57,12 +57,16 @@ bool finished(const std::string& dir) {
 
 }  // namespace
 
-void write_missing_run_reports(const std::string& dir) {
+std::vector<std::string> finished_run_dirs(const std::string& dir) {
   std::vector<fs::path> runs;
   for (const auto& entry : fs::recursive_directory_iterator(dir))
-    if (entry.path().filename() == "stopped.json") runs.push_back(entry.path().parent_path());
+    if (entry.path().filename() == gp::kStoppedRecord) runs.push_back(entry.path().parent_path());
   std::sort(runs.begin(), runs.end());  // the same order on every file system
-  for (const fs::path& run : runs) write_report_if_missing(run.string());
+  return {runs.begin(), runs.end()};
+}
+
+void write_missing_run_reports(const std::string& dir) {
+  for (const std::string& run : finished_run_dirs(dir)) write_report_if_missing(run);
 }
 
 std::string run_dir(const std::string& base, int index) { return fmt::format("{}/run_{:02d}", base, index + 1); }

@@ -52,6 +52,10 @@ struct RunSeries {
 // experiment. Throws Interrupted when options.stop_requested() fires.
 std::vector<RunRecord> run_series(const RunSeries& series, const ExperimentOptions& options);
 
+// The directories of every finished run (a stopped.json) under `dir`, at any depth, sorted (the same order on
+// every file system).
+std::vector<std::string> finished_run_dirs(const std::string& dir);
+
 // Writes the report (report.html, replay/) of every finished run under `dir`, at any depth, that has none:
 // the runs of a kept section (experiment.cpp, "complete.json") carried over in git without them.
 void write_missing_run_reports(const std::string& dir);

@@ -13,13 +13,14 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "core/config.h"
+#include "core/files.h"
 #include "experiment/paper_page.h"
+#include "experiment/runs.h"
 #include "experiment/verdicts.h"
 #include "gp/genome_xml.h"
 #include "tasks/evaluate.h"
@@ -31,27 +32,14 @@ namespace fs = std::filesystem;
 
 const fs::path kCampaign = fs::path(SNAKEBOT_SOURCE_DIR) / "results" / "full";
 
-nlohmann::json read_json(const fs::path& path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in) << path;
-  return nlohmann::json::parse(in);
-}
-
-// The finished runs of a section (those with a stopped.json), in order.
-std::vector<fs::path> finished_runs(const std::string& section) {
-  std::vector<fs::path> runs;
-  for (const auto& entry : fs::recursive_directory_iterator(kCampaign / section))
-    if (entry.path().filename() == "stopped.json") runs.push_back(entry.path().parent_path());
-  std::sort(runs.begin(), runs.end());
-  return runs;
-}
+nlohmann::json read_json(const fs::path& path) { return nlohmann::json::parse(read_file(path.string())); }
 
 class CommittedCampaign : public testing::TestWithParam<std::string> {};
 
 TEST_P(CommittedCampaign, EveryBestGaitScoresAsItsBestJsonSays) {
-  const std::vector<fs::path> runs = finished_runs(GetParam());
+  const std::vector<std::string> runs = experiment::finished_run_dirs((kCampaign / GetParam()).string());
   ASSERT_FALSE(runs.empty()) << kCampaign / GetParam();
-  for (const fs::path& run : runs) {
+  for (const fs::path run : runs) {
     SCOPED_TRACE(run.string());
     const nlohmann::json best = read_json(run / "best.json");
     const Config config = load_recorded_config((run / "config.toml").string());
@@ -95,8 +83,7 @@ TEST(CommittedCampaignVerdicts, AreWhatTheSectionsFilesGiveNow) {
 
 TEST(CommittedCampaignVerdicts, ThePageIsTheOneItsFilesGiveNow) {
   // paper.html, which the README links and docs/img/paper.png pictures, written again from the light files.
-  std::ifstream in(kCampaign / "paper.html");
-  const std::string committed((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string committed = read_file((kCampaign / "paper.html").string());
   // The page names its commands with DIR as given (`snakebot report results/full/...`), so from the source
   // directory, as the campaign's command runs.
   const fs::path cwd = fs::current_path();
