@@ -18,12 +18,14 @@ packages=(
   build-essential cmake pkg-config
   libode-dev libxml2-dev libxml2-utils libtomlplusplus-dev libcli11-dev libfmt-dev libtbb-dev nlohmann-json3-dev
   libnlopt-dev libnlopt-cxx-dev
+  libboost-dev
   libmujoco-dev libqhull-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   openmpi-bin libopenmpi-dev
   gnuplot-nox chromium python3
   clang-format
 )
+# libboost-dev: Boost.Math's exact binomial interval (core/statistics.cpp), header-only.
 # clang-format: scripts/format.sh, whose --all --check CI runs (.ci/run).
 # libqhull-dev: libmujoco-dev 2.2.2-3's CMake config names /usr/include/libqhull_r but does not depend on it.
 # The sanitized builds and the fuzz targets need clang and its runtime libraries (libFuzzer, the sanitizers).

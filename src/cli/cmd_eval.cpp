@@ -11,6 +11,7 @@
 #include "gp/genome_xml.h"
 #include "gp/score_json.h"
 #include "report/gait_measures.h"
+#include "report/gait_shape.h"
 #include "report/recording.h"
 #include "tasks/evaluate.h"
 #include "tasks/task.h"
@@ -22,6 +23,7 @@ struct EvalOptions {
   std::string genome;
   bool json = false;
   bool loop = false;  // --loop: also the central segment's loop around the centre of mass (seed Fig. 4a)
+  bool shape = false;  // --shape: also the gait's shape and contacts (report/gait_shape.h)
   ConfigOptions config;
   ScenarioOptions scenario;
 };
@@ -37,16 +39,33 @@ void run_eval(const EvalOptions& o) {
   Config config = load_config(o.config.files, o.config.overrides, o.scenario.values());
   gp::Genome genome = gp::read_genome_file(o.genome);
   std::optional<report::Recorder> recorder;  // with --loop: the trial recorded, as `replay` records it
-  if (o.loop) recorder.emplace(config, o.genome);
+  if (o.loop || o.shape) recorder.emplace(config, o.genome);
   const gp::Score r = tasks::scored_trial(config, genome, recorder ? &*recorder : nullptr);
   std::optional<report::LoopShape> loop;
-  if (recorder) loop = report::central_segment_loop(recorder->finish(r), config.fitness.measure_from);
+  std::optional<report::GaitShape> shape;
+  if (recorder) {
+    const report::Recording recording = recorder->finish(r);
+    if (o.loop) loop = report::central_segment_loop(recording, config.fitness.measure_from);
+    if (o.shape) shape = report::gait_shape(recording, config.fitness.measure_from);
+  }
   if (o.json) {
     nlohmann::ordered_json j = to_json(r);
     j["genome"] = o.genome;
     if (loop)
       j["cs_loop"] = {
           {"up_diameters", loop->up_diameters}, {"along_diameters", loop->along_diameters}, {"ratio", loop->ratio}};
+    if (shape)
+      j["shape"] = {{"class", shape->name()},
+                    {"body", report::shape_name(shape->shape)},
+                    {"contacts", report::contact_mode_name(shape->contacts)},
+                    {"bend_rad", shape->bend_rad},
+                    {"twist_rad", shape->twist_rad},
+                    {"reversals", shape->reversals},
+                    {"contact_share", shape->contact_share},
+                    {"static_share", shape->static_share},
+                    {"rolling_share", shape->rolling_share},
+                    {"sliding_share", shape->sliding_share},
+                    {"track_angle_deg", shape->track_angle_deg}};
     fmt::print("{}\n", j.dump(2));
     return;
   }
@@ -58,6 +77,13 @@ void run_eval(const EvalOptions& o) {
   if (loop)
     fmt::print("  central segment's loop (second part of the trial): up {:.2f} d, along {:.2f} d, up/along {:.3f}\n",
                loop->up_diameters, loop->along_diameters, loop->ratio);
+  if (shape)
+    fmt::print(
+        "  shape (second part of the trial): {}; bend {:.2f} rad, twist {:.2f} rad, {:g} reversals; contacts "
+        "{:.0f} % of segments, static {:.0f} % / rolling {:.0f} % / sliding {:.0f} %; tracks {:.0f} deg to the "
+        "travel\n",
+        shape->name(), shape->bend_rad, shape->twist_rad, shape->reversals, 100 * shape->contact_share,
+        100 * shape->static_share, 100 * shape->rolling_share, 100 * shape->sliding_share, shape->track_angle_deg);
 }
 
 }  // namespace
@@ -69,6 +95,9 @@ void add_eval_command(CLI::App& app) {
   cmd->add_flag("--json", opts->json, "Print the result as one JSON object");
   cmd->add_flag("--loop", opts->loop,
                 "Also measure the central segment's loop around the centre of mass (seed Fig. 4a; JSON: cs_loop)");
+  cmd->add_flag("--shape", opts->shape,
+                "Also measure the gait's shape (straight, arc, helix, wave), its contacts (static, rolling, sliding) "
+                "and the tracks' angle to the travel (JSON: shape)");
   opts->config.add_to(*cmd);
   opts->scenario.add_to(*cmd);
   cmd->callback([opts] { run_eval(*opts); });
