@@ -34,6 +34,13 @@ std::vector<double> mean_recovery(const std::vector<RunRecord>& runs, double hea
   return mean;
 }
 
+// One number per run, for the verdicts' intervals: "42.1 50.3 ...".
+std::string per_run(const std::vector<double>& values) {
+  std::vector<std::string> cells;
+  for (double v : values) cells.push_back(fixed(v, 2));
+  return fmt::format("{}", fmt::join(cells, " "));
+}
+
 }  // namespace
 
 void adaptation_experiment(const ExperimentOptions& o, const Config& config, Summary& s) {
@@ -71,7 +78,7 @@ void adaptation_experiment(const ExperimentOptions& o, const Config& config, Sum
   Table t{"adaptation",
           "Recovery per damage level",
           {"damaged_joints", "joints", "recovery_gen0_pct", "recovery_final_pct", "sd", "generation_reaching_100",
-           "velocity_recovery_final_pct", "seed"},
+           "velocity_recovery_final_pct", "seed", "recovery_runs", "velocity_recovery_runs"},
           {}};
   std::vector<std::string> curves, labels;
   for (std::size_t level = 0; level < std::size(paper::kDamageLevels); ++level) {
@@ -106,7 +113,8 @@ void adaptation_experiment(const ExperimentOptions& o, const Config& config, Sum
         reached == curve.end() ? "not reached" : fmt::format("{}", reached - curve.begin());
     t.rows.push_back({fmt::format("{}", k), joints, fixed(curve.front(), 1), fixed(final_stats.mean, 1),
                       fixed(final_stats.sd, 1), reached_text,
-                      velocity_stats.n > 0 ? fixed(velocity_stats.mean, 1) : "n/a", paper::kRecovery[level]});
+                      velocity_stats.n > 0 ? fixed(velocity_stats.mean, 1) : "n/a", paper::kRecovery[level],
+                      per_run(finals), per_run(velocity_finals)});
     s.figure({fmt::format("recovery with {} damaged joint{} (%)", k, k > 1 ? "s" : ""), mean_sd_range(final_stats, 1),
               paper::kRecovery[level],
               fmt::format("by fitness (ours); generation 0: {:.1f} %; mean reaches 100 %: {}", curve.front(),

@@ -1,8 +1,10 @@
 // sidewinding, forward, tunnel and head (seed Section 3.1): independent seeded GP runs of one task, their
 // best gaits, convergence, and the comparisons the seed draws.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <set>
 
@@ -35,12 +37,35 @@ Table runs_table(const std::vector<RunRecord>& runs, const std::string& experime
   std::set<std::string> extras;
   for (const auto& r : runs)
     for (const auto& [k, v] : r.extra) extras.insert(k);
-  Table t{
-      "runs",
-      "Runs",
-      {"run", "seed", "best_fitness", "best_generation", "generations", "stop", "heading_deg", "sidewinding",
-       "joint_spread_rad", "cs_loop_up_d", "cs_loop_along_d", "cs_loop_ratio", "valid", "fitness_fine_step", "seconds"},
-      {}};
+  Table t{"runs",
+          "Runs",
+          {"run",
+           "seed",
+           "best_fitness",
+           "best_generation",
+           "generations",
+           "stop",
+           "heading_deg",
+           "sidewinding",
+           "joint_spread_rad",
+           "cs_loop_up_d",
+           "cs_loop_along_d",
+           "cs_loop_ratio",
+           "valid",
+           "fitness_fine_step",
+           "seconds",
+           "gait_class",
+           "body_shape",
+           "contacts",
+           "bend_rad",
+           "twist_rad",
+           "reversals",
+           "contact_share",
+           "static_share",
+           "rolling_share",
+           "sliding_share",
+           "track_angle_deg"},
+          {}};
   t.columns.insert(t.columns.end(), extras.begin(), extras.end());
   for (const auto& r : runs) {
     std::vector<std::string> row = {std::filesystem::relative(r.dir, experiment_dir).string(),
@@ -57,7 +82,18 @@ Table runs_table(const std::vector<RunRecord>& runs, const std::string& experime
                                     fixed(r.cs_loop.ratio, 3),
                                     r.valid ? "yes" : "no",
                                     fixed(r.fine_step_fitness, 3),
-                                    fixed(r.seconds, 0)};
+                                    fixed(r.seconds, 0),
+                                    r.shape.name(),
+                                    report::shape_name(r.shape.shape),
+                                    report::contact_mode_name(r.shape.contacts),
+                                    fixed(r.shape.bend_rad, 2),
+                                    fixed(r.shape.twist_rad, 2),
+                                    fixed(r.shape.reversals, 1),
+                                    fixed(r.shape.contact_share, 2),
+                                    fixed(r.shape.static_share, 2),
+                                    fixed(r.shape.rolling_share, 2),
+                                    fixed(r.shape.sliding_share, 2),
+                                    fixed(r.shape.track_angle_deg, 1)};
     for (const auto& k : extras) row.push_back(r.extra.count(k) ? fixed(r.extra.at(k), 3) : "");
     t.rows.push_back(row);
   }
@@ -158,9 +194,18 @@ void sidewinding_experiment(const ExperimentOptions& o, const Config& config, Su
   s.figure({"heading_deg of the best gaits", mean_sd_range(series.heading, 1), "~90 (sidewinding)", ""});
   int rolling = 0;
   for (const auto& r : runs) rolling += r.heading_deg >= kSidewindingHeading && r.joint_spread_rad < kUnisonSpread;
-  s.figure({"...of which every joint moves in unison (a rolling arc, no wave along the body)",
+  s.figure({"...of which every joint is commanded in unison (from the commands)",
             fmt::format("{}/{}", rolling, sidewinders), "not in the seed (Fig. 4: \"a rolling helix\")",
             fmt::format("joint_spread_rad < {} (runs.csv; docs/EXPERIMENTS.md)", kUnisonSpread)});
+  std::map<std::string, int> classes;
+  for (const auto& r : runs)
+    if (r.heading_deg >= kSidewindingHeading) ++classes[r.shape.name()];
+  std::vector<std::string> class_counts;
+  for (const auto& [name, n] : classes) class_counts.push_back(fmt::format("{} {}", n, name));
+  s.figure({"...their gait classes, measured from the recording",
+            class_counts.empty() ? "none" : fmt::format("{}", fmt::join(class_counts, ", ")),
+            "\"a rolling helix\" (Sec. 3.1, Fig. 4)",
+            "body shape and contacts of the best's trial (runs.csv gait_class; docs/EXPERIMENTS.md \"Gait shape\")"});
   std::vector<double> loop_ratio, loop_up;
   for (const auto& r : runs) loop_ratio.push_back(r.cs_loop.ratio), loop_up.push_back(r.cs_loop.up_diameters);
   s.figure({"central segment's loop around the centre of mass, up / along", mean_sd_range(stats_of(loop_ratio), 3),

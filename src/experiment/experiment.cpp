@@ -77,6 +77,8 @@ Config experiment_config(const Experiment& e, const ExperimentOptions& o) {
   return load_config(o.config_files, overrides, o.scenario);
 }
 
+const char* const kCompleteFile = "complete.json";
+
 // DIR/experiment.json says what the directory holds; running the same experiment again continues it
 // (finished runs are kept), anything else is refused.
 void claim_directory(const ExperimentOptions& o, const Config& config, const std::vector<std::string>& adopts) {
@@ -112,6 +114,20 @@ void claim_directory(const ExperimentOptions& o, const Config& config, const std
       same_config = to_toml(config_from_toml(saved["config"].get<std::string>(), path)) == to_toml(config);
       saved["config"] = settings["config"];
     }
+    // More runs of the same experiment continue it: its finished runs are kept and the new ones added (the
+    // seed's ten runs of forward and tunnel after a campaign's four); the section is then no longer complete.
+    nlohmann::ordered_json fewer = settings;
+    fewer["runs"] = saved.value("runs", nlohmann::ordered_json());
+    const bool grows = same_config && saved != settings && saved == fewer && saved["runs"].is_number_integer() &&
+                       settings["runs"].is_number_integer() && saved["runs"].get<int>() < settings["runs"].get<int>();
+    if (grows) {
+      if (!o.quiet)
+        fmt::print(stderr, "experiment {}: {} runs instead of {}; the finished runs are kept\n", o.name,
+                   settings["runs"].get<int>(), saved["runs"].get<int>());
+      fs::remove(fs::path(o.out) / kCompleteFile, ec);
+      write_file_atomically(path, settings.dump(2) + "\n");
+      return;
+    }
     if (!same_config || saved != settings)
       throw UserError(
           fmt::format("{}: holds {} experiment with other settings; the same command continues it, "
@@ -140,8 +156,6 @@ nlohmann::ordered_json section_inputs(const ExperimentOptions& o) {
     for (const Gait& g : gaits_from(o.from)) gaits[g.name] = gp::canonical(gp::read_genome_file(g.genome_path));
   return {{"gaits", gaits}};
 }
-
-const char* const kCompleteFile = "complete.json";
 
 // Whether DIR holds the finished result of this experiment on these inputs: its summary, and the inputs it
 // was computed on (written after the summary, so a killed computation leaves no such record).

@@ -50,9 +50,11 @@ void paper_experiment(const ExperimentOptions& o, const Config&, Summary& s) {
       "otherwise: sidewinding (10 runs), robustness (its gaits, 3 worlds of each kind), adaptation (k = 1, 2, 4, "
       "8, 4 runs each), forward, tunnel and head (4 runs each), the serpenoid grid. Each section is its own "
       "experiment directory; paper.html sets them beside the seed.");
-  for (const Verdict& v : paper_verdicts(o.out))
-    s.figure(
-        {v.section, v.ours.empty() ? "n/a" : v.ours, v.claim, fmt::format("{} ({})", outcome_name(v.outcome), v.rule)});
+  const std::vector<Verdict> verdicts = paper_verdicts(o.out);
+  std::string answer;
+  for (const std::string& line : paper_answer(verdicts)) answer += "- " + line + "\n";
+  s.paragraph("The answer:\n\n" + answer);
+  for (const Verdict& v : verdicts) s.figure(verdict_figure(v));
 }
 
 }  // namespace snakebot::experiment

@@ -15,6 +15,7 @@ inline constexpr const char* kRobustness = "60-80 % of the flat-ground velocity,
 inline constexpr const char* kSerpenoid = "no human design in the seed";
 // Section 3.3, Fig. 12a: recovery of the healthy velocity after adaptation, per number of damaged joints.
 inline constexpr int kDamageLevels[] = {1, 2, 4, 8};
+inline constexpr double kRecoveryPct[] = {100, 94, 77, 64};
 inline constexpr const char* kRecovery[] = {"100 % (by generation 25)", "94 %", "77 %", "64 %"};
 
 }  // namespace snakebot::experiment::paper

@@ -79,10 +79,11 @@ std::optional<nlohmann::json> read_summary(const std::string& dir, const std::st
 }
 
 std::string badge(Outcome o) {
-  const char* cls = o == Outcome::Reproduced ? "ok"
-                    : o == Outcome::Partly   ? "partly"
-                    : o == Outcome::Not      ? "bad"
-                                             : "pending";
+  const char* cls = o == Outcome::Reproduced     ? "ok"
+                    : o == Outcome::Partly       ? "partly"
+                    : o == Outcome::Not          ? "bad"
+                    : o == Outcome::Inconclusive ? "partly"
+                                                 : "pending";
   return fmt::format("<span class=\"badge {}\">{}</span>", cls, outcome_name(o));
 }
 
@@ -90,14 +91,16 @@ std::string verdict_table(const std::vector<Verdict>& verdicts) {
   std::string rows;
   for (const Verdict& v : verdicts) {
     rows += fmt::format(
-        "<tr class=\"verdict\" data-outcome=\"{}\"><td>{}</td><td>{}</td><td class=\"num\">{}</td><td>{}<br>"
-        "<span class=\"hint\">{}</span></td></tr>\n",
-        outcome_name(v.outcome), html::escape(v.section), html::escape(v.claim),
-        html::escape(v.ours.empty() ? "—" : v.ours), badge(v.outcome), html::escape(v.rule));
+        "<tr class=\"verdict\" data-outcome=\"{}\" data-test=\"{}\"><td>{}</td><td>{}</td><td>{}</td><td "
+        "class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td>{}<br><span "
+        "class=\"hint\">{}</span></td></tr>\n",
+        outcome_name(v.outcome), test_name(v.test), html::escape(v.section), html::escape(v.claim), test_name(v.test),
+        html::escape(v.ours.empty() ? "—" : v.ours), v.n > 0 ? fmt::format("{}", v.n) : "—",
+        v.interval ? html::escape(v.interval_text()) : "—", badge(v.outcome), html::escape(v.rule));
   }
   if (rows.empty()) return "";
-  return "<table class=\"facts verdicts\">\n<tr><th>section</th><th>the seed</th><th>ours</th><th>verdict (our "
-         "rule)</th></tr>\n" +
+  return "<table class=\"facts verdicts\">\n<tr><th>section</th><th>the seed</th><th>test</th><th>ours</th><th>n</th>"
+         "<th>95 % interval</th><th>verdict (its rule)</th></tr>\n" +
          rows + "</table>\n";
 }
 
@@ -221,15 +224,26 @@ std::string section_html(const std::string& dir, const SectionText& s, const std
 
 }  // namespace
 
+static std::string answer_items(const std::vector<Verdict>& verdicts) {
+  std::string items;
+  for (const std::string& line : paper_answer(verdicts)) items += "<li>" + html::escape(line) + "</li>\n";
+  return items;
+}
+
 std::string paper_page_html(const std::string& dir) {
   const std::vector<Verdict> verdicts = paper_verdicts(dir);
   int done = 0;
   for (const SectionText& s : section_texts()) done += fs::exists(fmt::format("{}/{}/summary.json", dir, s.name));
   std::string sections =
+      "<section id=\"answer\">\n<h2>The answer</h2>\n<ul class=\"answer\">\n" + answer_items(verdicts) +
+      "</ul>\n</section>\n"
       "<section id=\"verdicts\">\n<h2>The seed's claims, and ours</h2>\n"
-      "<p>Each claim of the seed's Section 3 with our figure and a plain verdict. The thresholds are "
-      "ours (the seed states its claims in words or single numbers); docs/RESULTS.md lists them and "
-      "docs/MODEL.md every place where our model departs from the seed's.</p>\n" +
+      "<p>Each claim of the seed's Section 3 with our figure, its n, its 95 % interval (exact binomial for a "
+      "count, bootstrap over runs otherwise) and a plain verdict. Where our test differs from the seed's, both "
+      "have a row: \"the seed's\" takes its words literally, \"ours\" is stricter or quantified. The thresholds "
+      "are ours (the seed states its claims in words or single numbers); a verdict is the grade both ends of "
+      "the interval get, or \"inconclusive\" when they get two; docs/EXPERIMENTS.md \"Verdicts\" states the "
+      "rules and docs/MODEL.md every place where our model departs from the seed's.</p>\n" +
       verdict_table(verdicts) + "</section>\n";
   for (const SectionText& s : section_texts()) sections += section_html(dir, s, verdicts);
   std::string page = embedded::paper_page_html;

@@ -121,9 +121,10 @@ RunRecord read_and_recheck_run(const std::string& dir) {
   const Config config = load_recorded_config(dir + "/config.toml");
   r.fine_step_fitness = fine_step_fitness(config, dir + "/best.xml");
   r.joint_spread_rad = joint_spread(config, dir + "/best.xml");
-  r.cs_loop = report::central_segment_loop(
-      report::record_trial(config, gp::read_genome_file(dir + "/best.xml"), dir + "/best.xml"),
-      config.fitness.measure_from);
+  const report::Recording recording =
+      report::record_trial(config, gp::read_genome_file(dir + "/best.xml"), dir + "/best.xml");
+  r.cs_loop = report::central_segment_loop(recording, config.fitness.measure_from);
+  r.shape = report::gait_shape(recording, config.fitness.measure_from);
   return r;
 }
 

@@ -9,6 +9,7 @@
 #include "core/config.h"
 #include "experiment/options.h"
 #include "report/gait_measures.h"
+#include "report/gait_shape.h"
 
 namespace snakebot::experiment {
 
@@ -31,6 +32,7 @@ struct RunRecord {
   double fine_step_fitness = 0;         // the best re-evaluated at fine_step_config's sub-steps
   double joint_spread_rad = 0;          // how differently the best commands its joints (joint_spread)
   report::LoopShape cs_loop;            // the central segment's loop around the centre of mass (seed Fig. 4a)
+  report::GaitShape shape;              // the body's shape, its contacts and tracks, measured (gait_shape.h)
   std::vector<double> best_per_generation;
   double seconds = 0;  // wall time of its generations (history.csv)
 };
@@ -64,8 +66,8 @@ void write_missing_run_reports(const std::string& dir);
 // the figures that need its best gait evaluated. Throws snakebot::UserError for missing or unreadable files.
 RunRecord read_run(const std::string& dir);
 
-// read_run, plus the best re-evaluated at the fine step (fine_step_config), its joint spread and the loop
-// of its central segment (one recorded trial under the run's configuration).
+// read_run, plus the best re-evaluated at the fine step (fine_step_config), its joint spread, the loop of its
+// central segment and its shape (one recorded trial under the run's configuration).
 RunRecord read_and_recheck_run(const std::string& dir);
 
 // tasks::commanded_joint_spread of the genome in that file.

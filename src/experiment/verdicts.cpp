@@ -1,10 +1,13 @@
 #include "experiment/verdicts.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/files.h"
@@ -59,12 +62,45 @@ std::optional<SummaryTable> section_table(const std::string& dir, const std::str
   }
 }
 
-double mean_of(const SummaryTable& t, const std::string& column) {
-  double sum = 0;
-  int n = 0;
+// A column's numbers, its empty and "n/a" cells left out; with `keep`, only the rows it accepts.
+std::vector<double> numbers(const SummaryTable& t, const std::string& column,
+                            const std::function<bool(std::size_t)>& keep = {}) {
+  std::vector<double> out;
   for (std::size_t i = 0; i < t.size(); ++i)
-    if (auto v = t.number(i, column)) sum += *v, ++n;
-  return n > 0 ? sum / n : 0;
+    if (!keep || keep(i))
+      if (auto v = t.number(i, column)) out.push_back(*v);
+  return out;
+}
+
+// A cell holding one number per run, separated by spaces (adaptation's per-run recoveries).
+std::vector<double> number_list(const std::string& text) {
+  std::vector<double> out;
+  std::istringstream in(text);
+  for (std::string word; in >> word;)
+    if (auto v = parse_double(word)) out.push_back(*v);
+  return out;
+}
+
+// The figure, its n and its bootstrap interval under `statistic`, graded by the one rule.
+void grade_sample(Verdict& v, const std::vector<double>& values, const Statistic& statistic,
+                  const std::function<Outcome(double)>& grade) {
+  v.n = static_cast<int>(values.size());
+  v.interval = bootstrap_interval(values, statistic);
+  v.outcome = grade_interval(*v.interval, grade);
+}
+
+// A count of runs: exact binomial interval of the share, graded by the one rule.
+void grade_count(Verdict& v, int count, int runs, double reproduced_at, double partly_at) {
+  v.n = runs;
+  v.ours = fmt::format("{}/{}", count, runs);
+  v.interval = binomial_interval(count, runs);
+  v.outcome = grade_interval(*v.interval, [&](double p) { return grade_at_least(p, reproduced_at, partly_at); });
+}
+
+Verdict verdict(std::string section, std::string claim, Test test) {
+  Verdict v;
+  v.section = std::move(section), v.claim = std::move(claim), v.test = test;
+  return v;
 }
 
 }  // namespace
@@ -74,9 +110,18 @@ const char* outcome_name(Outcome o) {
     case Outcome::Reproduced: return "reproduced";
     case Outcome::Partly: return "partly";
     case Outcome::Not: return "not reproduced";
+    case Outcome::Inconclusive: return "inconclusive";
+    case Outcome::NotMeasured: return "not measured";
     case Outcome::NotRun: return "not run yet";
   }
   return "?";
+}
+
+const char* test_name(Test t) { return t == Test::Seed ? "the seed's" : "ours"; }
+
+std::string Verdict::interval_text() const {
+  if (!interval) return "";
+  return fmt::format("{} .. {}", fixed(interval->low, decimals), fixed(interval->high, decimals));
 }
 
 Outcome grade_at_least(double value, double reproduced_at, double partly_at) {
@@ -109,147 +154,301 @@ std::vector<Verdict> paper_verdicts(const std::string& dir) {
   const auto head = section_table(dir, "head", "runs");
   const auto robustness = section_table(dir, "robustness", "robustness");
   const auto adaptation = section_table(dir, "adaptation", "adaptation");
+  const bool side_done = sidewinding && sidewinding->size() > 0;
+  const auto sideways = [&](std::size_t i) { return sidewinding->text(i, "sidewinding") == "yes"; };
 
   {
-    Verdict v{"3.1 sidewinding", "sidewinding emerges in every run: 10/10 (Sec. 3.1)", "", "", Outcome::NotRun};
+    Verdict v = verdict("3.1 sidewinding",
+                        "sidewinding (\"locomotion predominantly perpendicular to the long axis\") "
+                        "emerges in every run: 10/10 (Sec. 3.1)",
+                        Test::Seed);
     v.rule = fmt::format(
-        "runs whose best sidewinds (heading >= 60 deg), is not a rolling arc (joint spread >= {} rad) "
-        "and keeps >= 50 % of its fitness at the fine step: >= 90 % of the runs reproduced, >= 50 % partly",
+        "the seed's definition: runs whose best travels at >= {:g} deg to its initial long axis; share of the "
+        "runs >= 90 % reproduced, >= 50 % partly",
+        kSidewindingHeading);
+    if (side_done) {
+      int count = 0;
+      std::map<std::string, int> classes;
+      for (std::size_t i = 0; i < sidewinding->size(); ++i)
+        if (sideways(i)) {
+          ++count;
+          if (sidewinding->has("gait_class")) ++classes[sidewinding->text(i, "gait_class")];
+        }
+      grade_count(v, count, static_cast<int>(sidewinding->size()), 0.9, 0.5);
+      if (!classes.empty()) {
+        std::vector<std::string> parts;
+        for (const auto& [name, n] : classes) parts.push_back(fmt::format("{} {}", n, name));
+        v.ours += fmt::format(" (measured: {})", fmt::join(parts, ", "));
+      }
+    }
+    out.push_back(v);
+  }
+  {
+    Verdict v = verdict("3.1 sidewinding", "the same claim, by our stricter class \"sideways wave\"", Test::Ours);
+    v.rule = fmt::format(
+        "ours: a sideways wave sidewinds by the seed's definition, is not commanded in unison (joint spread >= "
+        "{} rad) and keeps >= 50 % of its fitness at the fine step; share of the runs >= 90 % reproduced, >= 50 % "
+        "partly",
         kUnisonSpread);
-    if (sidewinding && sidewinding->size() > 0) {
+    if (side_done) {
       int count = 0;
       for (std::size_t i = 0; i < sidewinding->size(); ++i) {
         const double best = sidewinding->number(i, "best_fitness").value_or(0);
-        count += sidewinding->text(i, "sidewinding") == "yes" &&
-                 sidewinding->number(i, "joint_spread_rad").value_or(0) >= kUnisonSpread &&
+        count += sideways(i) && sidewinding->number(i, "joint_spread_rad").value_or(0) >= kUnisonSpread &&
                  sidewinding->number(i, "fitness_fine_step").value_or(0) >= 0.5 * best;
       }
-      const auto runs = static_cast<int>(sidewinding->size());
-      v.ours = fmt::format("{}/{}", count, runs);
-      v.outcome = grade_at_least(static_cast<double>(count) / runs, 0.9, 0.5);
+      grade_count(v, count, static_cast<int>(sidewinding->size()), 0.9, 0.5);
     }
     out.push_back(v);
   }
   {
-    Verdict v{"3.1 sidewinding",
-              "the central segment moves on a \"circle-like\" loop around the centre of mass: a "
-              "rolling helix (Fig. 4a)",
-              "", "", Outcome::NotRun};
+    Verdict v = verdict("3.1 sidewinding",
+                        "\"the shape of Snakebot takes the form of a rolling helix\" (Sec. 3.1, Fig. 4)", Test::Seed);
+    v.rule =
+        "measured from each sidewinding best's recording (docs/EXPERIMENTS.md \"Gait shape\"): share of the runs "
+        "that sidewind whose body is a helix (one-signed bend whose plane turns >= a quarter turn along the "
+        "body) >= 90 % reproduced, >= 50 % partly";
+    if (side_done && !sidewinding->has("body_shape")) {
+      v.outcome = Outcome::NotMeasured, v.ours = "not measured (a summary without gait shapes)";
+    } else if (side_done) {
+      int count = 0, sideways_runs = 0;
+      for (std::size_t i = 0; i < sidewinding->size(); ++i)
+        if (sideways(i)) ++sideways_runs, count += sidewinding->text(i, "body_shape") == "helix";
+      if (sideways_runs > 0)
+        grade_count(v, count, sideways_runs, 0.9, 0.5);
+      else
+        v.outcome = Outcome::NotMeasured, v.ours = "no run sidewinds";
+    }
+    out.push_back(v);
+  }
+  {
+    Verdict v = verdict("3.1 sidewinding",
+                        "the central segment moves on a \"circle-like\" loop around the centre of mass: a "
+                        "rolling helix (Fig. 4a)",
+                        Test::Ours);
     v.rule =
         "mean over the runs' best of the loop's height / length in the plane of travel (second half of the "
         "trial): >= 0.6 reproduced, >= 0.3 partly (a circle is 1)";
-    if (sidewinding && sidewinding->size() > 0 && sidewinding->has("cs_loop_ratio")) {
-      const double ratio = mean_of(*sidewinding, "cs_loop_ratio");
-      v.ours = fixed(ratio, 2);
-      v.outcome = grade_at_least(ratio, 0.6, 0.3);
+    if (side_done && sidewinding->has("cs_loop_ratio")) {
+      const std::vector<double> ratios = numbers(*sidewinding, "cs_loop_ratio");
+      v.ours = fixed(mean_of(ratios), 2);
+      grade_sample(v, ratios, mean_of, [](double r) { return grade_at_least(r, 0.6, 0.3); });
     }
     out.push_back(v);
   }
-  // Mean best fitness of a finished section; -1 when it is not finished.
-  const double side_mean = sidewinding && sidewinding->size() > 0 ? mean_of(*sidewinding, "best_fitness") : -1;
-  const double forward_mean = forward && forward->size() > 0 ? mean_of(*forward, "best_fitness") : -1;
+  const std::vector<double> side_best = side_done ? numbers(*sidewinding, "best_fitness") : std::vector<double>{};
+  const std::vector<double> forward_best =
+      forward && forward->size() > 0 ? numbers(*forward, "best_fitness") : std::vector<double>{};
+  const auto ratio_of_means = [](std::span<const double> a, std::span<const double> b) {
+    return mean_of(a) / mean_of(b);
+  };
   {
-    Verdict v{"3.1 forward", paper::kForward, "", "", Outcome::NotRun};
+    Verdict v = verdict("3.1 forward", paper::kForward, Test::Ours);
     v.rule = "mean best fitness of forward / of sidewinding: <= 0.5 reproduced, < 1 partly";
-    if (side_mean > 0 && forward_mean >= 0) {
-      const double ratio = forward_mean / side_mean;
-      v.ours = fmt::format("{} / {} = {}", fixed(forward_mean), fixed(side_mean), fixed(ratio, 2));
-      v.outcome = ratio <= 0.5 ? Outcome::Reproduced : ratio < 1 ? Outcome::Partly : Outcome::Not;
+    if (!side_best.empty() && !forward_best.empty() && mean_of(side_best) > 0) {
+      const double ratio = mean_of(forward_best) / mean_of(side_best);
+      v.ours = fmt::format("{} / {} = {}", fixed(mean_of(forward_best)), fixed(mean_of(side_best)), fixed(ratio, 2));
+      v.n = static_cast<int>(forward_best.size());
+      v.interval = bootstrap_interval(forward_best, side_best, ratio_of_means);
+      v.outcome = grade_interval(*v.interval, [](double r) {
+        return r <= 0.5 ? Outcome::Reproduced : r < 1 ? Outcome::Partly : Outcome::Not;
+      });
     }
     out.push_back(v);
   }
   {
-    Verdict v{"3.1 tunnel", paper::kTunnelVsSidewinding, "", "", Outcome::NotRun};
-    v.rule = "mean best fitness: tunnel > forward, and tunnel / sidewinding >= 0.5: both reproduced, one partly";
-    if (tunnel && tunnel->size() > 0 && side_mean > 0 && forward_mean >= 0) {
-      const double t = mean_of(*tunnel, "best_fitness");
-      const bool superior = t > forward_mean, comparable = t / side_mean >= 0.5;
-      v.ours = fmt::format("tunnel {}, forward {}, sidewinding {}", fixed(t), fixed(forward_mean), fixed(side_mean));
-      v.outcome = superior && comparable   ? Outcome::Reproduced
-                  : superior || comparable ? Outcome::Partly
-                                           : Outcome::Not;
+    Verdict v = verdict("3.1 tunnel", paper::kTunnelVsSidewinding, Test::Ours);
+    v.rule =
+        "mean best fitness: tunnel / forward > 1 (superior) and tunnel / sidewinding >= 0.5 (comparable), each "
+        "decided only where its 95 % interval lies on one side: both hold reproduced, one holds partly, neither "
+        "not; either undecided: inconclusive (the interval is of tunnel / forward)";
+    if (tunnel && tunnel->size() > 0 && !side_best.empty() && !forward_best.empty()) {
+      const std::vector<double> t = numbers(*tunnel, "best_fitness");
+      const Interval vs_forward = bootstrap_interval(t, forward_best, ratio_of_means);
+      const Interval vs_side = bootstrap_interval(t, side_best, ratio_of_means);
+      const auto side_of = [](const Interval& i, double at) { return i.low > at ? 1 : i.high < at ? -1 : 0; };
+      const int superior = side_of(vs_forward, 1), comparable = vs_side.low >= 0.5 ? 1 : vs_side.high < 0.5 ? -1 : 0;
+      v.ours = fmt::format(
+          "tunnel {}, forward {}, sidewinding {}; tunnel / forward {} ({} .. {}), / sidewinding {} "
+          "({} .. {})",
+          fixed(mean_of(t)), fixed(mean_of(forward_best)), fixed(mean_of(side_best)),
+          fixed(mean_of(t) / mean_of(forward_best), 2), fixed(vs_forward.low, 2), fixed(vs_forward.high, 2),
+          fixed(mean_of(t) / mean_of(side_best), 2), fixed(vs_side.low, 2), fixed(vs_side.high, 2));
+      v.n = static_cast<int>(t.size());
+      v.interval = vs_forward;
+      v.outcome = superior == 0 || comparable == 0 ? Outcome::Inconclusive
+                  : superior > 0 && comparable > 0 ? Outcome::Reproduced
+                  : superior > 0 || comparable > 0 ? Outcome::Partly
+                                                   : Outcome::Not;
     }
     out.push_back(v);
   }
   {
-    Verdict v{"3.1 tunnel", paper::kTunnelAfter, "", "", Outcome::NotRun};
+    Verdict v = verdict("3.1 tunnel", paper::kTunnelAfter, Test::Ours);
     v.rule =
         "among the runs whose best leaves the tunnel through its end (not over a wall), mean velocity after / "
-        "inside: <= 0.5 reproduced, < 1 partly; no run leaving it so: not reproduced";
+        "inside: <= 0.5 reproduced, < 1 partly; no run leaving it so: not measured";
     if (tunnel && tunnel->size() > 0 && tunnel->has("tunnel_inside_velocity")) {
       std::vector<TunnelVelocities> runs;
-      int left = 0;
+      std::vector<double> drops;  // each leaving run's own after / inside, for the interval
       for (std::size_t i = 0; i < tunnel->size(); ++i) {
         // The task gives a velocity after the tunnel only to a body that left through its end (tasks/tunnel.h).
         const auto a = tunnel->has("tunnel_after_velocity") ? tunnel->number(i, "tunnel_after_velocity") : std::nullopt;
-        runs.push_back({tunnel->number(i, "tunnel_inside_velocity").value_or(0), a});
-        left += a.has_value();
+        const double inside = tunnel->number(i, "tunnel_inside_velocity").value_or(0);
+        runs.push_back({inside, a});
+        if (a && inside > 0) drops.push_back(*a / inside);
       }
       const std::optional<double> drop = tunnel_drop(runs);
       if (!drop) {
         v.ours = fmt::format("no run's best left the tunnel through its end ({} runs)", tunnel->size());
-        v.outcome = Outcome::Not;
+        v.outcome = Outcome::NotMeasured;
       } else {
-        const double ratio = *drop;
-        v.ours =
-            fmt::format("{} of {} left through its end; after / inside = {}", left, tunnel->size(), fixed(ratio, 2));
-        v.outcome = ratio <= 0.5 ? Outcome::Reproduced : ratio < 1 ? Outcome::Partly : Outcome::Not;
+        v.ours = fmt::format("{} of {} left through its end; after / inside = {}", drops.size(), tunnel->size(),
+                             fixed(*drop, 2));
+        grade_sample(v, drops, mean_of, [](double r) {
+          return r <= 0.5 ? Outcome::Reproduced : r < 1 ? Outcome::Partly : Outcome::Not;
+        });
       }
     }
     out.push_back(v);
   }
   {
-    Verdict v{"3.1 head", paper::kHeadDiameters, "", "", Outcome::NotRun};
+    Verdict v = verdict("3.1 head", paper::kHeadDiameters, Test::Ours);
     v.rule = "the best run's head elevation (diameters, final 20 % of the trial): >= 2.7 reproduced, >= 1.5 partly";
     if (head && head->size() > 0 && head->has("head_elevation_diameters")) {
-      double best = 0;
-      for (std::size_t i = 0; i < head->size(); ++i)
-        best = std::max(best, head->number(i, "head_elevation_diameters").value_or(0));
-      v.ours = fmt::format("{} diameters", fixed(best));
-      v.outcome = grade_at_least(best, 2.7, 1.5);
+      const std::vector<double> elevations = numbers(*head, "head_elevation_diameters");
+      v.ours = fmt::format("{} diameters", fixed(max_of(elevations)));
+      grade_sample(v, elevations, max_of, [](double d) { return grade_at_least(d, 2.7, 1.5); });
     }
     out.push_back(v);
   }
-  {
-    Verdict v{"3.2 robustness", paper::kRobustness, "", "", Outcome::NotRun};
-    v.rule = "velocity kept, mean over the gaits of the four worlds' mean: >= 60 % reproduced, >= 30 % partly";
-    if (robustness && robustness->size() > 0) {
-      const double kept = mean_of(*robustness, "mean_pct");
-      v.ours = fmt::format("{} %", fixed(kept, 1));
-      v.outcome = grade_at_least(kept, 60, 30);
-    }
-    out.push_back(v);
-  }
-  const double seed_recovery[] = {100, 94, 77, 64};
-  for (std::size_t level = 0; level < std::size(paper::kDamageLevels); ++level) {
-    const int k = paper::kDamageLevels[level];
-    Verdict v{"3.3 adaptation", fmt::format("recovery with {} damaged: {} (Fig. 12a)", k, paper::kRecovery[level]), "",
-              "", Outcome::NotRun};
+  const auto robustness_row = [&](Test test, const std::string& claim, const std::string& who,
+                                  const std::function<bool(const std::string&)>& include) {
+    Verdict v = verdict("3.2 robustness", claim, test);
     v.rule = fmt::format(
-        "mean final recovery of the velocity (the seed's measure: each run's best / the fittest healthy "
-        "gait; by fitness where a summary has no velocity column): >= {} % reproduced, >= {} % partly",
-        seed_recovery[level] - 10, seed_recovery[level] / 2);
-    if (adaptation) {
-      for (std::size_t i = 0; i < adaptation->size(); ++i) {
-        if (adaptation->text(i, "damaged_joints") != fmt::format("{}", k)) continue;
-        const double by_fitness = adaptation->number(i, "recovery_final_pct").value_or(0);
-        const std::optional<double> by_velocity = adaptation->has("velocity_recovery_final_pct")
-                                                      ? adaptation->number(i, "velocity_recovery_final_pct")
-                                                      : std::nullopt;
-        const double r = by_velocity.value_or(by_fitness);
-        v.ours = by_velocity ? fmt::format("{} % (by fitness {} %)", fixed(r, 1), fixed(by_fitness, 1))
-                             : fmt::format("{} %", fixed(r, 1));
-        v.outcome = grade_at_least(r, seed_recovery[level] - 10, seed_recovery[level] / 2);
-        if (k == 1) {
-          const std::string reached = adaptation->text(i, "generation_reaching_100");
-          v.ours +=
-              fmt::format("; the mean reaches 100 %: {}", reached == "not reached" ? reached : "generation " + reached);
-        }
+        "{}: velocity kept, mean over the gaits of the four worlds' mean: >= 60 % reproduced, >= 30 % partly", who);
+    v.decimals = 1;
+    if (robustness && robustness->size() > 0) {
+      const std::vector<double> kept =
+          numbers(*robustness, "mean_pct", [&](std::size_t i) { return include(robustness->text(i, "gait")); });
+      if (kept.empty()) {
+        v.ours = "no such gait", v.outcome = Outcome::NotMeasured;
+      } else {
+        v.ours = fmt::format("{} %", fixed(mean_of(kept), 1));
+        grade_sample(v, kept, mean_of, [](double k) { return grade_at_least(k, 60, 30); });
       }
     }
     out.push_back(v);
+  };
+  robustness_row(Test::Seed, paper::kRobustness, "the seed's sample: every best-of-run gait of sidewinding",
+                 [](const std::string&) { return true; });
+  robustness_row(Test::Ours, "the same, over the gaits that sidewind", "ours: the best-of-run gaits that sidewind",
+                 [&](const std::string& gait) {
+                   if (!side_done) return false;
+                   for (std::size_t i = 0; i < sidewinding->size(); ++i)
+                     if (sidewinding->text(i, "run") == "runs/" + gait) return sideways(i);
+                   return false;
+                 });
+  for (std::size_t level = 0; level < std::size(paper::kDamageLevels); ++level) {
+    const int k = paper::kDamageLevels[level];
+    const double seed = paper::kRecoveryPct[level];
+    const auto grade = [seed](double r) { return grade_at_least(r, seed - 10, seed / 2); };
+    for (const Test test : {Test::Seed, Test::Ours}) {
+      const bool by_velocity = test == Test::Seed;
+      Verdict v =
+          verdict("3.3 adaptation",
+                  by_velocity ? fmt::format("recovery with {} damaged: {} (Fig. 12a)", k, paper::kRecovery[level])
+                              : fmt::format("the same, by our fitness ({} damaged)", k),
+                  test);
+      v.rule = fmt::format(
+          "{}: mean final recovery (each run's best / the fittest healthy gait): >= {:g} % reproduced, >= {:g} % "
+          "partly",
+          by_velocity ? "the seed's measure, the whole trial's velocity" : "ours, the guarded fitness", seed - 10,
+          seed / 2);
+      v.decimals = 1;
+      if (adaptation) {
+        for (std::size_t i = 0; i < adaptation->size(); ++i) {
+          if (adaptation->text(i, "damaged_joints") != fmt::format("{}", k)) continue;
+          const std::string mean_column = by_velocity ? "velocity_recovery_final_pct" : "recovery_final_pct";
+          const std::string runs_column = by_velocity ? "velocity_recovery_runs" : "recovery_runs";
+          if (!adaptation->has(mean_column)) {
+            v.outcome = Outcome::NotMeasured, v.ours = "not measured (a summary without this column)";
+            continue;
+          }
+          const std::optional<double> mean = adaptation->number(i, mean_column);
+          if (!mean) continue;
+          v.ours = fmt::format("{} %", fixed(*mean, 1));
+          if (adaptation->has(runs_column)) {
+            grade_sample(v, number_list(adaptation->text(i, runs_column)), mean_of, grade);
+          } else {
+            v.outcome = grade(*mean);  // a summary from before the per-run columns: the mean alone
+          }
+          if (k == 1 && !by_velocity && adaptation->has("generation_reaching_100")) {
+            const std::string reached = adaptation->text(i, "generation_reaching_100");
+            v.ours += fmt::format("; the mean reaches 100 %: {}",
+                                  reached == "not reached" ? reached : "generation " + reached);
+          }
+        }
+      }
+      out.push_back(v);
+    }
   }
   return out;
+}
+
+namespace {
+
+std::string tally(const std::vector<Verdict>& verdicts, Test test) {
+  std::map<Outcome, int> counts;
+  int rows = 0;
+  for (const Verdict& v : verdicts)
+    if (v.test == test) ++counts[v.outcome], ++rows;
+  std::vector<std::string> parts;
+  for (const Outcome o : {Outcome::Reproduced, Outcome::Partly, Outcome::Inconclusive, Outcome::Not,
+                          Outcome::NotMeasured, Outcome::NotRun})
+    if (counts[o] > 0) parts.push_back(fmt::format("{} {}", counts[o], outcome_name(o)));
+  return fmt::format("{} rows: {}", rows, fmt::join(parts, ", "));
+}
+
+// The figure of the first row of `section` whose claim starts with `claim_start` and is of `test`.
+std::string figure_of(const std::vector<Verdict>& verdicts, const std::string& section, Test test,
+                      const std::string& claim_start = "") {
+  for (const Verdict& v : verdicts)
+    if (v.section == section && v.test == test && v.claim.starts_with(claim_start))
+      return v.ours.empty() ? "not run yet" : v.ours;
+  return "not run yet";
+}
+
+}  // namespace
+
+Figure verdict_figure(const Verdict& v) {
+  return {fmt::format("{} ({})", v.section, v.test == Test::Seed ? "the seed's test" : "our test"),
+          v.ours.empty() ? "n/a" : v.ours, v.claim,
+          fmt::format("{}; n = {}, 95 % interval {} ({})", outcome_name(v.outcome), v.n,
+                      v.interval ? v.interval_text() : "none", v.rule)};
+}
+
+std::vector<std::string> paper_answer(const std::vector<Verdict>& verdicts) {
+  std::vector<std::string> recovery;
+  for (const Verdict& v : verdicts)
+    if (v.section == "3.3 adaptation" && v.test == Test::Seed) recovery.push_back(v.ours.empty() ? "?" : v.ours);
+  return {
+      fmt::format("By the seed's own tests ({}); by ours ({}).", tally(verdicts, Test::Seed),
+                  tally(verdicts, Test::Ours)),
+      fmt::format("Runs that sidewind by the seed's definition (heading): {}; that are a sideways wave, our "
+                  "stricter class: {}.",
+                  figure_of(verdicts, "3.1 sidewinding", Test::Seed, "sidewinding"),
+                  figure_of(verdicts, "3.1 sidewinding", Test::Ours, "the same")),
+      fmt::format("The seed's \"rolling helix\", measured from the recordings: {} of the sidewinding bests are "
+                  "helices.",
+                  figure_of(verdicts, "3.1 sidewinding", Test::Seed, "\"the shape")),
+      fmt::format("Velocity kept among obstacles: {} over every best-of-run gait, {} over the sidewinding ones "
+                  "(the seed: 60-80 %).",
+                  figure_of(verdicts, "3.2 robustness", Test::Seed), figure_of(verdicts, "3.2 robustness", Test::Ours)),
+      fmt::format("Recovery from 1 / 2 / 4 / 8 damaged segments by the seed's measure: {} (the seed: 100 / 94 / 77 / "
+                  "64 %).",
+                  fmt::join(recovery, " / ")),
+  };
 }
 
 }  // namespace snakebot::experiment

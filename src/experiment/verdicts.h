@@ -1,16 +1,26 @@
 #pragma once
-// For each claim of the seed's Section 3, a plain verdict — reproduced, partly, or not — computed from an
-// `experiment paper` directory (each section's summary.json, written from its runs' files). The rules are
-// ours (the seed states its claims in words or single numbers); each verdict carries its rule, and
-// docs/RESULTS.md lists them.
+// For each claim of the seed's Section 3, a plain verdict computed from an `experiment paper` directory (each
+// section's summary.json, written from its runs' files). The thresholds are ours (the seed states its claims
+// in words or single numbers); each verdict carries its rule, its n and the 95 % interval of its figure, and
+// where our test of a claim differs from the seed's own, both get a row (docs/EXPERIMENTS.md "Verdicts").
+// The one grading rule: both ends of the interval are graded by the claim's thresholds; if they agree that is
+// the verdict, otherwise it is "inconclusive" (the figure's uncertainty spans two grades).
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/statistics.h"
+#include "experiment/summary.h"
+
 namespace snakebot::experiment {
 
-enum class Outcome { Reproduced, Partly, Not, NotRun };
-const char* outcome_name(Outcome o);  // "reproduced", "partly", "not reproduced", "not run yet"
+enum class Outcome { Reproduced, Partly, Not, Inconclusive, NotMeasured, NotRun };
+// "reproduced", "partly", "not reproduced", "inconclusive", "not measured", "not run yet"
+const char* outcome_name(Outcome o);
+
+// Whose test a verdict row applies: the seed's own words taken literally, or ours (stricter or quantified).
+enum class Test { Seed, Ours };
+const char* test_name(Test t);  // "the seed's", "ours"
 
 struct Verdict {
   std::string section;  // the paper's section: "3.1 sidewinding"
@@ -18,12 +28,23 @@ struct Verdict {
   std::string ours;     // our figure, as measured
   std::string rule;     // how ours is graded (our rule)
   Outcome outcome = Outcome::NotRun;
+  Test test = Test::Ours;
+  int n = 0;                          // runs or gaits the figure is over
+  std::optional<Interval> interval;   // 95 %: exact binomial for a count, bootstrap over runs otherwise
+  int decimals = 2;                   // of the interval's ends, as the figure is written
+  std::string interval_text() const;  // "0.56 .. 1.00", or "" when there is none
 };
 
 // A value graded against two thresholds: >= reproduced_at is Reproduced, >= partly_at Partly, else Not.
 Outcome grade_at_least(double value, double reproduced_at, double partly_at);
 // A value that should be small: <= reproduced_at Reproduced, <= partly_at Partly, else Not.
 Outcome grade_at_most(double value, double reproduced_at, double partly_at);
+// The one rule: `grade` of both ends of `interval`; the same grade, or Inconclusive.
+template <class Grade>
+Outcome grade_interval(const Interval& interval, Grade grade) {
+  const Outcome low = grade(interval.low), high = grade(interval.high);
+  return low == high ? low : Outcome::Inconclusive;
+}
 
 // The drop of the seed's Fig. 6c: over the runs whose best left the tunnel through its end (those with a
 // velocity after it; tasks/tunnel.h), their mean velocity after over their mean velocity inside. nullopt if
@@ -40,5 +61,12 @@ const std::vector<std::string>& paper_sections();
 // Every claim's verdict for the paper directory `dir`; a claim whose sections are not finished (no
 // summary.json) is NotRun. Throws snakebot::UserError for a summary.json that is not one.
 std::vector<Verdict> paper_verdicts(const std::string& dir);
+
+// A verdict as a row of the paper's summary (its one writer, experiment/paper.cpp, and the test that reads it).
+Figure verdict_figure(const Verdict& v);
+
+// The answer in five lines, from the verdicts: the tally by the seed's tests and by ours, then sidewinding,
+// robustness and recovery. paper.html, the paper summary and the README's top show these very lines.
+std::vector<std::string> paper_answer(const std::vector<Verdict>& verdicts);
 
 }  // namespace snakebot::experiment

@@ -34,10 +34,17 @@ await check('every section of the seed\'s Section 3 is on the page, in the paper
   for (const n of ['3.1', '3.2', '3.3']) assert.ok(headings.some((h) => h.startsWith(n)), `no ${n} heading`);
 });
 
+await check('the page opens with the answer in five lines, before the verdicts', async () => {
+  assert.equal(await page.locator('#answer ul.answer li').count(), 5);
+  const order = await page.$$eval('section', (s) => s.map((e) => e.id));
+  assert.ok(order.indexOf('answer') < order.indexOf('verdicts'), order.join(' '));
+});
+
 await check('the verdict table has every claim graded (none pending after a finished run)', async () => {
   const outcomes = await page.$$eval('#verdicts tr.verdict', (r) => r.map((e) => e.dataset.outcome));
-  assert.equal(outcomes.length, 11);
-  for (const o of outcomes) assert.ok(['reproduced', 'partly', 'not reproduced'].includes(o), o);
+  assert.equal(outcomes.length, 18);
+  for (const o of outcomes)
+    assert.ok(['reproduced', 'partly', 'not reproduced', 'inconclusive', 'not measured'].includes(o), o);
   assert.equal(await page.locator('p.pending').count(), 0);
 });
 

@@ -131,11 +131,32 @@ TEST_F(ExperimentCli, TheSameCommandKeepsFinishedRunsAndAnotherIsRefused) {
   // Same figures (the wall-time row is the sum of the runs' own times, also unchanged).
   EXPECT_EQ(slurp(sidewinding_ / "summary.csv"), summary);
 
-  const auto other = run_snakebot("experiment sidewinding --runs 3 --seed 3 --grid-levels 1 --out '" +
+  const auto other = run_snakebot("experiment sidewinding --runs 2 --seed 5 --grid-levels 1 --out '" +
                                   sidewinding_.string() + "' " + kTiny);
   EXPECT_EQ(other.status, 2);
   EXPECT_NE(other.err.find("other settings"), std::string::npos) << other.err;
   EXPECT_EQ(std::count(other.err.begin(), other.err.end(), '\n'), 1) << other.err;
+  const auto fewer = run_snakebot("experiment sidewinding --runs 1 --seed 3 --grid-levels 1 --out '" +
+                                  sidewinding_.string() + "' " + kTiny);
+  EXPECT_EQ(fewer.status, 2) << fewer.err;  // fewer runs would leave a finished run out of the summary
+}
+
+// More runs of the same experiment continue it, as the seed's ten forward runs after a campaign's four: the
+// finished runs are kept as they are and the new ones get the next seeds.
+TEST_F(ExperimentCli, MoreRunsOfTheSameExperimentAddToItsFinishedOnes) {
+  ASSERT_EQ(first_.status, 0) << first_.err;
+  const fs::path copy = scratch_->path() / "more";
+  fs::copy(sidewinding_, copy, fs::copy_options::recursive);
+  const auto history = slurp(copy / "runs/run_02/history.csv");
+  const auto time = fs::last_write_time(copy / "runs/run_02/history.csv");
+  const auto more =
+      run_snakebot("experiment sidewinding --runs 3 --seed 3 --grid-levels 1 --out '" + copy.string() + "' " + kTiny);
+  ASSERT_EQ(more.status, 0) << more.err;
+  EXPECT_EQ(fs::last_write_time(copy / "runs/run_02/history.csv"), time);
+  EXPECT_EQ(slurp(copy / "runs/run_02/history.csv"), history);
+  ASSERT_TRUE(fs::exists(copy / "runs/run_03/best.xml"));
+  EXPECT_EQ(read_csv(copy / "runs.csv").size(), 4u);  // a header and three runs
+  EXPECT_EQ(nlohmann::json::parse(slurp(copy / "experiment.json")).at("runs"), 3);
 }
 
 // A directory made by a version without some config key (its experiment.json lacks the line) is continued

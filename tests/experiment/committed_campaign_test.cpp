@@ -74,11 +74,24 @@ TEST(CommittedCampaignVerdicts, AreWhatTheSectionsFilesGiveNow) {
     const experiment::Verdict& v = verdicts[i];
     SCOPED_TRACE(fmt::format("{}: {}", v.section, v.claim));
     EXPECT_NE(v.outcome, experiment::Outcome::NotRun);  // the campaign is finished
-    EXPECT_EQ(printed[i].at("name").get<std::string>(), v.section);
-    EXPECT_EQ(printed[i].at("ours").get<std::string>(), v.ours);
-    EXPECT_EQ(printed[i].at("note").get<std::string>(),
-              fmt::format("{} ({})", experiment::outcome_name(v.outcome), v.rule));
+    const experiment::Figure row = experiment::verdict_figure(v);
+    EXPECT_EQ(printed[i].at("name").get<std::string>(), row.name);
+    EXPECT_EQ(printed[i].at("ours").get<std::string>(), row.ours);
+    EXPECT_EQ(printed[i].at("note").get<std::string>(), row.note);
   }
+}
+
+// The README opens with the answer in five lines; they are the ones the campaign's files give now.
+TEST(CommittedCampaignVerdicts, TheReadmesAnswerIsTheOneItsFilesGiveNow) {
+  const std::string readme = read_file((fs::path(SNAKEBOT_SOURCE_DIR) / "README.md").string());
+  const std::string open = "<!-- answer: results/full -->\n", close = "<!-- /answer -->";
+  const auto from = readme.find(open), to = readme.find(close);
+  ASSERT_NE(from, std::string::npos);
+  ASSERT_NE(to, std::string::npos);
+  std::string expected;
+  for (const std::string& line : experiment::paper_answer(experiment::paper_verdicts(kCampaign.string())))
+    expected += "- " + line + "\n";
+  EXPECT_EQ(readme.substr(from + open.size(), to - from - open.size()), expected);
 }
 
 TEST(CommittedCampaignVerdicts, ThePageIsTheOneItsFilesGiveNow) {

@@ -126,9 +126,14 @@ TEST_F(PaperCli, RunsEverySectionAndWritesThePageWithVerdictsRecomputedFromTheRu
   };
   EXPECT_EQ(find("3.1 forward").ours, fmt::format("{} / {} = {}", experiment::fixed(forward), experiment::fixed(side),
                                                   experiment::fixed(forward / side, 2)));
-  EXPECT_EQ(find("3.1 forward").outcome, forward / side <= 0.5 ? Outcome::Reproduced
-                                         : forward / side < 1  ? Outcome::Partly
-                                                               : Outcome::Not);
+  // Graded by the one rule, on an interval that holds the figure.
+  const experiment::Verdict& fwd = find("3.1 forward");
+  ASSERT_TRUE(fwd.interval.has_value());
+  EXPECT_LE(fwd.interval->low, forward / side + 1e-12);
+  EXPECT_GE(fwd.interval->high, forward / side - 1e-12);
+  EXPECT_EQ(fwd.outcome, experiment::grade_interval(*fwd.interval, [](double r) {
+              return r <= 0.5 ? Outcome::Reproduced : r < 1 ? Outcome::Partly : Outcome::Not;
+            }));
   EXPECT_EQ(find("3.1 head").ours, fmt::format("{} diameters", experiment::fixed(head)));
   // Robustness: the mean over the gaits of robustness.csv's mean_pct.
   std::istringstream csv(slurp(whole_ / "robustness/robustness.csv"));
@@ -246,7 +251,9 @@ TEST(PaperVerdicts, GradesAndAnEmptyDirectory) {
   EXPECT_EQ(experiment::grade_at_most(1.1, 0.5, 1), Outcome::Not);
   const test::ScratchDir empty("paper_empty");
   const auto verdicts = experiment::paper_verdicts(empty.path().string());
-  ASSERT_EQ(verdicts.size(), 11u);  // 2 sidewinding, forward, 2 tunnel, head, robustness, 4 adaptation
+  // 4 sidewinding (the seed's definition, ours, the helix, the loop), forward, 2 tunnel, head, 2 robustness, and
+  // the seed's and our adaptation row for each of 4 damage levels.
+  ASSERT_EQ(verdicts.size(), 18u);
   for (const auto& v : verdicts) EXPECT_EQ(v.outcome, Outcome::NotRun) << v.claim;
 }
 
@@ -297,22 +304,96 @@ TEST(PaperVerdicts, EachRuleOnSummariesWrittenForIt) {
          {"damaged_joints", "recovery_final_pct", "generation_reaching_100"},
          {{"1", "95", "12"}, {"2", "40", "not reached"}, {"4", "77", "not reached"}, {"8", "10", "not reached"}}});
   const auto v = experiment::paper_verdicts(dir.path().string());
-  ASSERT_EQ(v.size(), 11u);
-  EXPECT_EQ(v[0].ours, "9/10");
-  EXPECT_EQ(v[0].outcome, Outcome::Reproduced);
-  EXPECT_EQ(v[1].outcome, Outcome::Reproduced);  // loop 0.7
-  EXPECT_EQ(v[2].outcome, Outcome::Reproduced);  // forward / sidewinding 0.5
-  EXPECT_EQ(v[3].outcome, Outcome::Reproduced);  // tunnel 50 > 40 and 50 / 80 >= 0.5
-  EXPECT_EQ(v[4].ours, "1 of 3 left through its end; after / inside = 0.25");
-  EXPECT_EQ(v[4].outcome, Outcome::Reproduced);
-  EXPECT_EQ(v[5].outcome, Outcome::Partly);  // 2.0 diameters
-  EXPECT_EQ(v[6].ours, "65.0 %");            // n/a skipped
+  ASSERT_EQ(v.size(), 18u);
+  // Counts: the exact binomial interval of 10/10 (0.69 .. 1) spans partly and reproduced, so does 9/10's.
+  EXPECT_EQ(v[0].test, experiment::Test::Seed);
+  EXPECT_EQ(v[0].ours, "10/10");
+  EXPECT_EQ(v[0].n, 10);
+  EXPECT_EQ(v[0].interval_text(), "0.69 .. 1.00");
+  EXPECT_EQ(v[0].outcome, Outcome::Inconclusive);
+  EXPECT_EQ(v[1].test, experiment::Test::Ours);
+  EXPECT_EQ(v[1].ours, "9/10");
+  EXPECT_EQ(v[1].outcome, Outcome::Inconclusive);
+  EXPECT_EQ(v[2].outcome, Outcome::NotMeasured);    // a summary without gait shapes
+  EXPECT_EQ(v[3].outcome, Outcome::Reproduced);     // loop 0.7 in every run: the interval is 0.7 .. 0.7
+  EXPECT_EQ(v[4].interval_text(), "0.38 .. 0.62");  // forward {30, 50} over sidewinding 80
+  EXPECT_EQ(v[4].outcome, Outcome::Inconclusive);
+  // Tunnel {50, 50, 50} over forward {30, 50}: the resample of forward {50, 50} gives 1, so "superior" is
+  // undecided.
+  EXPECT_EQ(v[5].outcome, Outcome::Inconclusive);
+  EXPECT_EQ(v[6].ours, "1 of 3 left through its end; after / inside = 0.25");
   EXPECT_EQ(v[6].outcome, Outcome::Reproduced);
-  EXPECT_EQ(v[7].outcome, Outcome::Reproduced);
-  EXPECT_EQ(v[7].ours, "95.0 %; the mean reaches 100 %: generation 12");
-  EXPECT_EQ(v[8].outcome, Outcome::Not);  // 40 < 47
-  EXPECT_EQ(v[9].outcome, Outcome::Reproduced);
-  EXPECT_EQ(v[10].outcome, Outcome::Not);
+  EXPECT_EQ(v[7].outcome, Outcome::Partly);  // 2.0 diameters
+  EXPECT_EQ(v[8].ours, "65.0 %");            // n/a skipped
+  EXPECT_EQ(v[8].n, 2);
+  EXPECT_EQ(v[8].interval_text(), "50.0 .. 80.0");
+  EXPECT_EQ(v[8].outcome, Outcome::Inconclusive);
+  EXPECT_EQ(v[9].test, experiment::Test::Ours);
+  EXPECT_EQ(v[9].ours, "65.0 %");  // both gaits sidewind
+  // Adaptation: a summary without velocities has no seed's row; ours grades the mean alone (no per-run column).
+  EXPECT_EQ(v[10].outcome, Outcome::NotMeasured);
+  EXPECT_EQ(v[11].ours, "95.0 %; the mean reaches 100 %: generation 12");
+  EXPECT_EQ(v[11].outcome, Outcome::Reproduced);
+  EXPECT_EQ(v[13].outcome, Outcome::Not);  // 40 < 47
+  EXPECT_EQ(v[15].outcome, Outcome::Reproduced);
+  EXPECT_EQ(v[17].outcome, Outcome::Not);
+}
+
+// Where our test differs from the seed's, the two rows differ as their tests do: a gait that does not sidewind
+// is in the seed's robustness sample and not in ours; the helix row counts measured helices among the
+// sidewinders; adaptation's per-run recoveries give its interval; the five-line answer repeats the rows.
+TEST(PaperVerdicts, TheSeedsRowsAndOursDifferWhereTheirTestsDo) {
+  const test::ScratchDir dir("paper_two_tests");
+  const auto write = [&](const std::string& section, experiment::Table t) {
+    experiment::Summary s(section);
+    s.table(std::move(t));
+    fs::create_directories(dir.path() / section);
+    s.write((dir.path() / section).string());
+  };
+  write("sidewinding", {"runs",
+                        "",
+                        {"run", "best_fitness", "sidewinding", "joint_spread_rad", "fitness_fine_step", "cs_loop_ratio",
+                         "gait_class", "body_shape"},
+                        {{"runs/run_01", "80", "yes", "0.0", "30", "0.2", "rolling helix", "helix"},
+                         {"runs/run_02", "60", "yes", "0.4", "50", "0.3", "static-contact wave", "wave"},
+                         {"runs/run_03", "40", "no", "0.4", "40", "0.4", "sliding wave", "wave"}}});
+  write("robustness",
+        {"robustness", "", {"gait", "mean_pct"}, {{"run_01", "10"}, {"run_02", "20"}, {"run_03", "170"}}});
+  write("adaptation", {"adaptation",
+                       "",
+                       {"damaged_joints", "recovery_final_pct", "generation_reaching_100",
+                        "velocity_recovery_final_pct", "recovery_runs", "velocity_recovery_runs"},
+                       {{"1", "50", "not reached", "100", "40 60 50 50", "100 110 90 100"},
+                        {"2", "50", "not reached", "20", "50 50 50 50", "0 10 30 40"},
+                        {"4", "50", "not reached", "50", "50 50 50 50", "50 50 50 50"},
+                        {"8", "50", "not reached", "50", "50 50 50 50", "50 50 50 50"}}});
+  const auto v = experiment::paper_verdicts(dir.path().string());
+  ASSERT_EQ(v.size(), 18u);
+  EXPECT_EQ(v[0].ours, "2/3 (measured: 1 rolling helix, 1 static-contact wave)");
+  EXPECT_EQ(v[1].ours, "1/3");  // run 1 is commanded in unison and loses more than half at the fine step
+  EXPECT_EQ(v[2].ours, "1/2");  // of the two sidewinders, one is a helix
+  EXPECT_EQ(v[2].n, 2);
+  EXPECT_EQ(v[8].ours, "66.7 %");  // the seed's sample: every gait
+  EXPECT_EQ(v[9].ours, "15.0 %");  // ours: run_03 does not sidewind
+  EXPECT_EQ(v[9].n, 2);
+  EXPECT_EQ(v[9].outcome, Outcome::Not);  // 10 .. 20 is below 30 at both ends
+  EXPECT_EQ(v[10].ours, "100.0 %");
+  EXPECT_EQ(v[10].n, 4);
+  EXPECT_EQ(v[10].outcome, Outcome::Reproduced);  // the interval of {100, 110, 90, 100} is above 90
+  EXPECT_EQ(v[12].outcome, Outcome::Not);         // {0, 10, 30, 40}: both ends of its interval below 47
+  const auto answer = experiment::paper_answer(v);
+  ASSERT_EQ(answer.size(), 5u);
+  EXPECT_NE(answer[1].find("2/3"), std::string::npos);
+  EXPECT_NE(answer[3].find("66.7 %"), std::string::npos);
+  EXPECT_NE(answer[4].find("100.0 % / 20.0 % / 50.0 % / 50.0 %"), std::string::npos);
+}
+
+TEST(PaperVerdicts, AnIntervalGradedTwoWaysIsInconclusive) {
+  const auto grade = [](double x) { return experiment::grade_at_least(x, 60, 30); };
+  EXPECT_EQ(experiment::grade_interval({61, 90}, grade), Outcome::Reproduced);
+  EXPECT_EQ(experiment::grade_interval({31, 59}, grade), Outcome::Partly);
+  EXPECT_EQ(experiment::grade_interval({1, 29}, grade), Outcome::Not);
+  EXPECT_EQ(experiment::grade_interval({29, 61}, grade), Outcome::Inconclusive);
 }
 
 // A summary's number that is not one (here "12abc", which std::stod read as 12) is one line naming the file,
