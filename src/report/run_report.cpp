@@ -3,11 +3,15 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <map>
+#include <optional>
 
 #include "core/config.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "core/parse_number.h"
 #include "gp/genome_xml.h"
 #include "report/convergence.h"
 #include "report/figures.h"
@@ -31,12 +35,24 @@ std::string figure(const std::string& id, const std::string& svg, const std::str
                      html::escape(caption));
 }
 
+// A history.csv cell as the rest of the page shows such a number: fitness with 2 decimals (as the best
+// result's table), headings with 1, sizes and seconds with 1; counts as written. The file keeps every
+// digit (17 significant for a double) for the programs that read it; a reader needs these.
+std::string shown_cell(const std::string& column, const std::string& text) {
+  const std::optional<double> value = parse_double(text);
+  if (!value || !std::isfinite(*value) || text.find_first_of(".eE") == std::string::npos) return text;
+  static const std::map<std::string, int> kDecimals = {
+      {"best", 2}, {"mean", 2}, {"median", 2}, {"worst", 2}, {"mean_size", 1}, {"best_heading_deg", 1}, {"seconds", 1}};
+  const auto it = kDecimals.find(column);
+  return it != kDecimals.end() ? fmt::format("{:.{}f}", *value, it->second) : fmt::format("{:.4g}", *value);
+}
+
 // The last generation's row, every column.
 std::string last_generation_table(const History& h) {
   std::string rows;
   for (std::size_t c = 0; c < h.columns.size(); ++c)
     rows += fmt::format("<tr><th>{}</th><td class=\"num\">{}</td></tr>\n", html::escape(h.columns[c]),
-                        html::escape(h.rows.back()[c]));
+                        html::escape(shown_cell(h.columns[c], h.rows.back()[c])));
   return "<table class=\"facts\" id=\"last-generation\">\n<caption>The last generation (history.csv)</caption>\n" +
          rows + "</table>\n";
 }

@@ -1,6 +1,6 @@
 // Tests for cli/cmd_report.cpp, report/run_report.cpp.
-// `snakebot report RUN_DIR` writes convergence.svg, replay/ and report.html, or exits 2 and writes nothing
-// for an incomplete run directory.
+// `snakebot report RUN_DIR` writes convergence.svg, replay/ and report.html (its numbers rounded as a
+// reader needs them), or exits 2 and writes nothing for an incomplete run directory.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -51,6 +51,35 @@ TEST(ReportRunCli, WritesTheConvergenceTheReplayAndThePage) {
   // The best gait is replayed under the run's own config (60 steps, not the default 180).
   const nlohmann::json rec = nlohmann::json::parse(test::slurp(run / "replay" / "recording.json"));
   EXPECT_EQ(rec.at("frames").size(), 61u);
+}
+
+TEST(ReportRunCli, TheLastGenerationTableShowsTheDigitsAReaderNeeds) {
+  ScratchDir dir("run_report_digits");
+  const fs::path run = dir.path() / "run";
+  make_run(run,
+           "generation,best,mean,median,worst,best_size,mean_size,evaluations,cache_hits,best_valid,best_heading_deg,"
+           "seconds,ratio\n"
+           "0,0.05,0.01,0.01,0,20,20,8,0,1,80,0.1,0.5\n"
+           "1,0.10411903904123944,0.051234,0.04,3.6639343414265642e-06,31,27.125,8,0,1,84.31234567,0.123456,"
+           "0.333333333333\n");
+  const test::CliRun r = test::run_snakebot("report '" + run.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string page = test::slurp(run / "report.html");
+  const std::string table = page.substr(page.find("id=\"last-generation\""));
+  for (const auto& [column, shown] : std::vector<std::pair<std::string, std::string>>{{"generation", "1"},
+                                                                                      {"best", "0.10"},
+                                                                                      {"mean", "0.05"},
+                                                                                      {"worst", "0.00"},
+                                                                                      {"best_size", "31"},
+                                                                                      {"mean_size", "27.1"},
+                                                                                      {"evaluations", "8"},
+                                                                                      {"best_heading_deg", "84.3"},
+                                                                                      {"seconds", "0.1"},
+                                                                                      {"ratio", "0.3333"}})
+    EXPECT_NE(table.find("<tr><th>" + column + "</th><td class=\"num\">" + shown + "</td></tr>"), std::string::npos)
+        << column;
+  EXPECT_EQ(table.find("0.10411903904123944"), std::string::npos);
+  EXPECT_EQ(table.find("e-06"), std::string::npos);
 }
 
 TEST(ReportRunCli, AnIncompleteRunDirectoryExitsTwoAndWritesNothing) {
