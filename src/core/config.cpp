@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <set>
 #include <sstream>
@@ -307,7 +308,21 @@ void check_engine_keys(const Config& c, const Sources& sources) {
   }
 }
 
-void check_consistency(const Config& c, const std::string& where, const Sources& sources) {
+// Where the values of `keys` came from, for an error about how they relate: each source that set one of
+// them ("--set gp.population=4", a file, a flag), once, in the order of `keys`; default.toml only when
+// nothing else did. Not the last source given, which need not be about these keys at all.
+std::string origins(const Sources& sources, std::initializer_list<const char*> keys) {
+  std::vector<std::string> from;
+  for (const char* key : keys) {
+    const auto it = sources.find(key);
+    if (it != sources.end() && it->second != "default.toml" &&
+        std::find(from.begin(), from.end(), it->second) == from.end())
+      from.push_back(it->second);
+  }
+  return from.empty() ? std::string("default.toml") : fmt::format("{}", fmt::join(from, ", "));
+}
+
+void check_consistency(const Config& c, const Sources& sources) {
   check_engine_keys(c, sources);
   // MuJoCo silently stiffens no constraint beyond a time constant of two steps (its "refsafe"): a shorter
   // one would not be the contact asked for.
@@ -332,28 +347,34 @@ void check_consistency(const Config& c, const std::string& where, const Sources&
     }
   }
   if (c.mujoco.solimp_dmin > c.mujoco.solimp_dmax)
-    throw UserError(fmt::format("{}: mujoco.solimp_dmin ({}) exceeds mujoco.solimp_dmax ({})", where,
-                                c.mujoco.solimp_dmin, c.mujoco.solimp_dmax));
+    throw UserError(fmt::format("{}: mujoco.solimp_dmin ({}) exceeds mujoco.solimp_dmax ({})",
+                                origins(sources, {"mujoco.solimp_dmin", "mujoco.solimp_dmax"}), c.mujoco.solimp_dmin,
+                                c.mujoco.solimp_dmax));
   if (c.gp.init_min_depth > c.gp.init_max_depth)
-    throw UserError(fmt::format("{}: gp.init_min_depth ({}) exceeds gp.init_max_depth ({})", where, c.gp.init_min_depth,
+    throw UserError(fmt::format("{}: gp.init_min_depth ({}) exceeds gp.init_max_depth ({})",
+                                origins(sources, {"gp.init_min_depth", "gp.init_max_depth"}), c.gp.init_min_depth,
                                 c.gp.init_max_depth));
   if (c.gp.init_max_depth > c.gp.max_depth)
-    throw UserError(fmt::format("{}: gp.init_max_depth ({}) exceeds gp.max_depth ({})", where, c.gp.init_max_depth,
+    throw UserError(fmt::format("{}: gp.init_max_depth ({}) exceeds gp.max_depth ({})",
+                                origins(sources, {"gp.init_max_depth", "gp.max_depth"}), c.gp.init_max_depth,
                                 c.gp.max_depth));
   if (c.gp.elite >= c.gp.population)
-    throw UserError(
-        fmt::format("{}: gp.elite ({}) must be below gp.population ({})", where, c.gp.elite, c.gp.population));
+    throw UserError(fmt::format("{}: gp.elite ({}) must be below gp.population ({})",
+                                origins(sources, {"gp.elite", "gp.population"}), c.gp.elite, c.gp.population));
   if (c.gp.init_serpenoids > c.gp.population)
-    throw UserError(fmt::format("{}: gp.init_serpenoids ({}) exceeds gp.population ({})", where, c.gp.init_serpenoids,
+    throw UserError(fmt::format("{}: gp.init_serpenoids ({}) exceeds gp.population ({})",
+                                origins(sources, {"gp.init_serpenoids", "gp.population"}), c.gp.init_serpenoids,
                                 c.gp.population));
   const long long worst_nodes = 2LL * c.gp.population * c.gp.max_nodes;
   if (worst_nodes > kMaxPopulationNodes)
     throw UserError(
         fmt::format("{}: gp.population ({}) x gp.max_nodes ({}) x 2 expressions = {} nodes is above the "
                     "limit of {} (docs/HARDENING.md)",
-                    where, c.gp.population, c.gp.max_nodes, worst_nodes, kMaxPopulationNodes));
+                    origins(sources, {"gp.population", "gp.max_nodes"}), c.gp.population, c.gp.max_nodes, worst_nodes,
+                    kMaxPopulationNodes));
   if (c.world.rugged_min_diameters > c.world.rugged_max_diameters)
-    throw UserError(fmt::format("{}: world.rugged_min_diameters ({}) exceeds world.rugged_max_diameters ({})", where,
+    throw UserError(fmt::format("{}: world.rugged_min_diameters ({}) exceeds world.rugged_max_diameters ({})",
+                                origins(sources, {"world.rugged_min_diameters", "world.rugged_max_diameters"}),
                                 c.world.rugged_min_diameters, c.world.rugged_max_diameters));
   try {
     damaged_joints(c.damage.spec, c.body.segments - 1);
@@ -392,7 +413,6 @@ Config load_config_texts(const std::vector<ConfigText>& texts, const std::vector
   Config config;
   Sources sources;
   apply_table(config, parse_toml(embedded::default_config_toml, "default.toml"), "default.toml", sources);
-  std::string last_source = "default.toml";
   std::set<std::string> recorded;  // the `where` of every recorded text
   for (const auto& [where, text, is_recorded] : texts) {
     const toml::table table = parse_toml(text, where);
@@ -407,7 +427,6 @@ Config load_config_texts(const std::vector<ConfigText>& texts, const std::vector
     } else {
       apply_table(config, table, where, sources);
     }
-    last_source = where;
   }
   for (const auto& ov : overrides) {
     std::string where = fmt::format("--set {}", ov);
@@ -425,7 +444,6 @@ Config load_config_texts(const std::vector<ConfigText>& texts, const std::vector
     }
     f->set(config, *t.get("v"), where);
     sources[path] = where;
-    last_source = where;
   }
   for (const auto& flag : flags) {
     std::string where = fmt::format("{} {}", flag.flag, flag.value);
@@ -433,7 +451,6 @@ Config load_config_texts(const std::vector<ConfigText>& texts, const std::vector
     if (!f) throw std::logic_error("load_config: flag " + flag.flag + " names no config key " + flag.path);
     f->set(config, toml::value<std::string>(flag.value), where);
     sources[flag.path] = where;
-    last_source = where;
   }
   // A recorded text of one engine scored under the other (experiment transfer): its keys the final engine
   // does not read go back to their defaults instead of being refused.
@@ -443,7 +460,7 @@ Config load_config_texts(const std::vector<ConfigText>& texts, const std::vector
     f.set(config, *t.get("v"), "default.toml");
     sources[f.path] = "default.toml";
   }
-  check_consistency(config, last_source, sources);
+  check_consistency(config, sources);
   return config;
 }
 

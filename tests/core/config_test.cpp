@@ -80,6 +80,16 @@ TEST(Config, OutOfRangeAndWrongTypesAreErrors) {
   EXPECT_NE(error_of({}, {"gp.elite=500"}).find("must be below gp.population"), std::string::npos);
 }
 
+TEST(Config, AConstraintBetweenKeysNamesTheKeysAndWhatSetThemNotTheLastSet) {
+  EXPECT_EQ(error_of({}, {"gp.population=4", "gp.generations=0"}),
+            "--set gp.population=4: gp.elite (4) must be below gp.population (4)");
+  EXPECT_EQ(error_of({}, {"gp.elite=3", "gp.population=3", "trial.steps=20"}),
+            "--set gp.elite=3, --set gp.population=3: gp.elite (3) must be below gp.population (3)");
+  auto f = write_temp("snakebot_cfg_depths.toml", "[gp]\ninit_max_depth = 9\n");
+  EXPECT_EQ(error_of({f.string()}, {"gp.max_depth=8", "gp.seed=2"}),
+            f.string() + ", --set gp.max_depth=8: gp.init_max_depth (9) exceeds gp.max_depth (8)");
+}
+
 TEST(Config, BadTomlNamesFileAndLine) {
   auto f = write_temp("snakebot_cfg_bad.toml", "[gp]\npopulation = 20\nelite = = 3\n");
   std::string e = error_of({f.string()}, {});
