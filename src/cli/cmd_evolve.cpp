@@ -87,29 +87,38 @@ void run_evolve(const EvolveOptions& o) {
   }
 #endif
   if (!o.resume.empty()) check_resume_options(o);
-  gp::RunState state;
-  const gp::RunDirectory run = o.resume.empty() ? gp::RunDirectory::start(o.out.empty() ? default_out_dir() : o.out,
-                                                                          new_run_config(o), o.seed_genomes, state)
-                                                : gp::RunDirectory::resume(o.resume, state);
-  const Config& config = run.config();
-  const GpParams& gp = config.gp;
-  if (!o.quiet)
-    fmt::print(stderr, "evolve: {} {} at generation {}: population {}, generations up to {}, seed {}, {} threads\n",
-               o.resume.empty() ? "starting" : "resuming", run.dir(), state.generation, gp.population, gp.generations,
-               gp.seed, o.threads);
+  // The run directory, and with it the directory's lock (core/dir_lock.h), lives in this block only, so that
+  // a stopped run lets go of it (and removes its .lock) before std::exit, which runs no destructors.
+  bool finished = false;
+  std::string dir;
+  {
+    gp::RunState state;
+    const gp::RunDirectory run = o.resume.empty() ? gp::RunDirectory::start(o.out.empty() ? default_out_dir() : o.out,
+                                                                            new_run_config(o), o.seed_genomes, state)
+                                                  : gp::RunDirectory::resume(o.resume, state);
+    dir = run.dir();
+    const GpParams& gp = run.config().gp;
+    if (!o.quiet)
+      fmt::print(stderr, "evolve: {} {} at generation {}: population {}, generations up to {}, seed {}, {} threads\n",
+                 o.resume.empty() ? "starting" : "resuming", dir, state.generation, gp.population, gp.generations,
+                 gp.seed, o.threads);
 
-  const StopSignal stop;
-  const bool finished = experiment::evolve(
-      run, state,
-      {.threads = o.threads, .quiet = o.quiet, .label = "", .stop_requested = [&stop] { return stop.requested(); }});
+    const StopSignal stop;
+    finished = experiment::evolve(
+        run, state,
+        {.threads = o.threads, .quiet = o.quiet, .label = "", .stop_requested = [&stop] { return stop.requested(); }});
+    if (finished) {
+      fmt::print("{}\n", gp::summary_line(gp, state, dir));
+    } else {
+      fmt::print(stderr, "evolve: stopped after generation {}; continue with: snakebot evolve --resume {}\n",
+                 state.generation - 1, dir);
+    }
+  }
   if (!finished) {
-    fmt::print(stderr, "evolve: stopped after generation {}; continue with: snakebot evolve --resume {}\n",
-               state.generation - 1, run.dir());
     std::fflush(stdout);
     std::exit(kInterruptedStatus);
   }
-  fmt::print("{}\n", gp::summary_line(gp, state, run.dir()));
-  if (!o.quiet) fmt::print(stderr, "evolve: report in {}/report.html\n", run.dir());
+  if (!o.quiet) fmt::print(stderr, "evolve: report in {}/report.html\n", dir);
 }
 
 }  // namespace

@@ -5,10 +5,12 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <limits>
 #include <optional>
 #include <set>
 
+#include "core/dir_lock.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "dist/archipelago_directory.h"
@@ -252,9 +254,11 @@ void evolve_islands(const Config& config, const IslandSettings& settings, std::v
   record.islands = w.islands;
   record.settings = settings;
   std::optional<ArchipelagoDirectory> dir;
+  std::optional<DirLock> lock;  // rank 0 writes the whole archipelago directory: its lock covers it
   std::string error;
   if (w.rank == 0) {
     try {
+      lock.emplace(out);
       dir = ArchipelagoDirectory::create(out, config, record);
     } catch (const UserError& e) {
       error = e.what();
@@ -278,8 +282,10 @@ void resume_islands(const std::string& path, const IslandRun& run) {
   ArchipelagoRecord record;
   std::optional<ArchipelagoDirectory> dir;
   gp::RunState state;
+  std::optional<DirLock> lock;  // rank 0's, as for a new run; a directory that does not exist is not created
   std::string error;
   try {
+    if (w.rank == 0 && std::filesystem::is_directory(path)) lock.emplace(path);
     dir = ArchipelagoDirectory::open(path, record);
     if (record.islands != w.islands)
       throw UserError(fmt::format("{}: the run has {} islands; resume it with mpirun -np {}", path, record.islands,

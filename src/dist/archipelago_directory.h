@@ -9,9 +9,11 @@
 //   islands/island_R/checkpoint_S.json   island R's RunState (gp/checkpoint.h), S = generations done % 2
 //   archipelago.json                     the commit record: settings, generations done, which checkpoint
 //                                        slot is complete, combined history, migration records
-// Only rank 0 writes, every file atomically, archipelago.json last. The island checkpoints alternate
-// between two slots, so when a job dies while writing generation g's, the slot archipelago.json names
-// still holds generation g-1 of every island, and --resume restarts all of them from the same point.
+// Only rank 0 writes, every file atomically, archipelago.json last; it holds the directory's lock
+// (core/dir_lock.h, taken in dist/archipelago.cpp) from before create() or open() to the end of the job.
+// The island checkpoints alternate between two slots, so when a job dies while writing generation g's,
+// the slot archipelago.json names still holds generation g-1 of every island, and --resume restarts all
+// of them from the same point.
 #include <optional>
 #include <string>
 #include <vector>

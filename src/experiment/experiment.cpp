@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "core/dir_lock.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "core/maximize.h"
@@ -77,6 +78,23 @@ Config experiment_config(const Experiment& e, const ExperimentOptions& o) {
   return load_config(o.config_files, overrides, o.scenario);
 }
 
+// Whether every entry of `dir` is one of `adopts` or the lock file (core/dir_lock.h), which says nothing
+// about what a directory holds; an empty directory does.
+bool holds_only(const std::string& dir, const std::vector<std::string>& adopts) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (!is_lock_file(name) && std::find(adopts.begin(), adopts.end(), name) == adopts.end()) return false;
+  }
+  return !ec;
+}
+
+// An existing --out that is neither this kind of experiment's directory nor one it adopts is refused.
+void refuse_foreign(const ExperimentOptions& o, const std::vector<std::string>& adopts) {
+  if (fs::exists(o.out + "/experiment.json") || !fs::exists(o.out) || holds_only(o.out, adopts)) return;
+  throw UserError(fmt::format("--out {}: exists and is not an experiment directory; choose another --out", o.out));
+}
+
 // DIR/experiment.json says what the directory holds; running the same experiment again continues it
 // (finished runs are kept), anything else is refused.
 void claim_directory(const ExperimentOptions& o, const Config& config, const std::vector<std::string>& adopts) {
@@ -119,13 +137,7 @@ void claim_directory(const ExperimentOptions& o, const Config& config, const std
                       o.out, saved.value("experiment", std::string("an"))));
     return;
   }
-  const auto adoptable = [&] {
-    for (const auto& entry : fs::directory_iterator(o.out, ec))
-      if (std::find(adopts.begin(), adopts.end(), entry.path().filename().string()) == adopts.end()) return false;
-    return !ec;
-  };
-  if (fs::exists(o.out) && !fs::is_empty(o.out, ec) && !adoptable())
-    throw UserError(fmt::format("--out {}: exists and is not an experiment directory; choose another --out", o.out));
+  refuse_foreign(o, adopts);
   fs::create_directories(o.out, ec);
   if (ec) throw UserError(fmt::format("--out {}: cannot create: {}", o.out, ec.message()));
   write_file_atomically(path, settings.dump(2) + "\n");
@@ -208,6 +220,11 @@ void run_experiment(const ExperimentOptions& o) {
   const Experiment& e = experiment_named(o.name);
   check_options(e, o);
   const Config config = experiment_config(e, o);
+  // One writer per directory (core/dir_lock.h): held until the summary is written. A foreign directory is
+  // refused before the lock would put its file there. A section of `paper` locks its own directory inside
+  // the paper's, and each GP run its run directory.
+  refuse_foreign(o, e.adopts);
+  const DirLock lock(o.out);
   claim_directory(o, config, e.adopts);
   if (!o.quiet) fmt::print(stderr, "experiment {}: in {}\n", o.name, o.out);
   // A section with runs is complete once all of them finished (its summary is written only then, and a

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "core/dir_lock.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "experiment/evolve_run.h"
@@ -43,6 +44,8 @@ void write_report_if_missing(const std::string& dir) {
 // written now: a run finished by an older version, or killed between the two). If it was stopped while
 // writing its report, or its report is not kept (a campaign in git), the report is written now.
 bool finished(const std::string& dir) {
+  if (!fs::is_directory(dir)) return false;
+  const DirLock lock(dir);  // what follows may write into the run (core/dir_lock.h)
   if (!gp::read_stopped_record(dir)) {
     const std::string checkpoint = dir + "/checkpoint.json";
     if (!fs::exists(checkpoint)) return false;

@@ -44,10 +44,11 @@ void kill_before_checkpoint_if_requested(int generation) {
 
 }  // namespace
 
-RunDirectory::RunDirectory(std::string dir, Config config) : dir_(std::move(dir)), config_(std::move(config)) {}
+RunDirectory::RunDirectory(std::string dir, Config config, std::shared_ptr<const DirLock> lock)
+    : dir_(std::move(dir)), config_(std::move(config)), lock_(std::move(lock)) {}
 
 RunDirectory RunDirectory::create(const std::string& dir, const Config& config) {
-  RunDirectory run(dir, config);
+  RunDirectory run(dir, config, std::make_shared<const DirLock>(dir));  // before anything is looked at or written
   if (fs::exists(run.path(kCheckpoint)))
     throw UserError(
         fmt::format("{}: already holds a run (checkpoint.json); continue it with --resume {} or "
@@ -71,6 +72,9 @@ RunDirectory RunDirectory::start(const std::string& dir, const Config& config, c
 
 RunDirectory RunDirectory::resume(const std::string& dir, RunState& state) {
   const std::string checkpoint_path = dir + "/" + kCheckpoint;
+  // Locked before anything is read or removed; a directory that does not exist is not created.
+  std::shared_ptr<const DirLock> lock;
+  if (fs::is_directory(dir)) lock = std::make_shared<const DirLock>(dir);
   if (!fs::exists(checkpoint_path))
     throw UserError(
         fmt::format("{}: no checkpoint.json, nothing to resume (a run writes it after its first "
@@ -92,7 +96,7 @@ RunDirectory RunDirectory::resume(const std::string& dir, RunState& state) {
   remove_stale_temporaries(dir);
   remove_stale_temporaries(dir + "/" + kGenerations);
   state = std::move(c.state);
-  return RunDirectory(dir, std::move(config));
+  return RunDirectory(dir, std::move(config), std::move(lock));
 }
 
 void RunDirectory::record(const RunState& state, std::span<const Individual> evaluated) const {

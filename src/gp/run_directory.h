@@ -6,20 +6,24 @@
 //   generations/gen_NNN_best.xml     the best genome of generation NNN
 //   checkpoint.json                  what --resume needs (gp/checkpoint.h)
 // Every file is replaced atomically, and the checkpoint is written last in each generation, so a run
-// killed at any moment resumes from a checkpoint whose outputs all exist.
+// killed at any moment resumes from a checkpoint whose outputs all exist. A RunDirectory holds the
+// directory's lock (core/dir_lock.h) from create() or resume() until its last copy is gone.
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
 
 #include "core/config.h"
+#include "core/dir_lock.h"
 #include "gp/engine.h"
 
 namespace snakebot::gp {
 
 class RunDirectory {
  public:
-  // A new run in `dir`: creates it and generations/, writes config.toml. Throws snakebot::UserError when
-  // `dir` already holds a checkpoint (that run is continued with --resume) or cannot be created.
+  // A new run in `dir`: creates and locks it, creates generations/, writes config.toml. Throws
+  // snakebot::UserError when another process holds `dir`, when it already holds a checkpoint (that run is
+  // continued with --resume) or cannot be created.
   static RunDirectory create(const std::string& dir, const Config& config);
 
   // A new run: `state` at generation 0, its first slots the *.xml genomes of directory `seed_genomes` (none
@@ -28,8 +32,9 @@ class RunDirectory {
                             RunState& state);
 
   // The run in `dir`, to resume: its configuration from config.toml, which must equal the checkpoint's,
-  // and its state from checkpoint.json. Throws snakebot::UserError when there is no usable checkpoint, the
-  // two configurations differ, or the run has already finished.
+  // and its state from checkpoint.json, read once `dir` is locked. Throws snakebot::UserError when there is
+  // no usable checkpoint, another process holds `dir`, the two configurations differ, or the run has
+  // already finished.
   static RunDirectory resume(const std::string& dir, RunState& state);
 
   const std::string& dir() const { return dir_; }
@@ -41,9 +46,10 @@ class RunDirectory {
   void record(const RunState& state, std::span<const Individual> evaluated) const;
 
  private:
-  RunDirectory(std::string dir, Config config);
+  RunDirectory(std::string dir, Config config, std::shared_ptr<const DirLock> lock);
   std::string dir_;
   Config config_;
+  std::shared_ptr<const DirLock> lock_;
 };
 
 // DIR/stopped.json: why a finished run stopped and its last generation, a few bytes that stand for the

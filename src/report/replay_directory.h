@@ -14,8 +14,9 @@ namespace snakebot::report {
 // Writes the directory atomically (core/files.h). Throws snakebot::UserError when it cannot.
 void write_replay(const Recording& recording, const std::string& out_dir, const FigureOptions& options = {});
 
-// Reads and records GENOME_PATH under `config`, then write_replay. A bad genome throws snakebot::UserError
-// before anything is written. Returns the recording (its result, for the caller's message).
+// Reads GENOME_PATH, locks `out_dir` (core/dir_lock.h; created if missing), records the genome under
+// `config`, then write_replay. A bad genome throws snakebot::UserError before anything is written, a
+// directory another process holds before the trial. Returns the recording (its result, for the caller's message).
 Recording replay_genome_file(const Config& config, const std::string& genome_path, const std::string& out_dir);
 
 }  // namespace snakebot::report

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "core/config.h"
+#include "core/dir_lock.h"
 #include "core/error.h"
 #include "core/files.h"
 #include "core/parse_number.h"
@@ -82,6 +83,7 @@ std::string result_table(const nlohmann::ordered_json& result, const std::string
 void write_run_report(const std::string& run_dir) {
   const fs::path dir(run_dir);
   if (!fs::is_directory(dir)) throw UserError(run_dir + ": not a run directory");
+  const DirLock lock(run_dir);  // `report` rewrites the run's files: one writer at a time (shared by evolve's own)
   const std::string history_path = (dir / "history.csv").string(), best_path = (dir / "best.xml").string(),
                     config_path = (dir / "config.toml").string();
   for (const std::string& p : {history_path, best_path, config_path})
