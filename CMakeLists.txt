@@ -143,7 +143,7 @@ if(SNAKEBOT_TESTS)
     add_executable(snakebot_dist_tests ${DIST_TEST_SOURCES})
     target_link_libraries(snakebot_dist_tests PRIVATE snakebot_lib GTest::gtest_main)
     gtest_discover_tests(snakebot_dist_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
-    foreach(case migration determinism resume corrupt single)
+    foreach(case migration determinism resume corrupt single lock)
       add_test(NAME islands.mpi.${case}
                COMMAND ${CMAKE_SOURCE_DIR}/tests/dist/islands_mpi.sh ${case} $<TARGET_FILE:snakebot>
                        ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/islands_mpi_${case})

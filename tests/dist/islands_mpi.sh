@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Real-MPI checks of `evolve --islands` (CTest islands.mpi.*): two ranks, tiny budgets (population 10,
 # generations 0-4, 40-step trials, migration into generations 2 and 4). Usage:
-#   islands_mpi.sh CASE SNAKEBOT MPIEXEC WORKDIR     CASE: migration | determinism | resume | corrupt | single
+#   islands_mpi.sh CASE SNAKEBOT MPIEXEC WORKDIR     CASE: migration | determinism | resume | corrupt | single | lock
 set -euo pipefail
 case_name=$1 snakebot=$2 mpiexec=$3 work=$4
 rm -rf "$work" && mkdir -p "$work"
@@ -103,6 +103,30 @@ case $case_name in
     grep -q "^2"$'\t0\t1\trejected\t'".\+" "$work/run/migration.log" || fail "corrupted migrant 0 -> 1 not rejected"
     [[ $(grep -c $'\trejected\t' "$work/run/migration.log") == 2 ]] || fail "expected 2 rejections (generations 2, 4)"
     [[ $(grep -c $'\taccepted\t' "$work/run/migration.log") == 6 ]] || fail "the other migrants should be accepted"
+    ;;
+  lock)
+    # Rank 0 holds the archipelago directory (core/dir_lock.h): a second job on it, new or --resume, stops
+    # at once with one line naming the holder, exit 2, and the first job's files are untouched.
+    "$mpiexec" --allow-run-as-root --oversubscribe -np 2 "$snakebot" evolve --islands --quiet --seed 7 --threads 1 \
+      --set gp.population=10 --set gp.generations=1000 --set gp.stagnation=1000 --set trial.steps=40 \
+      --out "$work/run" >/dev/null 2>&1 &
+    first=$!
+    for _ in $(seq 600); do grep -q "^pid " "$work/run/.lock" 2>/dev/null && break; sleep 0.1; done
+    grep -q "^pid " "$work/run/.lock" || fail "the first job never locked its directory"
+    config=$(cat "$work/run/config.toml")
+    for again in "--out $work/run --seed 8" "--resume $work/run"; do
+      set +e
+      # shellcheck disable=SC2086  # $again is two words on purpose
+      err=$("$mpiexec" --allow-run-as-root --oversubscribe -np 2 "$snakebot" evolve --islands --quiet --threads 1 \
+            $again 2>&1 >/dev/null)
+      status=$?
+      set -e
+      [[ $status -ne 0 ]] || fail "a second job ($again) ran beside the first"
+      [[ $(grep -c "$work/run: in use by pid" <<<"$err") == 1 ]] || fail "expected one 'in use by' line, got: $err"
+    done
+    kill "$first" 2>/dev/null || true
+    wait "$first" 2>/dev/null || true
+    [[ $(cat "$work/run/config.toml") == "$config" ]] || fail "the second job changed config.toml"
     ;;
   single)
     # One island is today's evolve: same seed, same history.
