@@ -201,7 +201,7 @@ const std::vector<Experiment>& experiments() {
        {"physics.engine"}},
       {"paper",        false,  false,     Refused,  {"fitness.task", "world.name", "damage.spec"},
                                                                                       true,       true,       false, paper_experiment,
-       {"sidewinding", "robustness", "adaptation", "forward", "tunnel", "head", "serpenoid", "paper.html"}, {}},
+       {"sidewinding", "robustness", "adaptation", "forward", "tunnel", "head", "serpenoid", "seed_literal", "paper.html"}, {}},
   };
   // clang-format on
   return all;
@@ -230,6 +230,18 @@ const std::vector<std::string>& search_modes() {
 
 bool runs_optimizer(const ExperimentOptions& o) { return o.search == "optimizer" || o.search == "both"; }
 
+std::string experiment_title(const ExperimentOptions& o) { return fmt::format("Experiment `{}`", o.name); }
+
+void finish_summary(Summary& summary, const ExperimentOptions& o) {
+  summary.command(o.command_line);
+  if (experiment_named(o.name).evolves)
+    summary.command(fmt::format("snakebot report {}/runs/run_01   # one run's report again", o.out));
+  summary.paragraph(
+      "Everything here is computed from the files of this directory by the command under "
+      "\"Reproduce\"; the same command on a finished directory rewrites this summary, and on an "
+      "interrupted one continues the runs. docs/EXPERIMENTS.md says what each figure means.");
+}
+
 void run_experiment(const ExperimentOptions& o) {
   const Experiment& e = experiment_named(o.name);
   check_options(e, o);
@@ -254,15 +266,9 @@ void run_experiment(const ExperimentOptions& o) {
     }
   }
 
-  Summary summary(fmt::format("Experiment `{}`", o.name));
+  Summary summary(experiment_title(o));
   e.run(o, config, summary);
-
-  summary.command(o.command_line);
-  if (e.evolves) summary.command(fmt::format("snakebot report {}/runs/run_01   # one run's report again", o.out));
-  summary.paragraph(
-      "Everything here is computed from the files of this directory by the command under "
-      "\"Reproduce\"; the same command on a finished directory rewrites this summary, and on an "
-      "interrupted one continues the runs. docs/EXPERIMENTS.md says what each figure means.");
+  finish_summary(summary, o);
   summary.write(o.out);
   if (inputs) write_file_atomically((fs::path(o.out) / kCompleteFile).string(), inputs->dump(2) + "\n");
 }

@@ -43,6 +43,11 @@ bool runs_optimizer(const ExperimentOptions& options);
 
 // Throws snakebot::UserError for a bad name, options the experiment does not take, or a directory that
 // holds another experiment; Interrupted when a stop was requested (the same command continues).
+// An experiment's summary: its title, and what run_experiment adds after the experiment's own figures (the
+// commands that reproduce it, how it was computed). `experiment paper` writes its summary early with them too.
+std::string experiment_title(const ExperimentOptions& options);
+void finish_summary(Summary& summary, const ExperimentOptions& options);
+
 void run_experiment(const ExperimentOptions& options);
 
 }  // namespace snakebot::experiment

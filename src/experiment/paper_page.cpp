@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/parse_number.h"
+#include "experiment/sections.h"
 #include "experiment/verdicts.h"
 #include "gp/genome_xml.h"
 #include "paper_page_html.h"
@@ -22,50 +23,6 @@ namespace snakebot::experiment {
 namespace {
 
 namespace html = report::html;
-
-struct SectionText {
-  const char* name;                       // DIR/NAME
-  const char* heading;                    // as the paper numbers it
-  const char* claim;                      // what the paper does and says there
-  const char* plot;                       // the section's plot (DIR/NAME/...svg), or ""
-  std::vector<std::string> gait_figures;  // which of the seed's gait figures to show for its best gait
-};
-
-const std::vector<SectionText>& section_texts() {
-  // A table, one section a row, kept as written:
-  // clang-format off
-  static const std::vector<SectionText> texts = {
-      {"sidewinding", "3.1 Sidewinding under any-direction fitness",
-       "The seed evolves the fastest gait in any direction (Table 1 budget): all 10 runs converge to sidewinding "
-       "(Fig. 3), whose central segment moves on a circle-like loop around the centre of mass — a rolling helix "
-       "(Fig. 4a) — leaving parallel ground traces (Fig. 4b).",
-       "convergence.svg", {"top_view", "cs_around_cm", "ground_contacts", "front_view"}},
-      {"forward", "3.1 Forward locomotion only",
-       "Fitness counting only the forward direction: the evolved gaits are \"much inferior\" to sidewinding (Fig. 5).",
-       "convergence.svg", {"top_view"}},
-      {"tunnel", "3.1 Locomotion in a tunnel",
-       "Forward fitness in a tunnel three diameters wide: superior to forward, comparable to sidewinding; the velocity "
-       "\"drops dramatically\" once the body clears the tunnel (Fig. 6).",
-       "convergence.svg", {"top_view"}},
-      {"head", "3.1 Head elevation",
-       "A standstill posture holding the head as high as it can: about 3 diameters, 20 % of the length (Fig. 7).",
-       "convergence.svg", {"front_view", "top_view"}},
-      {"robustness", "3.2 Robustness",
-       "The evolved sidewinders, unchanged, in worlds of boxes, burial, rugged terrain and a pen keep 60–80 % of "
-       "their flat-ground velocity on average (Figs. 8–11).",
-       "", {}},
-      {"adaptation", "3.3 Adaptation to damage",
-       "With 1, 2, 4, 8 joints dead, evolution seeded with the healthy gaits recovers 100 % (by generation 25), 94 %, "
-       "77 % and 64 % of the healthy velocity (Fig. 12a).",
-       "recovery.svg", {}},
-      {"serpenoid", "The human design",
-       "Not in the seed (its motivation, Section 1: an automated design better than a human's). A grid of compound "
-       "serpenoid sidewinders, scored as evolved gaits are.",
-       "", {}},
-  };
-  // clang-format on
-  return texts;
-}
 
 std::optional<nlohmann::json> read_summary(const std::string& dir, const std::string& section) {
   const std::string path = fmt::format("{}/{}/summary.json", dir, section);
@@ -133,7 +90,7 @@ std::string figure(const std::string& id, const std::string& svg, const std::str
 
 // The run of the section's runs table with the highest best fitness: DIR/NAME/<its run column>. A best
 // fitness that is not a number is a UserError naming the file, the row and the text.
-std::optional<std::string> best_run(const std::string& dir, const SectionText& s, const nlohmann::json& summary) {
+std::optional<std::string> best_run(const std::string& dir, const Section& s, const nlohmann::json& summary) {
   const auto& tables = summary.at("tables");
   if (!tables.contains("runs")) return std::nullopt;
   const auto& columns = tables["runs"].at("columns");
@@ -158,7 +115,7 @@ std::optional<std::string> best_run(const std::string& dir, const SectionText& s
   return run;
 }
 
-std::string best_gait_block(const std::string& dir, const SectionText& s, const nlohmann::json& summary) {
+std::string best_gait_block(const std::string& dir, const Section& s, const nlohmann::json& summary) {
   if (s.gait_figures.empty()) return "";
   const std::optional<std::string> run = best_run(dir, s, summary);
   if (!run || !fs::exists(*run + "/best.xml")) return "";
@@ -182,13 +139,13 @@ std::string best_gait_block(const std::string& dir, const SectionText& s, const 
       html::escape(*run), figures);
 }
 
-std::string section_html(const std::string& dir, const SectionText& s, const std::vector<Verdict>& verdicts) {
+std::string section_html(const std::string& dir, const Section& s, const std::vector<Verdict>& verdicts) {
   std::string body =
       fmt::format("<section id=\"section-{}\" class=\"paper-section\">\n<h2>{}</h2>\n<p class=\"claim\">{}</p>\n",
                   s.name, html::escape(s.heading), html::escape(s.claim));
-  std::vector<Verdict> mine;  // this section's: "3.1 tunnel" for tunnel
+  std::vector<Verdict> mine;  // the rows its files give
   for (const Verdict& v : verdicts)
-    if (v.section.ends_with(std::string(" ") + s.name)) mine.push_back(v);
+    if (v.source == s.name) mine.push_back(v);
   body += verdict_table(mine);
   const std::optional<nlohmann::json> summary = read_summary(dir, s.name);
   if (!summary) {
@@ -202,13 +159,13 @@ std::string section_html(const std::string& dir, const SectionText& s, const std
   } catch (const nlohmann::json::exception& e) {
     throw UserError(fmt::format("{}/{}/summary.json: not a summary: {}", dir, s.name, e.what()));
   }
-  if (*s.plot) {
+  if (!s.plot.empty()) {
     const std::optional<std::string> svg = try_read_file(fmt::format("{}/{}/{}", dir, s.name, s.plot));
     if (svg)
       body += "<div class=\"figures\">\n" +
               figure(fmt::format("figure-{}-plot", s.name), unique_svg(*svg, fmt::format("{}-plot", s.name)),
-                     fmt::format("{}/{} (the seed's Fig. {})", s.name, s.plot,
-                                 std::string(s.name) == "adaptation" ? "12a" : "3a, 5a, 6a")) +
+                     s.plot_figure.empty() ? fmt::format("{}/{} (no such plot in the seed)", s.name, s.plot)
+                                           : fmt::format("{}/{} (the seed's Fig. {})", s.name, s.plot, s.plot_figure)) +
               "</div>\n";
   }
   try {
@@ -233,7 +190,7 @@ static std::string answer_items(const std::vector<Verdict>& verdicts) {
 std::string paper_page_html(const std::string& dir) {
   const std::vector<Verdict> verdicts = paper_verdicts(dir);
   int done = 0;
-  for (const SectionText& s : section_texts()) done += fs::exists(fmt::format("{}/{}/summary.json", dir, s.name));
+  for (const Section& s : paper_sections()) done += fs::exists(fmt::format("{}/{}/summary.json", dir, s.name));
   std::string sections =
       "<section id=\"answer\">\n<h2>The answer</h2>\n<ul class=\"answer\">\n" + answer_items(verdicts) +
       "</ul>\n</section>\n"
@@ -245,9 +202,9 @@ std::string paper_page_html(const std::string& dir) {
       "the interval get, or \"inconclusive\" when they get two; docs/EXPERIMENTS.md \"Verdicts\" states the "
       "rules and docs/MODEL.md every place where our model departs from the seed's.</p>\n" +
       verdict_table(verdicts) + "</section>\n";
-  for (const SectionText& s : section_texts()) sections += section_html(dir, s, verdicts);
+  for (const Section& s : paper_sections()) sections += section_html(dir, s, verdicts);
   std::string page = embedded::paper_page_html;
-  std::string subtitle = fmt::format("{} of {} sections finished", done, section_texts().size());
+  std::string subtitle = fmt::format("{} of {} sections finished", done, paper_sections().size());
   if (const auto config = try_read_file(dir + "/sidewinding/runs/run_01/config.toml")) {
     const Config c = config_from_toml(*config, dir + "/sidewinding/runs/run_01/config.toml");
     subtitle += fmt::format(" · population {}, generations 0–{}, {} physics sub-steps", c.gp.population,

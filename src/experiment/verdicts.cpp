@@ -15,52 +15,10 @@
 #include "experiment/paper_figures.h"
 #include "experiment/runs.h"
 #include "experiment/summary.h"
+#include "experiment/summary_tables.h"
 
 namespace snakebot::experiment {
 namespace {
-
-// One table of a section's summary.json, its cells by column name.
-class SummaryTable {
- public:
-  SummaryTable(const nlohmann::json& table, std::string where) : where_(std::move(where)) {
-    const auto& columns = table.at("columns");
-    for (std::size_t i = 0; i < columns.size(); ++i) index_[columns[i].get<std::string>()] = i;
-    for (const auto& row : table.at("rows")) rows_.push_back(row.get<std::vector<std::string>>());
-  }
-  std::size_t size() const { return rows_.size(); }
-  bool has(const std::string& column) const { return index_.count(column) > 0; }
-  const std::string& text(std::size_t row, const std::string& column) const {
-    const auto it = index_.find(column);
-    if (it == index_.end()) throw UserError(fmt::format("{}: no column {}", where_, column));
-    return rows_.at(row).at(it->second);
-  }
-  // The cell as a number; nullopt for an empty cell or "n/a" (a figure the run does not have).
-  std::optional<double> number(std::size_t row, const std::string& column) const {
-    const std::string& t = text(row, column);
-    if (t.empty() || t == "n/a") return std::nullopt;
-    const std::optional<double> value = parse_double(t);
-    if (!value) throw UserError(fmt::format("{}: row {}, column {}: not a number: {}", where_, row + 1, column, t));
-    return value;
-  }
-
- private:
-  std::string where_;
-  std::map<std::string, std::size_t> index_;
-  std::vector<std::vector<std::string>> rows_;
-};
-
-// DIR/NAME/summary.json's table, or nullopt when the section has not finished (no summary.json).
-std::optional<SummaryTable> section_table(const std::string& dir, const std::string& section,
-                                          const std::string& table) {
-  const std::string path = fmt::format("{}/{}/summary.json", dir, section);
-  const std::optional<std::string> text = try_read_file(path);
-  if (!text) return std::nullopt;
-  try {
-    return SummaryTable(nlohmann::json::parse(*text).at("tables").at(table), path);
-  } catch (const nlohmann::json::exception& e) {
-    throw UserError(fmt::format("{}: not a summary with a table {}: {}", path, table, e.what()));
-  }
-}
 
 // A column's numbers, its empty and "n/a" cells left out; with `keep`, only the rows it accepts.
 std::vector<double> numbers(const SummaryTable& t, const std::string& column,
@@ -140,49 +98,53 @@ std::optional<double> tunnel_drop(const std::vector<TunnelVelocities>& runs) {
   return after / inside;  // the runs' means: the same count divides both sums
 }
 
-const std::vector<std::string>& paper_sections() {
-  static const std::vector<std::string> sections = {"sidewinding", "robustness", "adaptation", "forward",
-                                                    "tunnel",      "head",       "serpenoid"};
-  return sections;
+namespace {
+
+// The heading-only test of the seed's definition ("predominantly perpendicular").
+bool sideways(const SummaryTable& runs, std::size_t i) { return runs.text(i, "sidewinding") == "yes"; }
+
+// The share of a runs table's runs that sidewind, with the measured classes of those that do.
+Verdict sidewinding_count(const std::optional<SummaryTable>& runs, std::string claim, std::string rule) {
+  Verdict v = verdict("3.1 sidewinding", std::move(claim), Test::Seed);
+  v.rule = std::move(rule);
+  if (runs && runs->size() > 0) {
+    int count = 0;
+    std::map<std::string, int> classes;
+    for (std::size_t i = 0; i < runs->size(); ++i)
+      if (sideways(*runs, i)) {
+        ++count;
+        if (runs->has("gait_class")) ++classes[runs->text(i, "gait_class")];
+      }
+    grade_count(v, count, static_cast<int>(runs->size()), 0.9, 0.5);
+    if (!classes.empty()) {
+      std::vector<std::string> parts;
+      for (const auto& [name, n] : classes) parts.push_back(fmt::format("{} {}", n, name));
+      v.ours += fmt::format(" (measured: {})", fmt::join(parts, ", "));
+    }
+  }
+  return v;
 }
 
-std::vector<Verdict> paper_verdicts(const std::string& dir) {
-  std::vector<Verdict> out;
-  const auto sidewinding = section_table(dir, "sidewinding", "runs");
-  const auto forward = section_table(dir, "forward", "runs");
-  const auto tunnel = section_table(dir, "tunnel", "runs");
-  const auto head = section_table(dir, "head", "runs");
-  const auto robustness = section_table(dir, "robustness", "robustness");
-  const auto adaptation = section_table(dir, "adaptation", "adaptation");
-  const bool side_done = sidewinding && sidewinding->size() > 0;
-  const auto sideways = [&](std::size_t i) { return sidewinding->text(i, "sidewinding") == "yes"; };
+std::vector<double> best_fitness(const std::optional<SummaryTable>& runs) {
+  return runs && runs->size() > 0 ? numbers(*runs, "best_fitness") : std::vector<double>{};
+}
 
-  {
-    Verdict v = verdict("3.1 sidewinding",
-                        "sidewinding (\"locomotion predominantly perpendicular to the long axis\") "
-                        "emerges in every run: 10/10 (Sec. 3.1)",
-                        Test::Seed);
-    v.rule = fmt::format(
-        "the seed's definition: runs whose best travels at >= {:g} deg to its initial long axis; share of the "
-        "runs >= 90 % reproduced, >= 50 % partly",
-        kSidewindingHeading);
-    if (side_done) {
-      int count = 0;
-      std::map<std::string, int> classes;
-      for (std::size_t i = 0; i < sidewinding->size(); ++i)
-        if (sideways(i)) {
-          ++count;
-          if (sidewinding->has("gait_class")) ++classes[sidewinding->text(i, "gait_class")];
-        }
-      grade_count(v, count, static_cast<int>(sidewinding->size()), 0.9, 0.5);
-      if (!classes.empty()) {
-        std::vector<std::string> parts;
-        for (const auto& [name, n] : classes) parts.push_back(fmt::format("{} {}", n, name));
-        v.ours += fmt::format(" (measured: {})", fmt::join(parts, ", "));
-      }
-    }
-    out.push_back(v);
-  }
+double ratio_of_means(std::span<const double> a, std::span<const double> b) { return mean_of(a) / mean_of(b); }
+
+}  // namespace
+
+void sidewinding_verdicts(const SectionTables& tables, std::vector<Verdict>& out) {
+  const auto sidewinding = tables.table("sidewinding", "runs");
+  const bool side_done = sidewinding && sidewinding->size() > 0;
+  const auto sideways = [&](std::size_t i) { return experiment::sideways(*sidewinding, i); };
+
+  out.push_back(sidewinding_count(
+      sidewinding,
+      "sidewinding (\"locomotion predominantly perpendicular to the long axis\") emerges in every run: 10/10 (Sec. "
+      "3.1)",
+      fmt::format("the seed's definition: runs whose best travels at >= {:g} deg to its initial long axis; share of "
+                  "the runs >= 90 % reproduced, >= 50 % partly",
+                  kSidewindingHeading)));
   {
     Verdict v = verdict("3.1 sidewinding", "the same claim, by our stricter class \"sideways wave\"", Test::Ours);
     v.rule = fmt::format(
@@ -236,12 +198,11 @@ std::vector<Verdict> paper_verdicts(const std::string& dir) {
     }
     out.push_back(v);
   }
-  const std::vector<double> side_best = side_done ? numbers(*sidewinding, "best_fitness") : std::vector<double>{};
-  const std::vector<double> forward_best =
-      forward && forward->size() > 0 ? numbers(*forward, "best_fitness") : std::vector<double>{};
-  const auto ratio_of_means = [](std::span<const double> a, std::span<const double> b) {
-    return mean_of(a) / mean_of(b);
-  };
+}
+
+void forward_verdicts(const SectionTables& tables, std::vector<Verdict>& out) {
+  const std::vector<double> side_best = best_fitness(tables.table("sidewinding", "runs"));
+  const std::vector<double> forward_best = best_fitness(tables.table("forward", "runs"));
   {
     Verdict v = verdict("3.1 forward", paper::kForward, Test::Ours);
     v.rule = "mean best fitness of forward / of sidewinding: <= 0.5 reproduced, < 1 partly";
@@ -256,6 +217,12 @@ std::vector<Verdict> paper_verdicts(const std::string& dir) {
     }
     out.push_back(v);
   }
+}
+
+void tunnel_verdicts(const SectionTables& tables, std::vector<Verdict>& out) {
+  const std::vector<double> side_best = best_fitness(tables.table("sidewinding", "runs"));
+  const std::vector<double> forward_best = best_fitness(tables.table("forward", "runs"));
+  const auto tunnel = tables.table("tunnel", "runs");
   {
     Verdict v = verdict("3.1 tunnel", paper::kTunnelVsSidewinding, Test::Ours);
     v.rule =
@@ -312,6 +279,10 @@ std::vector<Verdict> paper_verdicts(const std::string& dir) {
     }
     out.push_back(v);
   }
+}
+
+void head_verdicts(const SectionTables& tables, std::vector<Verdict>& out) {
+  const auto head = tables.table("head", "runs");
   {
     Verdict v = verdict("3.1 head", paper::kHeadDiameters, Test::Ours);
     v.rule = "the best run's head elevation (diameters, final 20 % of the trial): >= 2.7 reproduced, >= 1.5 partly";
@@ -322,6 +293,12 @@ std::vector<Verdict> paper_verdicts(const std::string& dir) {
     }
     out.push_back(v);
   }
+}
+
+void robustness_verdicts(const SectionTables& tables, std::vector<Verdict>& out) {
+  const auto sidewinding = tables.table("sidewinding", "runs");
+  const bool side_done = sidewinding && sidewinding->size() > 0;
+  const auto robustness = tables.table("robustness", "robustness");
   const auto robustness_row = [&](Test test, const std::string& claim, const std::string& who,
                                   const std::function<bool(const std::string&)>& include) {
     Verdict v = verdict("3.2 robustness", claim, test);
@@ -346,9 +323,13 @@ std::vector<Verdict> paper_verdicts(const std::string& dir) {
                  [&](const std::string& gait) {
                    if (!side_done) return false;
                    for (std::size_t i = 0; i < sidewinding->size(); ++i)
-                     if (sidewinding->text(i, "run") == "runs/" + gait) return sideways(i);
+                     if (sidewinding->text(i, "run") == "runs/" + gait) return sideways(*sidewinding, i);
                    return false;
                  });
+}
+
+void adaptation_verdicts(const SectionTables& tables, std::vector<Verdict>& out) {
+  const auto adaptation = tables.table("adaptation", "adaptation");
   for (std::size_t level = 0; level < std::size(paper::kDamageLevels); ++level) {
     const int k = paper::kDamageLevels[level];
     const double seed = paper::kRecoveryPct[level];
@@ -393,7 +374,15 @@ std::vector<Verdict> paper_verdicts(const std::string& dir) {
       out.push_back(v);
     }
   }
-  return out;
+}
+
+void seed_literal_verdicts(const SectionTables& tables, std::vector<Verdict>& out) {
+  out.push_back(sidewinding_count(
+      tables.table("seed_literal", "runs"),
+      "the same claim, evolved under the seed's own setup (plain fitness, no launch rule)",
+      fmt::format("the seed's definition (heading >= {:g} deg) over the runs of the seed's own fitness; share of the "
+                  "runs >= 90 % reproduced, >= 50 % partly",
+                  kSidewindingHeading)));
 }
 
 namespace {

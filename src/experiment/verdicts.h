@@ -23,6 +23,7 @@ enum class Test { Seed, Ours };
 const char* test_name(Test t);  // "the seed's", "ours"
 
 struct Verdict {
+  std::string source;   // the paper directory's section whose files it grades (experiment/sections.h): "tunnel"
   std::string section;  // the paper's section: "3.1 sidewinding"
   std::string claim;    // what the seed says
   std::string ours;     // our figure, as measured
@@ -55,12 +56,17 @@ struct TunnelVelocities {
 };
 std::optional<double> tunnel_drop(const std::vector<TunnelVelocities>& runs);
 
-// The sections of `experiment paper`, in the order it runs them; each is DIR/NAME.
-const std::vector<std::string>& paper_sections();
-
-// Every claim's verdict for the paper directory `dir`; a claim whose sections are not finished (no
-// summary.json) is NotRun. Throws snakebot::UserError for a summary.json that is not one.
-std::vector<Verdict> paper_verdicts(const std::string& dir);
+// Each section's rows of the paper's verdicts (experiment/sections.h lists which section gives which), from the
+// summaries of a paper directory: a claim whose sections are not finished (no summary.json) is NotRun.
+class SectionTables;
+using VerdictRule = void (*)(const SectionTables& tables, std::vector<Verdict>& out);
+void sidewinding_verdicts(const SectionTables& tables, std::vector<Verdict>& out);   // 4 rows
+void forward_verdicts(const SectionTables& tables, std::vector<Verdict>& out);       // 1
+void tunnel_verdicts(const SectionTables& tables, std::vector<Verdict>& out);        // 2
+void head_verdicts(const SectionTables& tables, std::vector<Verdict>& out);          // 1
+void robustness_verdicts(const SectionTables& tables, std::vector<Verdict>& out);    // 2: the seed's sample, ours
+void adaptation_verdicts(const SectionTables& tables, std::vector<Verdict>& out);    // 8: per k, the seed's, ours
+void seed_literal_verdicts(const SectionTables& tables, std::vector<Verdict>& out);  // 1
 
 // A verdict as a row of the paper's summary (its one writer, experiment/paper.cpp, and the test that reads it).
 Figure verdict_figure(const Verdict& v);

@@ -20,7 +20,7 @@ execFileSync(binary, ['experiment', 'paper', '--out', paperDir, '--grid-levels',
   '--quiet', '--set', 'gp.population=12', '--set', 'gp.generations=1', '--set', 'trial.steps=20',
   '--set', 'world.box_count=8', '--set', 'world.rugged_count=10'], { stdio: 'inherit' });
 
-const SECTIONS = ['sidewinding', 'forward', 'tunnel', 'head', 'robustness', 'adaptation', 'serpenoid'];
+const SECTIONS = ['sidewinding', 'forward', 'tunnel', 'head', 'robustness', 'adaptation', 'serpenoid', 'seed_literal'];
 const browser = await launchBrowser(sourceDir);
 const { check, failed } = checks();
 
@@ -42,7 +42,7 @@ await check('the page opens with the answer in five lines, before the verdicts',
 
 await check('the verdict table has every claim graded (none pending after a finished run)', async () => {
   const outcomes = await page.$$eval('#verdicts tr.verdict', (r) => r.map((e) => e.dataset.outcome));
-  assert.equal(outcomes.length, 18);
+  assert.equal(outcomes.length, 19);
   for (const o of outcomes)
     assert.ok(['reproduced', 'partly', 'not reproduced', 'inconclusive', 'not measured'].includes(o), o);
   assert.equal(await page.locator('p.pending').count(), 0);

@@ -14,6 +14,7 @@
 
 #include "core/error.h"
 #include "experiment/paper_page.h"
+#include "experiment/sections.h"
 #include "experiment/summary.h"
 #include "experiment/verdicts.h"
 #include "support/run_cli.h"
@@ -50,8 +51,9 @@ nlohmann::json figures_without_time(const fs::path& summary_json) {
 void expect_same_campaign(const fs::path& a, const fs::path& b) {
   EXPECT_EQ(figures_without_time(a / "summary.json"), figures_without_time(b / "summary.json"));
   for (const auto& section : experiment::paper_sections())
-    EXPECT_EQ(figures_without_time(a / section / "summary.json"), figures_without_time(b / section / "summary.json"))
-        << section;
+    EXPECT_EQ(figures_without_time(a / section.name / "summary.json"),
+              figures_without_time(b / section.name / "summary.json"))
+        << section.name;
   for (int i = 1; i <= 10; ++i) {
     const fs::path run = fs::path("sidewinding/runs") / fmt::format("run_{:02d}", i);
     EXPECT_EQ(slurp(a / run / "best.xml"), slurp(b / run / "best.xml")) << run;
@@ -74,10 +76,10 @@ class PaperCli : public ::testing::Test {
 TEST_F(PaperCli, RunsEverySectionAndWritesThePageWithVerdictsRecomputedFromTheRunsFiles) {
   ASSERT_EQ(first_.status, 0) << first_.err;
   for (const auto& section : experiment::paper_sections())
-    EXPECT_TRUE(fs::exists(whole_ / section / "summary.json")) << section;
+    EXPECT_TRUE(fs::exists(whole_ / section.name / "summary.json")) << section.name;
   const std::string page = slurp(whole_ / "paper.html");
   for (const auto& section : experiment::paper_sections())
-    EXPECT_NE(page.find("id=\"section-" + section + "\""), std::string::npos) << section;
+    EXPECT_NE(page.find("id=\"section-" + section.name + "\""), std::string::npos) << section.name;
   EXPECT_EQ(page.find("Not run yet"), std::string::npos);
   // Each best gait says how to write the replay and report a campaign kept in git lacks, naming its run.
   const std::string report_command = "<code>snakebot report ";
@@ -98,10 +100,11 @@ TEST_F(PaperCli, RunsEverySectionAndWritesThePageWithVerdictsRecomputedFromTheRu
     EXPECT_EQ(figures[i].at("ours"), verdicts[i].ours);
     EXPECT_EQ(figures[i].at("note").get<std::string>().rfind(experiment::outcome_name(verdicts[i].outcome), 0), 0u);
   }
-  // The sections' runs counts: 10 sidewinding runs, 4 of each secondary task, 4 per damage level.
-  EXPECT_EQ(json_of(whole_ / "sidewinding/summary.json").at("tables").at("runs").at("rows").size(), 10u);
-  for (const char* s : {"forward", "tunnel", "head"})
-    EXPECT_EQ(json_of(whole_ / s / "summary.json").at("tables").at("runs").at("rows").size(), 4u) << s;
+  // The sections' runs counts: the seed's 10 for sidewinding, forward and tunnel (and the seed's own setup), 4
+  // for the head and per damage level.
+  for (const char* s : {"sidewinding", "forward", "tunnel", "seed_literal"})
+    EXPECT_EQ(json_of(whole_ / s / "summary.json").at("tables").at("runs").at("rows").size(), 10u) << s;
+  EXPECT_EQ(json_of(whole_ / "head/summary.json").at("tables").at("runs").at("rows").size(), 4u);
   EXPECT_TRUE(fs::exists(whole_ / "adaptation/k8/run_04/best.json"));
 
   // The verdicts' figures, recomputed here from the runs' own files (best.json, robustness.csv) rather than
@@ -112,7 +115,7 @@ TEST_F(PaperCli, RunsEverySectionAndWritesThePageWithVerdictsRecomputedFromTheRu
       sum += json_of(runs / fmt::format("run_{:02d}", i) / "best.json").at("fitness").get<double>();
     return sum / count;
   };
-  const double side = mean_best(whole_ / "sidewinding/runs", 10), forward = mean_best(whole_ / "forward/runs", 4);
+  const double side = mean_best(whole_ / "sidewinding/runs", 10), forward = mean_best(whole_ / "forward/runs", 10);
   double head = 0;
   for (int i = 1; i <= 4; ++i)
     head = std::max(head, json_of(whole_ / fmt::format("head/runs/run_{:02d}/best.json", i))
@@ -207,10 +210,11 @@ TEST_F(PaperCli, AKilledCampaignAndItsLightFilesContinueToTheUninterruptedSummar
 TEST_F(PaperCli, AFinishedSectionIsKeptUntilItsGaitsChange) {
   ASSERT_EQ(first_.status, 0) << first_.err;
   // (Each test runs in a process of its own, with its own campaign: this one may change it.)
-  for (const auto& s : experiment::paper_sections()) ASSERT_TRUE(fs::exists(whole_ / s / "complete.json")) << s;
+  for (const auto& s : experiment::paper_sections())
+    ASSERT_TRUE(fs::exists(whole_ / s.name / "complete.json")) << s.name;
   std::map<std::string, fs::file_time_type> summary_times;
   for (const auto& s : experiment::paper_sections())
-    summary_times[s] = fs::last_write_time(whole_ / s / "summary.json");
+    summary_times[s.name] = fs::last_write_time(whole_ / s.name / "summary.json");
   const auto robustness_time = fs::last_write_time(whole_ / "robustness/robustness.csv");
   const auto grid_time = fs::last_write_time(whole_ / "serpenoid/grid.csv");
   const auto side_grid_time = fs::last_write_time(whole_ / "sidewinding/serpenoid/grid.csv");
@@ -220,7 +224,7 @@ TEST_F(PaperCli, AFinishedSectionIsKeptUntilItsGaitsChange) {
   const auto r = run_snakebot(paper_command(whole_));
   ASSERT_EQ(r.status, 0) << r.err;
   for (const auto& s : experiment::paper_sections())
-    EXPECT_EQ(fs::last_write_time(whole_ / s / "summary.json"), summary_times[s]) << s;
+    EXPECT_EQ(fs::last_write_time(whole_ / s.name / "summary.json"), summary_times[s.name]) << s.name;
   EXPECT_EQ(fs::last_write_time(whole_ / "robustness/robustness.csv"), robustness_time);
   EXPECT_EQ(fs::last_write_time(whole_ / "serpenoid/grid.csv"), grid_time);
   EXPECT_EQ(fs::last_write_time(whole_ / "sidewinding/serpenoid/grid.csv"), side_grid_time);
@@ -251,9 +255,9 @@ TEST(PaperVerdicts, GradesAndAnEmptyDirectory) {
   EXPECT_EQ(experiment::grade_at_most(1.1, 0.5, 1), Outcome::Not);
   const test::ScratchDir empty("paper_empty");
   const auto verdicts = experiment::paper_verdicts(empty.path().string());
-  // 4 sidewinding (the seed's definition, ours, the helix, the loop), forward, 2 tunnel, head, 2 robustness, and
-  // the seed's and our adaptation row for each of 4 damage levels.
-  ASSERT_EQ(verdicts.size(), 18u);
+  // 4 sidewinding (the seed's definition, ours, the helix, the loop), forward, 2 tunnel, head, 2 robustness, the
+  // seed's and our adaptation row for each of 4 damage levels, and the seed's own setup's sidewinding.
+  ASSERT_EQ(verdicts.size(), 19u);
   for (const auto& v : verdicts) EXPECT_EQ(v.outcome, Outcome::NotRun) << v.claim;
 }
 
@@ -304,7 +308,7 @@ TEST(PaperVerdicts, EachRuleOnSummariesWrittenForIt) {
          {"damaged_joints", "recovery_final_pct", "generation_reaching_100"},
          {{"1", "95", "12"}, {"2", "40", "not reached"}, {"4", "77", "not reached"}, {"8", "10", "not reached"}}});
   const auto v = experiment::paper_verdicts(dir.path().string());
-  ASSERT_EQ(v.size(), 18u);
+  ASSERT_EQ(v.size(), 19u);
   // Counts: the exact binomial interval of 10/10 (0.69 .. 1) spans partly and reproduced, so does 9/10's.
   EXPECT_EQ(v[0].test, experiment::Test::Seed);
   EXPECT_EQ(v[0].ours, "10/10");
@@ -368,7 +372,7 @@ TEST(PaperVerdicts, TheSeedsRowsAndOursDifferWhereTheirTestsDo) {
                         {"4", "50", "not reached", "50", "50 50 50 50", "50 50 50 50"},
                         {"8", "50", "not reached", "50", "50 50 50 50", "50 50 50 50"}}});
   const auto v = experiment::paper_verdicts(dir.path().string());
-  ASSERT_EQ(v.size(), 18u);
+  ASSERT_EQ(v.size(), 19u);
   EXPECT_EQ(v[0].ours, "2/3 (measured: 1 rolling helix, 1 static-contact wave)");
   EXPECT_EQ(v[1].ours, "1/3");  // run 1 is commanded in unison and loses more than half at the fine step
   EXPECT_EQ(v[2].ours, "1/2");  // of the two sidewinders, one is a helix
