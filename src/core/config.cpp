@@ -133,6 +133,7 @@ const std::vector<Field>& fields() {
       real_field("contact.stiffness", &C::contact, &ContactParams::stiffness, 1, 1e9),
       real_field("contact.damping", &C::contact, &ContactParams::damping, 0, 1e9),
       int_field("contact.max_contacts", &C::contact, &ContactParams::max_contacts, 1, 16),
+      real_field("contact.rolling_resistance", &C::contact, &ContactParams::rolling_resistance, 0, 1),
       choice_field("physics.engine", &C::physics, &PhysicsParams::engine, {"ode", "mujoco"}),
       real_field("physics.gravity", &C::physics, &PhysicsParams::gravity, 0, 100),
       real_field("physics.erp", &C::physics, &PhysicsParams::erp, 0, 1),
@@ -264,8 +265,13 @@ toml::table parse_toml(const std::string& text, const std::string& where) {
 // Keys that only one engine reads (docs/MODEL.md "MuJoCo"): a value other than the default under the other
 // engine would be silently ignored, so it is an error instead.
 const std::vector<std::string>& ode_only_keys() {
-  static const std::vector<std::string> keys = {"physics.erp",       "physics.cfm",     "physics.solver",
-                                                "contact.stiffness", "contact.damping", "contact.max_contacts"};
+  static const std::vector<std::string> keys = {"physics.erp",
+                                                "physics.cfm",
+                                                "physics.solver",
+                                                "contact.stiffness",
+                                                "contact.damping",
+                                                "contact.max_contacts",
+                                                "contact.rolling_resistance"};
   return keys;
 }
 

@@ -27,6 +27,9 @@ struct ContactParams {
   double stiffness{};  // N/m
   double damping{};    // N*s/m
   int max_contacts{};
+  // Ours, 0 = off as the seed: the coefficient of rolling resistance (torque = coefficient x normal force x
+  // segment radius), as ODE's dContactRolling; without it a sphere rolls on the ground as a free wheel.
+  double rolling_resistance{};
 };
 
 struct PhysicsParams {

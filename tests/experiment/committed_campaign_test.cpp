@@ -84,17 +84,21 @@ TEST(CommittedCampaignVerdicts, AreWhatTheSectionsFilesGiveNow) {
   }
 }
 
-// The README opens with the answer in five lines; they are the ones the campaign's files give now.
-TEST(CommittedCampaignVerdicts, TheReadmesAnswerIsTheOneItsFilesGiveNow) {
-  const std::string readme = read_file((fs::path(SNAKEBOT_SOURCE_DIR) / "README.md").string());
-  const std::string open = "<!-- answer: results/full -->\n", close = "<!-- /answer -->";
-  const auto from = readme.find(open), to = readme.find(close);
-  ASSERT_NE(from, std::string::npos);
-  ASSERT_NE(to, std::string::npos);
+// The README and docs/RESULTS.md open with the answer in five lines; they are the ones the campaign's files give
+// now (as paper.html and summary.md show them).
+TEST(CommittedCampaignVerdicts, TheReadmesAndTheReportsAnswerIsTheOneItsFilesGiveNow) {
   std::string expected;
   for (const std::string& line : experiment::paper_answer(experiment::paper_verdicts(kCampaign.string())))
     expected += "- " + line + "\n";
-  EXPECT_EQ(readme.substr(from + open.size(), to - from - open.size()), expected);
+  for (const char* file : {"README.md", "docs/RESULTS.md"}) {
+    SCOPED_TRACE(file);
+    const std::string text = read_file((fs::path(SNAKEBOT_SOURCE_DIR) / file).string());
+    const std::string open = "<!-- answer: results/full -->\n", close = "<!-- /answer -->";
+    const auto from = text.find(open), to = text.find(close);
+    ASSERT_NE(from, std::string::npos);
+    ASSERT_NE(to, std::string::npos);
+    EXPECT_EQ(text.substr(from + open.size(), to - from - open.size()), expected);
+  }
 }
 
 TEST(CommittedCampaignVerdicts, ThePageIsTheOneItsFilesGiveNow) {

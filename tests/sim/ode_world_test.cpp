@@ -21,7 +21,7 @@ TEST(World, ContactSpringGivesOdeErpCfm) {
 
 TEST(World, RestingBodyIsSupportedEverywhere) {
   Config c = load_config();
-  World world(c.physics, c.contact);
+  World world(c.physics, c.contact, c.body.radius);
   SnakeBody body(world, c.body, c.actuator);
   for (int i = 0; i < 20; ++i) world.step(0.005);
   for (int s = 0; s < body.segments(); ++s) EXPECT_TRUE(world.supported(s)) << s;
@@ -30,9 +30,35 @@ TEST(World, RestingBodyIsSupportedEverywhere) {
   EXPECT_NEAR(sink, c.body.segment_mass * c.physics.gravity / c.contact.stiffness, 2e-5);
 }
 
+// contact.rolling_resistance (ours, off by default): a body rolling sideways on its spheres without slip keeps
+// rolling as on free wheels; with the coefficient c its roll is braked by c x N x R per sphere (for a solid
+// sphere a deceleration of c g / 1.4, so about 0.35 units/s^2 at c = 0.05).
+double rolled_in_one_second(double rolling_resistance) {
+  Config c = load_config();
+  c.contact.rolling_resistance = rolling_resistance;
+  World world(c.physics, c.contact, c.body.radius);
+  SnakeBody body(world, c.body, c.actuator);
+  for (int i = 0; i < 20; ++i) world.step(0.005);  // settle on the contact springs
+  const double start = dBodyGetPosition(body.sphere(7))[0];
+  for (int s = 0; s < body.segments(); ++s) {
+    // Sideways (+X) at 1 unit/s, turning about the long axis (+Y) at v / R: the contact point stands still.
+    dBodySetLinearVel(body.sphere(s), 1, 0, 0);
+    dBodySetAngularVel(body.sphere(s), 0, 1 / c.body.radius, 0);
+  }
+  for (int i = 0; i < 200; ++i) world.step(0.005);
+  return dBodyGetPosition(body.sphere(7))[0] - start;
+}
+
+TEST(World, WithoutRollingResistanceARollingBodyRollsOnAndWithItIsBraked) {
+  const double free = rolled_in_one_second(0), braked = rolled_in_one_second(0.05);
+  EXPECT_GT(free, 0.95);
+  // Braked at ~0.35 units/s^2: about 0.175 units short after one second.
+  EXPECT_NEAR(free - braked, 0.175, 0.06);
+}
+
 TEST(World, LiftedBodyIsNotSupported) {
   Config c = load_config();
-  World world(c.physics, c.contact);
+  World world(c.physics, c.contact, c.body.radius);
   SnakeBody body(world, c.body, c.actuator);
   for (int s = 0; s < body.segments(); ++s) {
     const dReal* p = dBodyGetPosition(body.sphere(s));
@@ -44,7 +70,7 @@ TEST(World, LiftedBodyIsNotSupported) {
 
 TEST(World, OdeInternalErrorBecomesAnExceptionAndTheWorldCanBeDropped) {
   Config c = load_config();
-  auto world = std::make_unique<World>(c.physics, c.contact);
+  auto world = std::make_unique<World>(c.physics, c.contact, c.body.radius);
   SnakeBody body(*world, c.body, c.actuator);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   dBodySetAngularVel(body.sphere(3), nan, nan, nan);

@@ -295,7 +295,8 @@ TEST(MujocoConfig, AnUnknownEngineIsAnErrorNamingTheKey) {
 }
 
 TEST(MujocoConfig, AnOdeOnlyValueUnderMujocoIsAnErrorNamingTheKey) {
-  for (const char* set : {"physics.solver=\"quick\"", "contact.stiffness=1e5", "physics.erp=0.5"}) {
+  for (const char* set :
+       {"physics.solver=\"quick\"", "contact.stiffness=1e5", "physics.erp=0.5", "contact.rolling_resistance=0.015"}) {
     try {
       load_config({}, {"physics.engine=\"mujoco\"", set});
       FAIL() << set;

@@ -166,7 +166,7 @@ TEST(WorldLayout, TheSameSeedBuildsTheSameWorldAndAnotherSeedAnother) {
 
 TEST(WorldLayout, ObstacleContactsAreSupport) {
   Config c = load_config();
-  World world(c.physics, c.contact);
+  World world(c.physics, c.contact, c.body.radius);
   SnakeBody body(world, c.body, c.actuator);
   // A static slab 0.1 high under the whole body, the body laid on it.
   Obstacle slab;

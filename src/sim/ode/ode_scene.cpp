@@ -7,7 +7,7 @@
 namespace snakebot::sim::ode {
 
 OdeScene::OdeScene(const SceneConfig& config, const std::vector<Obstacle>& obstacles)
-    : world_(config.physics, config.contact), body_(world_, config.body, config.actuator) {
+    : world_(config.physics, config.contact, config.body.radius), body_(world_, config.body, config.actuator) {
   for (int j : damaged_joints(config.damage.spec, body_.joints())) {
     if (config.damage.mode == "frozen")
       body_.freeze_joint(j);
@@ -39,7 +39,7 @@ Vec3 OdeScene::angular_velocity(int i) const {
 
 std::vector<Obstacle> settle_obstacles(const SceneConfig& config, const std::vector<Obstacle>& obstacles,
                                        double seconds) {
-  World world(config.physics, config.contact);
+  World world(config.physics, config.contact, config.body.radius);
   SnakeBody body(world, config.body, config.actuator);
   body.hold(true);
   for (const Obstacle& o : obstacles) world.add_obstacle(o);

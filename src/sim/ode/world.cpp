@@ -19,8 +19,11 @@ constexpr int kSleepSteps = 20;
 
 }  // namespace
 
-World::World(const PhysicsParams& physics, const ContactParams& contact)
-    : contact_(contact), quick_(physics.solver == "quick"), scratch_(contact.max_contacts) {
+World::World(const PhysicsParams& physics, const ContactParams& contact, double radius)
+    : contact_(contact),
+      rolling_rho_(contact.rolling_resistance * radius),
+      quick_(physics.solver == "quick"),
+      scratch_(contact.max_contacts) {
   ensure_ode_ready();
   world_ = dWorldCreate();
   dWorldSetGravity(world_, 0, 0, -physics.gravity);
@@ -173,6 +176,12 @@ void World::collide_pair(dGeomID a, dGeomID b) {
     c.surface.mu = contact_.mu;
     c.surface.soft_erp = contact_erp_;
     c.surface.soft_cfm = contact_cfm_;
+    if (rolling_rho_ > 0) {
+      // ODE bounds the rolling torque about the two tangent axes by rho x the normal force; no spin resistance.
+      c.surface.mode |= dContactRolling;
+      c.surface.rho = c.surface.rho2 = rolling_rho_;
+      c.surface.rhoN = 0;
+    }
     dJointID j = dJointCreateContact(world_, contacts_, &c);
     dJointAttach(j, ba, bb);
   }

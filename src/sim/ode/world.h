@@ -23,7 +23,8 @@ class World {
  public:
   // The physics section's gravity, ERP/CFM and solver and the contact section: all a world reads (the step
   // size comes with each step).
-  World(const PhysicsParams& physics, const ContactParams& contact);
+  // `radius`: the segments' (contact.rolling_resistance is a torque per normal force per radius).
+  World(const PhysicsParams& physics, const ContactParams& contact, double radius);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -58,6 +59,7 @@ class World {
   void collide_all();
 
   const ContactParams contact_;
+  const double rolling_rho_;  // dContactRolling's rho: contact.rolling_resistance x the segment radius
   const bool quick_;
   dWorldID world_ = nullptr;
   dSpaceID space_ = nullptr;
