@@ -115,6 +115,8 @@ void add_experiment_command(CLI::App& app) {
   cmd->add_option("--threads", e.threads, "Parallel trials (default: all cores); results do not depend on it")
       ->check(CLI::Range(1, 4096));
   cmd->add_flag("--quiet", e.quiet, "No progress lines");
+  cmd->add_flag("--summarize-only", e.summarize_only,
+                "paper: write DIR/paper.html and DIR/summary.* from the files in DIR, and run nothing");
   o->config.add_to(*cmd);
   o->scenario.add_to(*cmd);
   cmd->callback([o] { run(*o); });

@@ -47,6 +47,10 @@ void check_search(const Experiment& e, const ExperimentOptions& o) {
 }
 
 void check_options(const Experiment& e, const ExperimentOptions& o) {
+  if (o.summarize_only && o.name != "paper")
+    throw UserError(fmt::format("experiment {}: --summarize-only applies to paper only", o.name));
+  if (o.summarize_only && !fs::exists(o.out + "/experiment.json"))
+    throw UserError(fmt::format("--out {}: no paper campaign there (no experiment.json) to summarize", o.out));
   if (o.runs && !e.takes_runs)
     throw UserError(fmt::format("experiment {}: --runs does not apply (it runs no evolution)", o.name));
   if (o.runs && *o.runs < 1) throw UserError(fmt::format("--runs {}: must be at least 1", *o.runs));

@@ -27,6 +27,8 @@ struct ExperimentOptions {
   // paper: a section that completed before on the same inputs (all its runs finished, or computed whole:
   // robustness, serpenoid) is not computed again (experiment.cpp, "complete.json").
   bool keep_complete = false;
+  // paper: write DIR/paper.html and DIR/summary.* from the files in DIR, and compute nothing.
+  bool summarize_only = false;
   std::vector<std::string> config_files;  // --config
   std::vector<std::string> overrides;     // --set
   std::vector<FlagValue> scenario;        // --world/--damage/--task

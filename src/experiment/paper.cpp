@@ -60,6 +60,10 @@ void write_overview(const ExperimentOptions& o) {
 
 void paper_experiment(const ExperimentOptions& o, const Config&, Summary& s) {
   write_overview(o);
+  if (o.summarize_only) {
+    fill_paper_summary(o, s);
+    return;
+  }
   for (const Section* section : sections_in_run_order()) {
     if (!o.quiet) fmt::print(stderr, "experiment paper: section {}\n", section->name);
     run_experiment(section_options(o, *section));

@@ -139,6 +139,35 @@ std::string best_gait_block(const std::string& dir, const Section& s, const nloh
       html::escape(*run), figures);
 }
 
+// The fittest sidewinding gait in each of the section's worlds (world seed 1, as the robustness section's
+// first), from above with the obstacles at the end of the trial: the seed's Figs. 8-11.
+std::string world_figures_block(const std::string& dir, const Section& s) {
+  if (s.world_figures.empty()) return "";
+  const std::optional<nlohmann::json> sidewinding = read_summary(dir, "sidewinding");
+  if (!sidewinding) return "";
+  const Section& side = *std::find_if(paper_sections().begin(), paper_sections().end(),
+                                      [](const Section& x) { return x.name == "sidewinding"; });
+  const std::optional<std::string> run = best_run(dir, side, *sidewinding);
+  if (!run || !fs::exists(*run + "/best.xml")) return "";
+  const gp::Genome genome = gp::read_genome_file(*run + "/best.xml");
+  std::string figures;
+  for (const std::string& world : s.world_figures) {
+    Config config = load_recorded_config(*run + "/config.toml");
+    config.world.name = world;
+    config.world.seed = 1;
+    const report::Recording recording = report::record_trial(config, genome, *run + "/best.xml");
+    figures += figure(fmt::format("figure-{}-{}", s.name, world),
+                      unique_svg(report::top_view_svg(recording), fmt::format("{}-{}", s.name, world)),
+                      fmt::format("The fittest sidewinding gait in {} (world seed 1), from above, the obstacles "
+                                  "where the trial left them (the seed's Figs. 8-11)",
+                                  world));
+  }
+  const std::string relative = fs::relative(*run, dir).generic_string();
+  return fmt::format(
+      "<h3>The worlds, with the fittest sidewinding gait in them: {}</h3>\n<div class=\"figures\">\n{}</div>\n",
+      html::escape(relative), figures);
+}
+
 std::string section_html(const std::string& dir, const Section& s, const std::vector<Verdict>& verdicts) {
   std::string body =
       fmt::format("<section id=\"section-{}\" class=\"paper-section\">\n<h2>{}</h2>\n<p class=\"claim\">{}</p>\n",
@@ -169,6 +198,7 @@ std::string section_html(const std::string& dir, const Section& s, const std::ve
               "</div>\n";
   }
   try {
+    body += world_figures_block(dir, s);
     body += best_gait_block(dir, s, *summary);
   } catch (const nlohmann::json::exception& e) {
     throw UserError(fmt::format("{}/{}/summary.json: not a summary with a runs table: {}", dir, s.name, e.what()));

@@ -61,6 +61,7 @@ const std::vector<Section>& paper_sections() {
        .heading = "3.2 Robustness",
        .claim = "The evolved sidewinders, unchanged, in worlds of boxes, burial, rugged terrain and a pen keep 60–80 % "
                 "of their flat-ground velocity on average (Figs. 8–11).",
+       .world_figures = {"boxes", "burial", "rugged", "pen"},
        .verdicts = robustness_verdicts},
       {.name = "adaptation",
        .experiment = "adaptation",

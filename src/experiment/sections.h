@@ -21,6 +21,8 @@ struct Section {
   std::string plot;                       // its plot (DIR/NAME/...svg), or ""
   std::string plot_figure;                // the seed's figure that plot stands beside
   std::vector<std::string> gait_figures;  // which of the seed's gait figures to show for its best gait
+  // Worlds to show the fittest sidewinding gait in, from above with the obstacles drawn (seed Figs. 8-11).
+  std::vector<std::string> world_figures;
   VerdictRule verdicts = nullptr;         // its rows of the paper's verdicts; none for a section that grades none
 };
 

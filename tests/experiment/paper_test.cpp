@@ -246,6 +246,34 @@ TEST_F(PaperCli, AFinishedSectionIsKeptUntilItsGaitsChange) {
   EXPECT_EQ(record.at("run_01"), record.at("run_02"));
 }
 
+// --summarize-only writes the page and the summary from the files there and computes nothing: what a
+// campaign committed mid-way (or pulled from elsewhere) needs.
+TEST_F(PaperCli, SummarizeOnlyWritesThePageAndTheSummaryFromTheFilesAndRunsNothing) {
+  ASSERT_EQ(first_.status, 0) << first_.err;
+  const fs::path copy = scratch_->path() / "summarize";
+  fs::copy(whole_, copy, fs::copy_options::recursive);
+  const std::string page = slurp(copy / "paper.html"), summary = slurp(copy / "summary.json");
+  const std::string command = "experiment paper --summarize-only --out '" + copy.string() + "' " + kBudget + " --quiet";
+  fs::remove(copy / "paper.html");
+  const auto same = run_snakebot(command);
+  ASSERT_EQ(same.status, 0) << same.err;
+  EXPECT_EQ(slurp(copy / "paper.html"), page);
+  EXPECT_EQ(json_of(copy / "summary.json").at("figures"), nlohmann::json::parse(summary).at("figures"));
+  fs::remove_all(copy / "head");  // a section not there: not run yet, and not run now
+  const auto r = run_snakebot(command);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(fs::exists(copy / "head"));
+  EXPECT_NE(slurp(copy / "paper.html").find("Not run yet"), std::string::npos);
+  EXPECT_NE(json_of(copy / "summary.json").at("figures"), nlohmann::json::parse(summary).at("figures"));
+  // Elsewhere it is refused, in one line.
+  const auto other = run_snakebot("experiment sidewinding --summarize-only --out '" + copy.string() + "/x' --quiet");
+  EXPECT_EQ(other.status, 2);
+  EXPECT_NE(other.err.find("applies to paper only"), std::string::npos) << other.err;
+  const auto none = run_snakebot("experiment paper --summarize-only --out '" + copy.string() + "/none' --quiet");
+  EXPECT_EQ(none.status, 2);
+  EXPECT_NE(none.err.find("no paper campaign there"), std::string::npos) << none.err;
+}
+
 TEST(PaperVerdicts, GradesAndAnEmptyDirectory) {
   EXPECT_EQ(experiment::grade_at_least(60, 60, 30), Outcome::Reproduced);
   EXPECT_EQ(experiment::grade_at_least(59.9, 60, 30), Outcome::Partly);
