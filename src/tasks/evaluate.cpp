@@ -121,11 +121,6 @@ gp::Score rejected_in_unison(gp::Score recorded = {}) {
 
 }  // namespace
 
-gp::TerminalBinding terminal_binding(const Config& config) {
-  return {.segment_id_offset = config.genome.segment_id == "segment" ? 1.0 : 0.0,
-          .time_per_step = config.genome.time == "seconds" ? 1.0 / config.trial.control_hz : 1.0};
-}
-
 gp::Score scored_trial(const Config& config, sim::Controller& controller, sim::FrameSink* sink,
                        sim::TrialOptions options) {
   return confirmed(config, controller, run_and_score(config, controller, sink, options));

@@ -27,11 +27,9 @@
 #include "gp/score.h"
 #include "sim/controller.h"
 #include "sim/trial.h"
+#include "tasks/terminal_binding.h"
 
 namespace snakebot::tasks {
-
-// The binding of the genome's terminals the config's [genome] section names.
-gp::TerminalBinding terminal_binding(const Config& config);
 
 // Any controller (hand-designed gaits and postures, tests). Its desired angles must depend on (t, j) only:
 // the confirming trial asks it again.

@@ -5,7 +5,7 @@
 
 #include "gp/genome_controller.h"
 #include "sim/joint_stops.h"
-#include "tasks/evaluate.h"
+#include "tasks/terminal_binding.h"
 
 namespace snakebot::tasks {
 
