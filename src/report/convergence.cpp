@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "report/gnuplot.h"
 #include "report/history_csv.h"
 #include "report/svg.h"
@@ -45,8 +47,8 @@ void write_convergence_svg(const std::vector<std::string>& history_csv_paths, co
     plots += fmt::format("{}$run{} using 1:2 with linespoints pointtype 7 pointsize 0.5 linewidth 1.5 title {}",
                          i ? ", " : "", i, gnuplot_quote(label));
   }
-  // gnuplot writes a temporary file that is renamed into place when it succeeded.
-  const std::string tmp_svg = out_svg + ".tmp." + std::to_string(::getpid());
+  // gnuplot writes a file of its own; when it succeeded, core's one atomic writer puts its text in place.
+  const std::string tmp_svg = out_svg + ".gnuplot.tmp." + std::to_string(::getpid());
   const std::string script = fmt::format(
       "set terminal svg size 720,440 noenhanced font 'Helvetica,12' background rgb 'white'\n"
       "set output {}\n"
@@ -70,9 +72,11 @@ void write_convergence_svg(const std::vector<std::string>& history_csv_paths, co
     std::filesystem::remove(tmp_svg, ec);
     throw;
   }
+  const std::optional<std::string> svg = try_read_file(tmp_svg);
   std::error_code ec;
-  std::filesystem::rename(tmp_svg, out_svg, ec);
-  if (ec) throw UserError(out_svg + ": cannot write: " + ec.message());
+  std::filesystem::remove(tmp_svg, ec);
+  if (!svg) throw UserError(out_svg + ": gnuplot wrote nothing");
+  write_file_atomically(out_svg, *svg);
 }
 
 }  // namespace snakebot::report
