@@ -168,6 +168,37 @@ std::string world_figures_block(const std::string& dir, const Section& s) {
       html::escape(relative), figures);
 }
 
+// Every run's best gait's ground tracks, small, captioned with its measured class (the runs table's gait_class
+// and track_angle_deg): whether the headline's gaits leave the seed's "series of diagonal lines" (Fig. 4b).
+std::string tracks_block(const std::string& dir, const Section& s, const nlohmann::json& summary) {
+  if (!s.tracks_per_run || !summary.at("tables").contains("runs")) return "";
+  const auto& table = summary.at("tables").at("runs");
+  const auto& columns = table.at("columns");
+  const auto column = [&](const char* name) -> std::optional<std::size_t> {
+    for (std::size_t i = 0; i < columns.size(); ++i)
+      if (columns[i] == name) return i;
+    return std::nullopt;
+  };
+  const auto run_col = column("run"), class_col = column("gait_class"), angle_col = column("track_angle_deg");
+  if (!run_col) return "";
+  std::string figures;
+  for (const auto& row : table.at("rows")) {
+    const std::string run_name = row.at(*run_col).get<std::string>();
+    const std::string run = fmt::format("{}/{}/{}", dir, s.name, run_name);
+    if (!fs::exists(run + "/best.xml")) continue;
+    const Config config = load_recorded_config(run + "/config.toml");
+    const report::Recording recording =
+        report::record_trial(config, gp::read_genome_file(run + "/best.xml"), run + "/best.xml");
+    const std::string id = fmt::format("{}-tracks-{}", s.name, fs::path(run_name).filename().string());
+    std::string caption = run_name;
+    if (class_col) caption += ": " + row.at(*class_col).get<std::string>();
+    if (angle_col) caption += fmt::format(", tracks at {} deg to the travel", row.at(*angle_col).get<std::string>());
+    figures += figure("figure-" + id, unique_svg(report::ground_contacts_svg(recording), id), caption);
+  }
+  return "<h3>The ground tracks of every run's best gait (the seed's Fig. 4b)</h3>\n<div class=\"figures small\">\n" +
+         figures + "</div>\n";
+}
+
 std::string section_html(const std::string& dir, const Section& s, const std::vector<Verdict>& verdicts) {
   std::string body =
       fmt::format("<section id=\"section-{}\" class=\"paper-section\">\n<h2>{}</h2>\n<p class=\"claim\">{}</p>\n",
@@ -200,6 +231,7 @@ std::string section_html(const std::string& dir, const Section& s, const std::ve
   try {
     body += world_figures_block(dir, s);
     body += best_gait_block(dir, s, *summary);
+    body += tracks_block(dir, s, *summary);
   } catch (const nlohmann::json::exception& e) {
     throw UserError(fmt::format("{}/{}/summary.json: not a summary with a runs table: {}", dir, s.name, e.what()));
   }

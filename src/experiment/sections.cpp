@@ -22,6 +22,7 @@ const std::vector<Section>& paper_sections() {
        .plot = "convergence.svg",
        .plot_figure = "3a",
        .gait_figures = {"top_view", "cs_around_cm", "ground_contacts", "front_view"},
+       .tracks_per_run = true,
        .verdicts = sidewinding_verdicts},
       {.name = "forward",
        .experiment = "forward",
@@ -90,6 +91,7 @@ const std::vector<Section>& paper_sections() {
        .plot = "convergence.svg",
        .plot_figure = "3a",
        .gait_figures = {"top_view", "ground_contacts"},
+       .tracks_per_run = true,
        .verdicts = seed_literal_verdicts},
   };
   return sections;

@@ -57,6 +57,14 @@ await check('each section shows its figures beside the seed\'s, and its plot', a
     assert.equal(await page.locator(`#figure-${s}-plot svg`).count(), 1, `${s} plot`);
 });
 
+await check('every sidewinding run has its ground tracks drawn, with its measured class, and the worlds are shown', async () => {
+  const captions = await page.$$eval('#section-sidewinding .figures.small figcaption', (c) => c.map((e) => e.textContent));
+  assert.equal(captions.length, 10);
+  for (const c of captions) assert.ok(/runs\/run_\d\d: \S+ \S+, tracks at [\d.]+ deg/.test(c), c);
+  for (const w of ['boxes', 'burial', 'rugged', 'pen'])
+    assert.equal(await page.locator(`#figure-robustness-${w} svg`).count(), 1, w);
+});
+
 await check('the best gaits are drawn as the seed draws them, and their replays exist', async () => {
   for (const f of ['top_view', 'cs_around_cm', 'ground_contacts', 'front_view'])
     assert.equal(await page.locator(`#figure-sidewinding-${f} svg`).count(), 1, f);

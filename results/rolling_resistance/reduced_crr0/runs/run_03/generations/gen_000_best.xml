@@ -1,0 +1,65 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="3" generation="0" fitness="5.446745401846034" valid="true" heading_deg="61.167646873305515"/>
+  <GenH>
+    <cos>
+      <sub>
+        <mul>
+          <add>
+            <time/>
+            <time/>
+          </add>
+          <add>
+            <time/>
+            <const value="0.14089960934103996"/>
+          </add>
+        </mul>
+        <cos>
+          <mul>
+            <Pi/>
+            <time/>
+          </mul>
+        </cos>
+      </sub>
+    </cos>
+  </GenH>
+  <GenV>
+    <div>
+      <mul>
+        <div>
+          <add>
+            <time/>
+            <ADF/>
+          </add>
+          <mul>
+            <ADF/>
+            <Pi/>
+          </mul>
+        </div>
+        <cos>
+          <div>
+            <Pi/>
+            <segment_ID/>
+          </div>
+        </cos>
+      </mul>
+      <sub>
+        <add>
+          <sub>
+            <segment_ID/>
+            <ADF/>
+          </sub>
+          <sin>
+            <segment_ID/>
+          </sin>
+        </add>
+        <cos>
+          <add>
+            <Pi/>
+            <time/>
+          </add>
+        </cos>
+      </sub>
+    </div>
+  </GenV>
+</genome>

@@ -1,0 +1,59 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="3" generation="3" fitness="9.363538705034555" valid="true" heading_deg="85.8377751932947"/>
+  <GenH>
+    <cos>
+      <sub>
+        <add>
+          <const value="1.1056006689463012"/>
+          <segment_ID/>
+        </add>
+        <cos>
+          <mul>
+            <Pi/>
+            <time/>
+          </mul>
+        </cos>
+      </sub>
+    </cos>
+  </GenH>
+  <GenV>
+    <div>
+      <mul>
+        <div>
+          <add>
+            <time/>
+            <ADF/>
+          </add>
+          <mul>
+            <ADF/>
+            <Pi/>
+          </mul>
+        </div>
+        <cos>
+          <div>
+            <Pi/>
+            <segment_ID/>
+          </div>
+        </cos>
+      </mul>
+      <sub>
+        <add>
+          <sub>
+            <segment_ID/>
+            <ADF/>
+          </sub>
+          <sin>
+            <segment_ID/>
+          </sin>
+        </add>
+        <cos>
+          <add>
+            <Pi/>
+            <time/>
+          </add>
+        </cos>
+      </sub>
+    </div>
+  </GenV>
+</genome>

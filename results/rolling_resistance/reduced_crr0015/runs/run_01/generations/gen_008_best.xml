@@ -1,0 +1,35 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="8" fitness="16.334047637906295" valid="true" heading_deg="76.7367152858883"/>
+  <GenH>
+    <cos>
+      <sub>
+        <cos>
+          <segment_ID/>
+        </cos>
+        <add>
+          <Pi/>
+          <time/>
+        </add>
+      </sub>
+    </cos>
+  </GenH>
+  <GenV>
+    <div>
+      <sin>
+        <cos>
+          <ADF/>
+        </cos>
+      </sin>
+      <sub>
+        <sin>
+          <segment_ID/>
+        </sin>
+        <sub>
+          <ADF/>
+          <segment_ID/>
+        </sub>
+      </sub>
+    </div>
+  </GenV>
+</genome>

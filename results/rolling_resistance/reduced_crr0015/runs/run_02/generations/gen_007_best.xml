@@ -1,0 +1,46 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="7" fitness="11.154387581604032" valid="true" heading_deg="81.0404767502573"/>
+  <GenH>
+    <mul>
+      <div>
+        <mul>
+          <cos>
+            <Pi/>
+          </cos>
+          <sub>
+            <Pi/>
+            <segment_ID/>
+          </sub>
+        </mul>
+        <div>
+          <sub>
+            <time/>
+            <const value="0.11295129263087156"/>
+          </sub>
+          <sub>
+            <Pi/>
+            <segment_ID/>
+          </sub>
+        </div>
+      </div>
+      <cos>
+        <mul>
+          <add>
+            <time/>
+            <const value="0.8774176235635964"/>
+          </add>
+          <cos>
+            <Pi/>
+          </cos>
+        </mul>
+      </cos>
+    </mul>
+  </GenH>
+  <GenV>
+    <sub>
+      <const value="1.195615557186513"/>
+      <time/>
+    </sub>
+  </GenV>
+</genome>
