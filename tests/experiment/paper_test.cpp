@@ -60,6 +60,14 @@ void expect_same_campaign(const fs::path& a, const fs::path& b) {
   }
 }
 
+// A section's summary.json holding one table, written for the verdicts to read.
+void write_section(const fs::path& dir, const std::string& section, experiment::Table t) {
+  experiment::Summary s(section);
+  s.table(std::move(t));
+  fs::create_directories(dir / section);
+  s.write((dir / section).string());
+}
+
 class PaperCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -303,12 +311,7 @@ TEST(PaperVerdicts, TheDropAfterTheTunnelIsOfTheRunsThatLeft) {
 
 TEST(PaperVerdicts, EachRuleOnSummariesWrittenForIt) {
   const test::ScratchDir dir("paper_rules");
-  const auto write = [&](const std::string& section, experiment::Table t) {
-    experiment::Summary s(section);
-    s.table(std::move(t));
-    fs::create_directories(dir.path() / section);
-    s.write((dir.path() / section).string());
-  };
+  const auto write = [&](const std::string& section, experiment::Table t) { write_section(dir.path(), section, t); };
   const std::vector<std::string> run_columns = {
       "run", "best_fitness", "sidewinding", "joint_spread_rad", "fitness_fine_step", "cs_loop_ratio"};
   // 9 of 10 sidewind with a wave and hold at the fine step; the 10th is a rolling arc.
@@ -376,12 +379,7 @@ TEST(PaperVerdicts, EachRuleOnSummariesWrittenForIt) {
 // sidewinders; adaptation's per-run recoveries give its interval; the five-line answer repeats the rows.
 TEST(PaperVerdicts, TheSeedsRowsAndOursDifferWhereTheirTestsDo) {
   const test::ScratchDir dir("paper_two_tests");
-  const auto write = [&](const std::string& section, experiment::Table t) {
-    experiment::Summary s(section);
-    s.table(std::move(t));
-    fs::create_directories(dir.path() / section);
-    s.write((dir.path() / section).string());
-  };
+  const auto write = [&](const std::string& section, experiment::Table t) { write_section(dir.path(), section, t); };
   write("sidewinding", {"runs",
                         "",
                         {"run", "best_fitness", "sidewinding", "joint_spread_rad", "fitness_fine_step", "cs_loop_ratio",
@@ -432,12 +430,7 @@ TEST(PaperVerdicts, AnIntervalGradedTwoWaysIsInconclusive) {
 // the row, the column and the text, in the verdicts and on the page alike.
 TEST(PaperPage, ANumberThatIsNotOneIsOneLineNamingItsCell) {
   const test::ScratchDir dir("paper_bad_number");
-  const auto write = [&](const std::string& section, experiment::Table t) {
-    experiment::Summary s(section);
-    s.table(std::move(t));
-    fs::create_directories(dir.path() / section);
-    s.write((dir.path() / section).string());
-  };
+  const auto write = [&](const std::string& section, experiment::Table t) { write_section(dir.path(), section, t); };
   const auto message = [&] {
     try {
       experiment::paper_page_html(dir.path().string());
