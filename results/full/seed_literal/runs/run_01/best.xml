@@ -1,0 +1,31 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="16" fitness="119.37005932009377" valid="true" heading_deg="63.457130444379004"/>
+  <GenH>
+    <sin>
+      <mul>
+        <sin>
+          <time/>
+        </sin>
+        <cos>
+          <segment_ID/>
+        </cos>
+      </mul>
+    </sin>
+  </GenH>
+  <GenV>
+    <sin>
+      <add>
+        <cos>
+          <segment_ID/>
+        </cos>
+        <add>
+          <time/>
+          <cos>
+            <segment_ID/>
+          </cos>
+        </add>
+      </add>
+    </sin>
+  </GenV>
+</genome>

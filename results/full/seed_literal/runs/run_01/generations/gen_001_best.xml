@@ -1,0 +1,52 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="1" fitness="52.70626509919006" valid="true" heading_deg="25.546275546231662"/>
+  <GenH>
+    <sin>
+      <add>
+        <mul>
+          <sin>
+            <time/>
+          </sin>
+          <cos>
+            <segment_ID/>
+          </cos>
+        </mul>
+        <sin>
+          <sub>
+            <time/>
+            <segment_ID/>
+          </sub>
+        </sin>
+      </add>
+    </sin>
+  </GenH>
+  <GenV>
+    <add>
+      <cos>
+        <add>
+          <sub>
+            <time/>
+            <Pi/>
+          </sub>
+          <sub>
+            <time/>
+            <Pi/>
+          </sub>
+        </add>
+      </cos>
+      <sin>
+        <div>
+          <mul>
+            <segment_ID/>
+            <Pi/>
+          </mul>
+          <div>
+            <ADF/>
+            <Pi/>
+          </div>
+        </div>
+      </sin>
+    </add>
+  </GenV>
+</genome>

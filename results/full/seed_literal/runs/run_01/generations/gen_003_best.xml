@@ -1,0 +1,54 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="3" fitness="58.41460163720785" valid="true" heading_deg="46.08931646116593"/>
+  <GenH>
+    <sin>
+      <add>
+        <mul>
+          <sin>
+            <time/>
+          </sin>
+          <cos>
+            <segment_ID/>
+          </cos>
+        </mul>
+        <sin>
+          <sub>
+            <time/>
+            <segment_ID/>
+          </sub>
+        </sin>
+      </add>
+    </sin>
+  </GenH>
+  <GenV>
+    <add>
+      <cos>
+        <add>
+          <sin>
+            <sub>
+              <segment_ID/>
+              <Pi/>
+            </sub>
+          </sin>
+          <sub>
+            <time/>
+            <Pi/>
+          </sub>
+        </add>
+      </cos>
+      <sin>
+        <div>
+          <mul>
+            <segment_ID/>
+            <Pi/>
+          </mul>
+          <div>
+            <ADF/>
+            <Pi/>
+          </div>
+        </div>
+      </sin>
+    </add>
+  </GenV>
+</genome>

@@ -1,0 +1,42 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="4" fitness="66.80279384486049" valid="true" heading_deg="57.47882306320494"/>
+  <GenH>
+    <sin>
+      <sub>
+        <time/>
+        <segment_ID/>
+      </sub>
+    </sin>
+  </GenH>
+  <GenV>
+    <add>
+      <cos>
+        <add>
+          <sin>
+            <sub>
+              <segment_ID/>
+              <Pi/>
+            </sub>
+          </sin>
+          <sub>
+            <time/>
+            <Pi/>
+          </sub>
+        </add>
+      </cos>
+      <sin>
+        <div>
+          <mul>
+            <segment_ID/>
+            <Pi/>
+          </mul>
+          <div>
+            <ADF/>
+            <Pi/>
+          </div>
+        </div>
+      </sin>
+    </add>
+  </GenV>
+</genome>

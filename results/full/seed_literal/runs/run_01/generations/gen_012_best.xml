@@ -1,0 +1,34 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="12" fitness="91.38224738987272" valid="true" heading_deg="68.10306566672669"/>
+  <GenH>
+    <sin>
+      <add>
+        <mul>
+          <sin>
+            <time/>
+          </sin>
+          <cos>
+            <segment_ID/>
+          </cos>
+        </mul>
+        <sin>
+          <sub>
+            <time/>
+            <segment_ID/>
+          </sub>
+        </sin>
+      </add>
+    </sin>
+  </GenH>
+  <GenV>
+    <sin>
+      <add>
+        <time/>
+        <cos>
+          <segment_ID/>
+        </cos>
+      </add>
+    </sin>
+  </GenV>
+</genome>

@@ -1,0 +1,34 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="1" generation="14" fitness="94.57988506894253" valid="true" heading_deg="85.85948589989123"/>
+  <GenH>
+    <sin>
+      <mul>
+        <sin>
+          <time/>
+        </sin>
+        <cos>
+          <segment_ID/>
+        </cos>
+      </mul>
+    </sin>
+  </GenH>
+  <GenV>
+    <sin>
+      <add>
+        <sin>
+          <div>
+            <segment_ID/>
+            <Pi/>
+          </div>
+        </sin>
+        <add>
+          <time/>
+          <cos>
+            <segment_ID/>
+          </cos>
+        </add>
+      </add>
+    </sin>
+  </GenV>
+</genome>

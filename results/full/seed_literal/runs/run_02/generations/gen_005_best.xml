@@ -1,0 +1,89 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="5" fitness="69.41037666201824" valid="true" heading_deg="12.56256165126541"/>
+  <GenH>
+    <sin>
+      <add>
+        <mul>
+          <cos>
+            <const value="0.41105371393688706"/>
+          </cos>
+          <add>
+            <add>
+              <segment_ID/>
+              <Pi/>
+            </add>
+            <sub>
+              <segment_ID/>
+              <time/>
+            </sub>
+          </add>
+        </mul>
+        <mul>
+          <sub>
+            <div>
+              <Pi/>
+              <time/>
+            </div>
+            <const value="1.2206308450130443"/>
+          </sub>
+          <Pi/>
+        </mul>
+      </add>
+    </sin>
+  </GenH>
+  <GenV>
+    <sub>
+      <sub>
+        <div>
+          <const value="0.019264318352787413"/>
+          <time/>
+        </div>
+        <mul>
+          <div>
+            <sin>
+              <Pi/>
+            </sin>
+            <sin>
+              <Pi/>
+            </sin>
+          </div>
+          <div>
+            <mul>
+              <add>
+                <Pi/>
+                <ADF/>
+              </add>
+              <ADF/>
+            </mul>
+            <div>
+              <Pi/>
+              <segment_ID/>
+            </div>
+          </div>
+        </mul>
+      </sub>
+      <div>
+        <sin>
+          <sin>
+            <div>
+              <const value="0.5456649919279448"/>
+              <Pi/>
+            </div>
+          </sin>
+        </sin>
+        <cos>
+          <mul>
+            <sin>
+              <time/>
+            </sin>
+            <add>
+              <segment_ID/>
+              <const value="0.05153231876076236"/>
+            </add>
+          </mul>
+        </cos>
+      </div>
+    </sub>
+  </GenV>
+</genome>

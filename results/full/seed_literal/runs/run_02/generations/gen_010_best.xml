@@ -1,0 +1,55 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="2" generation="10" fitness="80.89817276122757" valid="true" heading_deg="32.06823559282215"/>
+  <GenH>
+    <sub>
+      <sin>
+        <Pi/>
+      </sin>
+      <cos>
+        <mul>
+          <cos>
+            <const value="0.41105371393688706"/>
+          </cos>
+          <add>
+            <add>
+              <segment_ID/>
+              <Pi/>
+            </add>
+            <sub>
+              <segment_ID/>
+              <time/>
+            </sub>
+          </add>
+        </mul>
+      </cos>
+    </sub>
+  </GenH>
+  <GenV>
+    <mul>
+      <sin>
+        <ADF/>
+      </sin>
+      <sub>
+        <mul>
+          <cos>
+            <ADF/>
+          </cos>
+          <mul>
+            <segment_ID/>
+            <time/>
+          </mul>
+        </mul>
+        <add>
+          <add>
+            <ADF/>
+            <Pi/>
+          </add>
+          <cos>
+            <ADF/>
+          </cos>
+        </add>
+      </sub>
+    </mul>
+  </GenV>
+</genome>

@@ -1,0 +1,49 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="3" generation="0" fitness="19.9775826560839" valid="true" heading_deg="89.72731937899138"/>
+  <GenH>
+    <mul>
+      <div>
+        <sin>
+          <time/>
+        </sin>
+        <sub>
+          <time/>
+          <segment_ID/>
+        </sub>
+      </div>
+      <add>
+        <div>
+          <Pi/>
+          <const value="1.0738246000524472"/>
+        </div>
+        <sin>
+          <const value="0.7730938781878645"/>
+        </sin>
+      </add>
+    </mul>
+  </GenH>
+  <GenV>
+    <div>
+      <mul>
+        <div>
+          <segment_ID/>
+          <time/>
+        </div>
+        <div>
+          <segment_ID/>
+          <time/>
+        </div>
+      </mul>
+      <add>
+        <cos>
+          <ADF/>
+        </cos>
+        <mul>
+          <Pi/>
+          <segment_ID/>
+        </mul>
+      </add>
+    </div>
+  </GenV>
+</genome>

@@ -1,0 +1,29 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="3" generation="2" fitness="34.02088870804165" valid="true" heading_deg="60.50839022884991"/>
+  <GenH>
+    <sin>
+      <sub>
+        <time/>
+        <segment_ID/>
+      </sub>
+    </sin>
+  </GenH>
+  <GenV>
+    <div>
+      <sin>
+        <sin>
+          <ADF/>
+        </sin>
+      </sin>
+      <add>
+        <cos>
+          <ADF/>
+        </cos>
+        <sin>
+          <segment_ID/>
+        </sin>
+      </add>
+    </div>
+  </GenV>
+</genome>

@@ -1,0 +1,35 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="3" generation="27" fitness="92.69046638820788" valid="true" heading_deg="8.00180656456487"/>
+  <GenH>
+    <sin>
+      <sin>
+        <sub>
+          <sin>
+            <sub>
+              <add>
+                <segment_ID/>
+                <time/>
+              </add>
+              <Pi/>
+            </sub>
+          </sin>
+          <sub>
+            <add>
+              <segment_ID/>
+              <time/>
+            </add>
+            <Pi/>
+          </sub>
+        </sub>
+      </sin>
+    </sin>
+  </GenH>
+  <GenV>
+    <sin>
+      <sin>
+        <ADF/>
+      </sin>
+    </sin>
+  </GenV>
+</genome>

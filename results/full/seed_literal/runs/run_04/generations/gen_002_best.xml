@@ -1,0 +1,39 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="4" generation="2" fitness="69.50703092607536" valid="true" heading_deg="66.48703038594077"/>
+  <GenH>
+    <sin>
+      <time/>
+    </sin>
+  </GenH>
+  <GenV>
+    <div>
+      <mul>
+        <sub>
+          <mul>
+            <sin>
+              <div>
+                <segment_ID/>
+                <mul>
+                  <time/>
+                  <ADF/>
+                </mul>
+              </div>
+            </sin>
+            <segment_ID/>
+          </mul>
+          <time/>
+        </sub>
+        <div>
+          <cos>
+            <time/>
+          </cos>
+          <cos>
+            <segment_ID/>
+          </cos>
+        </div>
+      </mul>
+      <Pi/>
+    </div>
+  </GenV>
+</genome>

@@ -1,0 +1,32 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="4" generation="9" fitness="81.98008061491912" valid="true" heading_deg="86.62019526739196"/>
+  <GenH>
+    <sin>
+      <time/>
+    </sin>
+  </GenH>
+  <GenV>
+    <div>
+      <mul>
+        <sub>
+          <cos>
+            <cos>
+              <segment_ID/>
+            </cos>
+          </cos>
+          <time/>
+        </sub>
+        <div>
+          <cos>
+            <time/>
+          </cos>
+          <cos>
+            <segment_ID/>
+          </cos>
+        </div>
+      </mul>
+      <Pi/>
+    </div>
+  </GenV>
+</genome>

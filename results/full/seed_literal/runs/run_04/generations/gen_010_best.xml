@@ -1,0 +1,42 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="4" generation="10" fitness="86.90843295460104" valid="true" heading_deg="17.353503152794705"/>
+  <GenH>
+    <mul>
+      <sub>
+        <sin>
+          <sin>
+            <sin>
+              <add>
+                <segment_ID/>
+                <time/>
+              </add>
+            </sin>
+          </sin>
+        </sin>
+        <sin>
+          <add>
+            <segment_ID/>
+            <add>
+              <time/>
+              <segment_ID/>
+            </add>
+          </add>
+        </sin>
+      </sub>
+      <cos>
+        <sin>
+          <mul>
+            <time/>
+            <segment_ID/>
+          </mul>
+        </sin>
+      </cos>
+    </mul>
+  </GenH>
+  <GenV>
+    <sin>
+      <ADF/>
+    </sin>
+  </GenV>
+</genome>

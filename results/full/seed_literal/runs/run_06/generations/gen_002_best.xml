@@ -1,0 +1,102 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="6" generation="2" fitness="26.55625416052074" valid="true" heading_deg="16.7097526508753"/>
+  <GenH>
+    <sub>
+      <div>
+        <mul>
+          <cos>
+            <sub>
+              <segment_ID/>
+              <time/>
+            </sub>
+          </cos>
+          <add>
+            <add>
+              <const value="0.38569564236597764"/>
+              <time/>
+            </add>
+            <mul>
+              <segment_ID/>
+              <time/>
+            </mul>
+          </add>
+        </mul>
+        <sub>
+          <div>
+            <cos>
+              <time/>
+            </cos>
+            <add>
+              <time/>
+              <const value="1.2695560175721765"/>
+            </add>
+          </div>
+          <cos>
+            <mul>
+              <const value="0.37287077986176453"/>
+              <Pi/>
+            </mul>
+          </cos>
+        </sub>
+      </div>
+      <sin>
+        <add>
+          <cos>
+            <div>
+              <const value="0.18387250162864488"/>
+              <Pi/>
+            </div>
+          </cos>
+          <cos>
+            <cos>
+              <Pi/>
+            </cos>
+          </cos>
+        </add>
+      </sin>
+    </sub>
+  </GenH>
+  <GenV>
+    <mul>
+      <mul>
+        <cos>
+          <cos>
+            <ADF/>
+          </cos>
+        </cos>
+        <sin>
+          <sub>
+            <mul>
+              <const value="0.44911794519431947"/>
+              <segment_ID/>
+            </mul>
+            <sub>
+              <ADF/>
+              <Pi/>
+            </sub>
+          </sub>
+        </sin>
+      </mul>
+      <mul>
+        <sub>
+          <ADF/>
+          <segment_ID/>
+        </sub>
+        <mul>
+          <cos>
+            <add>
+              <const value="0.69580472242411"/>
+              <segment_ID/>
+            </add>
+          </cos>
+          <cos>
+            <cos>
+              <time/>
+            </cos>
+          </cos>
+        </mul>
+      </mul>
+    </mul>
+  </GenV>
+</genome>

@@ -1,0 +1,118 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="6" generation="3" fitness="29.08049296841332" valid="true" heading_deg="4.440837465052057"/>
+  <GenH>
+    <sub>
+      <div>
+        <mul>
+          <cos>
+            <sub>
+              <segment_ID/>
+              <time/>
+            </sub>
+          </cos>
+          <add>
+            <add>
+              <const value="0.38569564236597764"/>
+              <time/>
+            </add>
+            <mul>
+              <segment_ID/>
+              <time/>
+            </mul>
+          </add>
+        </mul>
+        <sub>
+          <div>
+            <cos>
+              <time/>
+            </cos>
+            <add>
+              <time/>
+              <const value="1.2695560175721765"/>
+            </add>
+          </div>
+          <cos>
+            <mul>
+              <const value="0.37287077986176453"/>
+              <Pi/>
+            </mul>
+          </cos>
+        </sub>
+      </div>
+      <sin>
+        <add>
+          <cos>
+            <cos>
+              <div>
+                <sub>
+                  <Pi/>
+                  <Pi/>
+                </sub>
+                <div>
+                  <Pi/>
+                  <time/>
+                </div>
+              </div>
+            </cos>
+          </cos>
+          <cos>
+            <cos>
+              <Pi/>
+            </cos>
+          </cos>
+        </add>
+      </sin>
+    </sub>
+  </GenH>
+  <GenV>
+    <mul>
+      <mul>
+        <cos>
+          <cos>
+            <ADF/>
+          </cos>
+        </cos>
+        <sin>
+          <sub>
+            <mul>
+              <const value="0.44911794519431947"/>
+              <segment_ID/>
+            </mul>
+            <sub>
+              <ADF/>
+              <Pi/>
+            </sub>
+          </sub>
+        </sin>
+      </mul>
+      <mul>
+        <sin>
+          <add>
+            <add>
+              <ADF/>
+              <const value="1.3020792407615602"/>
+            </add>
+            <mul>
+              <const value="0.40868912916159017"/>
+              <ADF/>
+            </mul>
+          </add>
+        </sin>
+        <mul>
+          <cos>
+            <add>
+              <const value="0.69580472242411"/>
+              <segment_ID/>
+            </add>
+          </cos>
+          <cos>
+            <cos>
+              <time/>
+            </cos>
+          </cos>
+        </mul>
+      </mul>
+    </mul>
+  </GenV>
+</genome>

@@ -1,0 +1,85 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="6" generation="7" fitness="59.53709072869007" valid="true" heading_deg="0.3668436056723608"/>
+  <GenH>
+    <sub>
+      <div>
+        <mul>
+          <cos>
+            <sub>
+              <segment_ID/>
+              <time/>
+            </sub>
+          </cos>
+          <add>
+            <add>
+              <const value="0.38569564236597764"/>
+              <time/>
+            </add>
+            <mul>
+              <segment_ID/>
+              <time/>
+            </mul>
+          </add>
+        </mul>
+        <sub>
+          <div>
+            <cos>
+              <time/>
+            </cos>
+            <add>
+              <time/>
+              <const value="1.2695560175721765"/>
+            </add>
+          </div>
+          <cos>
+            <mul>
+              <const value="0.37287077986176453"/>
+              <Pi/>
+            </mul>
+          </cos>
+        </sub>
+      </div>
+      <sin>
+        <add>
+          <cos>
+            <div>
+              <const value="0.18387250162864488"/>
+              <Pi/>
+            </div>
+          </cos>
+          <time/>
+        </add>
+      </sin>
+    </sub>
+  </GenH>
+  <GenV>
+    <mul>
+      <mul>
+        <add>
+          <add>
+            <ADF/>
+            <time/>
+          </add>
+          <sub>
+            <ADF/>
+            <const value="1.2202389260068538"/>
+          </sub>
+        </add>
+        <sin>
+          <sub>
+            <sub>
+              <ADF/>
+              <time/>
+            </sub>
+            <add>
+              <segment_ID/>
+              <ADF/>
+            </add>
+          </sub>
+        </sin>
+      </mul>
+      <time/>
+    </mul>
+  </GenV>
+</genome>

@@ -1,0 +1,82 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="6" generation="12" fitness="59.89302888953699" valid="true" heading_deg="44.0592053034255"/>
+  <GenH>
+    <sub>
+      <div>
+        <mul>
+          <cos>
+            <sub>
+              <segment_ID/>
+              <time/>
+            </sub>
+          </cos>
+          <add>
+            <add>
+              <const value="0.38569564236597764"/>
+              <time/>
+            </add>
+            <mul>
+              <segment_ID/>
+              <time/>
+            </mul>
+          </add>
+        </mul>
+        <sub>
+          <div>
+            <mul>
+              <segment_ID/>
+              <const value="0.6576156825764803"/>
+            </mul>
+            <add>
+              <time/>
+              <const value="1.2695560175721765"/>
+            </add>
+          </div>
+          <segment_ID/>
+        </sub>
+      </div>
+      <sin>
+        <add>
+          <cos>
+            <cos>
+              <div>
+                <sub>
+                  <Pi/>
+                  <Pi/>
+                </sub>
+                <div>
+                  <Pi/>
+                  <time/>
+                </div>
+              </div>
+            </cos>
+          </cos>
+          <cos>
+            <cos>
+              <Pi/>
+            </cos>
+          </cos>
+        </add>
+      </sin>
+    </sub>
+  </GenH>
+  <GenV>
+    <mul>
+      <mul>
+        <cos>
+          <cos>
+            <ADF/>
+          </cos>
+        </cos>
+        <sin>
+          <const value="0.7906229723185287"/>
+        </sin>
+      </mul>
+      <sub>
+        <ADF/>
+        <segment_ID/>
+      </sub>
+    </mul>
+  </GenV>
+</genome>

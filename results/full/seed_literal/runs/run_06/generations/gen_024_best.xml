@@ -1,0 +1,112 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="6" generation="24" fitness="73.99430033352793" valid="true" heading_deg="67.47643785834262"/>
+  <GenH>
+    <sub>
+      <div>
+        <mul>
+          <cos>
+            <sub>
+              <segment_ID/>
+              <time/>
+            </sub>
+          </cos>
+          <add>
+            <add>
+              <const value="0.38569564236597764"/>
+              <time/>
+            </add>
+            <mul>
+              <segment_ID/>
+              <time/>
+            </mul>
+          </add>
+        </mul>
+        <sub>
+          <div>
+            <cos>
+              <sin>
+                <add>
+                  <mul>
+                    <cos>
+                      <sub>
+                        <segment_ID/>
+                        <time/>
+                      </sub>
+                    </cos>
+                    <sub>
+                      <const value="1.981066305048035"/>
+                      <segment_ID/>
+                    </sub>
+                  </mul>
+                  <cos>
+                    <cos>
+                      <Pi/>
+                    </cos>
+                  </cos>
+                </add>
+              </sin>
+            </cos>
+            <add>
+              <time/>
+              <const value="1.2695560175721765"/>
+            </add>
+          </div>
+          <cos>
+            <cos>
+              <time/>
+            </cos>
+          </cos>
+        </sub>
+      </div>
+      <sin>
+        <add>
+          <cos>
+            <div>
+              <const value="0.18387250162864488"/>
+              <sub>
+                <div>
+                  <sin>
+                    <time/>
+                  </sin>
+                  <add>
+                    <time/>
+                    <const value="1.2695560175721765"/>
+                  </add>
+                </div>
+                <cos>
+                  <mul>
+                    <const value="0.37287077986176453"/>
+                    <cos>
+                      <sub>
+                        <segment_ID/>
+                        <time/>
+                      </sub>
+                    </cos>
+                  </mul>
+                </cos>
+              </sub>
+            </div>
+          </cos>
+          <cos>
+            <sin>
+              <const value="0.49022451116480137"/>
+            </sin>
+          </cos>
+        </add>
+      </sin>
+    </sub>
+  </GenH>
+  <GenV>
+    <add>
+      <add>
+        <ADF/>
+        <time/>
+      </add>
+      <sub>
+        <ADF/>
+        <const value="1.2202389260068538"/>
+      </sub>
+    </add>
+  </GenV>
+</genome>

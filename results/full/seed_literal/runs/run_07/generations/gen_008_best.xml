@@ -1,0 +1,33 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="7" generation="8" fitness="65.53206173937203" valid="true" heading_deg="34.08827312221494"/>
+  <GenH>
+    <add>
+      <cos>
+        <add>
+          <segment_ID/>
+          <div>
+            <mul>
+              <time/>
+              <Pi/>
+            </mul>
+            <Pi/>
+          </div>
+        </add>
+      </cos>
+      <sin>
+        <time/>
+      </sin>
+    </add>
+  </GenH>
+  <GenV>
+    <sub>
+      <sin>
+        <time/>
+      </sin>
+      <sin>
+        <ADF/>
+      </sin>
+    </sub>
+  </GenV>
+</genome>
