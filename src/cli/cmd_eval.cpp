@@ -22,7 +22,7 @@ namespace {
 struct EvalOptions {
   std::string genome;
   bool json = false;
-  bool loop = false;  // --loop: also the central segment's loop around the centre of mass (seed Fig. 4a)
+  bool loop = false;   // --loop: also the central segment's loop around the centre of mass (seed Fig. 4a)
   bool shape = false;  // --shape: also the gait's shape and contacts (report/gait_shape.h)
   ConfigOptions config;
   ScenarioOptions scenario;

@@ -23,8 +23,8 @@ struct Section {
   std::vector<std::string> gait_figures;  // which of the seed's gait figures to show for its best gait
   // Worlds to show the fittest sidewinding gait in, from above with the obstacles drawn (seed Figs. 8-11).
   std::vector<std::string> world_figures;
-  bool tracks_per_run = false;            // the ground tracks of every run's best, small (seed Fig. 4b), with its class
-  VerdictRule verdicts = nullptr;         // its rows of the paper's verdicts; none for a section that grades none
+  bool tracks_per_run = false;     // the ground tracks of every run's best, small (seed Fig. 4b), with its class
+  VerdictRule verdicts = nullptr;  // its rows of the paper's verdicts; none for a section that grades none
 };
 
 // In the page's order, the paper's: 3.1 sidewinding, forward, tunnel, head; 3.2; 3.3; then ours.
