@@ -434,9 +434,9 @@ std::vector<std::string> paper_answer(const std::vector<Verdict>& verdicts) {
       fmt::format("Velocity kept among obstacles: {} over every best-of-run gait, {} over the sidewinding ones "
                   "(the seed: 60-80 %).",
                   figure_of(verdicts, "3.2 robustness", Test::Seed), figure_of(verdicts, "3.2 robustness", Test::Ours)),
-      fmt::format("Recovery from 1 / 2 / 4 / 8 damaged segments by the seed's measure: {} (the seed: 100 / 94 / 77 / "
-                  "64 %).",
-                  fmt::join(recovery, " / ")),
+      fmt::format("Recovery from {} damaged segments by the seed's measure: {} (the seed: {} %).",
+                  fmt::join(paper::kDamageLevels, " / "), fmt::join(recovery, " / "),
+                  fmt::join(paper::kRecoveryPct, " / ")),
   };
 }
 
