@@ -63,7 +63,7 @@ TEST_P(CommittedCampaign, EveryBestGaitScoresAsItsBestJsonSays) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Sections, CommittedCampaign,
-                         testing::Values("sidewinding", "adaptation", "forward", "tunnel", "head"),
+                         testing::Values("sidewinding", "adaptation", "forward", "tunnel", "head", "seed_literal"),
                          [](const testing::TestParamInfo<std::string>& info) { return info.param; });
 
 TEST(CommittedCampaignVerdicts, AreWhatTheSectionsFilesGiveNow) {

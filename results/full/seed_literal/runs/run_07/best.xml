@@ -1,33 +1,43 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <genome>
-  <meta seed="7" generation="9" fitness="77.08446093363521" valid="true" heading_deg="49.11106864398921"/>
+  <meta seed="7" generation="20" fitness="103.76765403540082" valid="true" heading_deg="84.74883198947087"/>
   <GenH>
-    <sin>
-      <sub>
-        <segment_ID/>
+    <add>
+      <cos>
+        <add>
+          <sin>
+            <cos>
+              <segment_ID/>
+            </cos>
+          </sin>
+          <div>
+            <mul>
+              <time/>
+              <Pi/>
+            </mul>
+            <Pi/>
+          </div>
+        </add>
+      </cos>
+      <sin>
         <time/>
-      </sub>
-    </sin>
+      </sin>
+    </add>
   </GenH>
   <GenV>
-    <cos>
-      <sub>
+    <sub>
+      <sin>
         <div>
           <time/>
-          <cos>
-            <div>
-              <const value="1.5794392758000777"/>
-              <sub>
-                <segment_ID/>
-                <time/>
-              </sub>
-            </div>
-          </cos>
+          <const value="1.0025902180876927"/>
         </div>
-        <sin>
-          <segment_ID/>
-        </sin>
-      </sub>
-    </cos>
+      </sin>
+      <sin>
+        <mul>
+          <const value="1.026345996936851"/>
+          <ADF/>
+        </mul>
+      </sin>
+    </sub>
   </GenV>
 </genome>

@@ -1,0 +1,37 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="7" generation="18" fitness="89.32941608484113" valid="true" heading_deg="68.61915115530248"/>
+  <GenH>
+    <add>
+      <cos>
+        <add>
+          <sin>
+            <cos>
+              <segment_ID/>
+            </cos>
+          </sin>
+          <div>
+            <mul>
+              <time/>
+              <Pi/>
+            </mul>
+            <Pi/>
+          </div>
+        </add>
+      </cos>
+      <sin>
+        <time/>
+      </sin>
+    </add>
+  </GenH>
+  <GenV>
+    <sub>
+      <sin>
+        <time/>
+      </sin>
+      <sin>
+        <ADF/>
+      </sin>
+    </sub>
+  </GenV>
+</genome>

@@ -1,0 +1,47 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="8" generation="30" fitness="100.52695937948603" valid="true" heading_deg="21.252202287516624"/>
+  <GenH>
+    <sin>
+      <add>
+        <segment_ID/>
+        <add>
+          <add>
+            <segment_ID/>
+            <add>
+              <segment_ID/>
+              <add>
+                <segment_ID/>
+                <add>
+                  <segment_ID/>
+                  <time/>
+                </add>
+              </add>
+            </add>
+          </add>
+          <Pi/>
+        </add>
+      </add>
+    </sin>
+  </GenH>
+  <GenV>
+    <add>
+      <sin>
+        <mul>
+          <sin>
+            <ADF/>
+          </sin>
+          <cos>
+            <sub>
+              <Pi/>
+              <cos>
+                <ADF/>
+              </cos>
+            </sub>
+          </cos>
+        </mul>
+      </sin>
+      <ADF/>
+    </add>
+  </GenV>
+</genome>

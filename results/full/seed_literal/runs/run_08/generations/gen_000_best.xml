@@ -1,0 +1,30 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="8" generation="0" fitness="61.14229824259675" valid="true" heading_deg="23.051827893794144"/>
+  <GenH>
+    <sin>
+      <sub>
+        <add>
+          <Pi/>
+          <segment_ID/>
+        </add>
+        <sub>
+          <time/>
+          <segment_ID/>
+        </sub>
+      </sub>
+    </sin>
+  </GenH>
+  <GenV>
+    <sin>
+      <mul>
+        <sin>
+          <ADF/>
+        </sin>
+        <cos>
+          <ADF/>
+        </cos>
+      </mul>
+    </sin>
+  </GenV>
+</genome>

@@ -1,0 +1,30 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="8" generation="2" fitness="63.01052030606848" valid="true" heading_deg="46.573304985515016"/>
+  <GenH>
+    <sin>
+      <sub>
+        <add>
+          <Pi/>
+          <segment_ID/>
+        </add>
+        <time/>
+      </sub>
+    </sin>
+  </GenH>
+  <GenV>
+    <sin>
+      <mul>
+        <sin>
+          <ADF/>
+        </sin>
+        <cos>
+          <add>
+            <ADF/>
+            <ADF/>
+          </add>
+        </cos>
+      </mul>
+    </sin>
+  </GenV>
+</genome>

@@ -1,0 +1,51 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="9" generation="2" fitness="59.10261978318954" valid="true" heading_deg="51.18058096250939"/>
+  <GenH>
+    <sin>
+      <sin>
+        <sub>
+          <segment_ID/>
+          <add>
+            <sub>
+              <time/>
+              <const value="0.9466894243899469"/>
+            </sub>
+            <cos>
+              <mul>
+                <time/>
+                <segment_ID/>
+              </mul>
+            </cos>
+          </add>
+        </sub>
+      </sin>
+    </sin>
+  </GenH>
+  <GenV>
+    <sin>
+      <add>
+        <ADF/>
+        <div>
+          <add>
+            <ADF/>
+            <div>
+              <ADF/>
+              <Pi/>
+            </div>
+          </add>
+          <add>
+            <sub>
+              <ADF/>
+              <const value="0.5463296041280945"/>
+            </sub>
+            <add>
+              <time/>
+              <segment_ID/>
+            </add>
+          </add>
+        </div>
+      </add>
+    </sin>
+  </GenV>
+</genome>

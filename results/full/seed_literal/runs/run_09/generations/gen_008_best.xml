@@ -1,0 +1,76 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="9" generation="8" fitness="86.42716744170599" valid="true" heading_deg="79.26993712926183"/>
+  <GenH>
+    <cos>
+      <add>
+        <sub>
+          <segment_ID/>
+          <add>
+            <sub>
+              <time/>
+              <const value="0.9466894243899469"/>
+            </sub>
+            <cos>
+              <mul>
+                <time/>
+                <segment_ID/>
+              </mul>
+            </cos>
+          </add>
+        </sub>
+        <sin>
+          <Pi/>
+        </sin>
+      </add>
+    </cos>
+  </GenH>
+  <GenV>
+    <add>
+      <sub>
+        <sub>
+          <div>
+            <ADF/>
+            <time/>
+          </div>
+          <sub>
+            <ADF/>
+            <ADF/>
+          </sub>
+        </sub>
+        <mul>
+          <div>
+            <div>
+              <time/>
+              <segment_ID/>
+            </div>
+            <sin>
+              <time/>
+            </sin>
+          </div>
+          <cos>
+            <add>
+              <segment_ID/>
+              <Pi/>
+            </add>
+          </cos>
+        </mul>
+      </sub>
+      <cos>
+        <add>
+          <cos>
+            <add>
+              <const value="0.1218780217500115"/>
+              <ADF/>
+            </add>
+          </cos>
+          <cos>
+            <sin>
+              <ADF/>
+            </sin>
+          </cos>
+        </add>
+      </cos>
+    </add>
+  </GenV>
+</genome>

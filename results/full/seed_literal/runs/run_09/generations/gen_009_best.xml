@@ -1,0 +1,51 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="9" generation="9" fitness="87.62916780164164" valid="true" heading_deg="52.674377763604966"/>
+  <GenH>
+    <sin>
+      <sin>
+        <sub>
+          <segment_ID/>
+          <add>
+            <div>
+              <time/>
+              <Pi/>
+            </div>
+            <sin>
+              <Pi/>
+            </sin>
+          </add>
+        </sub>
+      </sin>
+    </sin>
+  </GenH>
+  <GenV>
+    <sin>
+      <add>
+        <ADF/>
+        <div>
+          <add>
+            <ADF/>
+            <sub>
+              <add>
+                <const value="0.1218780217500115"/>
+                <ADF/>
+              </add>
+              <sub>
+                <ADF/>
+                <ADF/>
+              </sub>
+            </sub>
+          </add>
+          <add>
+            <segment_ID/>
+            <mul>
+              <time/>
+              <const value="1.2310607870096981"/>
+            </mul>
+          </add>
+        </div>
+      </add>
+    </sin>
+  </GenV>
+</genome>
