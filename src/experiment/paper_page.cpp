@@ -88,29 +88,32 @@ std::string figure(const std::string& id, const std::string& svg, const std::str
   return fmt::format("<figure id=\"{}\">\n{}<figcaption>{}</figcaption>\n</figure>\n", id, svg, html::escape(caption));
 }
 
+// The index of a summary table's column `name`, if it has one.
+std::optional<std::size_t> column_index(const nlohmann::json& columns, const char* name) {
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    if (columns[i] == name) return i;
+  return std::nullopt;
+}
+
 // The run of the section's runs table with the highest best fitness: DIR/NAME/<its run column>. A best
 // fitness that is not a number is a UserError naming the file, the row and the text.
 std::optional<std::string> best_run(const std::string& dir, const Section& s, const nlohmann::json& summary) {
   const auto& tables = summary.at("tables");
   if (!tables.contains("runs")) return std::nullopt;
   const auto& columns = tables["runs"].at("columns");
-  std::size_t run_col = columns.size(), best_col = columns.size();
-  for (std::size_t i = 0; i < columns.size(); ++i) {
-    if (columns[i] == "run") run_col = i;
-    if (columns[i] == "best_fitness") best_col = i;
-  }
-  if (run_col == columns.size() || best_col == columns.size()) return std::nullopt;
+  const auto run_col = column_index(columns, "run"), best_col = column_index(columns, "best_fitness");
+  if (!run_col || !best_col) return std::nullopt;
   std::optional<std::string> run;
   double best = -1;
   std::size_t number = 0;
   for (const auto& row : tables["runs"].at("rows")) {
     ++number;
-    const std::string text = row.at(best_col).get<std::string>();
+    const std::string text = row.at(*best_col).get<std::string>();
     const std::optional<double> f = parse_double(text);
     if (!f)
       throw UserError(fmt::format("{}/{}/summary.json: table runs, row {}, column best_fitness: not a number: {}", dir,
                                   s.name, number, text));
-    if (*f > best) best = *f, run = fmt::format("{}/{}/{}", dir, s.name, row.at(run_col).get<std::string>());
+    if (*f > best) best = *f, run = fmt::format("{}/{}/{}", dir, s.name, row.at(*run_col).get<std::string>());
   }
   return run;
 }
@@ -174,12 +177,8 @@ std::string tracks_block(const std::string& dir, const Section& s, const nlohman
   if (!s.tracks_per_run || !summary.at("tables").contains("runs")) return "";
   const auto& table = summary.at("tables").at("runs");
   const auto& columns = table.at("columns");
-  const auto column = [&](const char* name) -> std::optional<std::size_t> {
-    for (std::size_t i = 0; i < columns.size(); ++i)
-      if (columns[i] == name) return i;
-    return std::nullopt;
-  };
-  const auto run_col = column("run"), class_col = column("gait_class"), angle_col = column("track_angle_deg");
+  const auto run_col = column_index(columns, "run"), class_col = column_index(columns, "gait_class"),
+             angle_col = column_index(columns, "track_angle_deg");
   if (!run_col) return "";
   std::string figures;
   for (const auto& row : table.at("rows")) {
