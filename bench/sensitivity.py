@@ -13,7 +13,8 @@ GENOME defaults to the shipped evolved sidewinder and the shipped serpenoid; pas
   damage.mode limp / frozen       velocity kept with 1, 2, 4, 8 dead joints (no adaptation)
   adaptation                      the start of `experiment adaptation`: the gaits damaged (1, 2, 4, 8), the
                                   fittest valid one against the fittest healthy gait (its recovery at
-                                  generation 0 before the random genomes), with our launch rule and without
+                                  generation 0 before the random genomes), with our launch rule, without,
+                                  and with validity.launch_damage=frozen
   world.box_mass, box_size        velocity kept in boxes and burial
   world.rugged_obstacles          static / dynamic, velocity kept in rugged
   world.pen_margin_diameters      1 / 2 / 4, velocity kept in pen
@@ -213,8 +214,9 @@ def damaged_start(healthy, damaged):
 def adaptation_section(sb, a, names, flat):
     print('## The start of adaptation: the gaits damaged, the fittest valid one against the fittest healthy\n')
     rows = []
-    # Our launch rule (no support for 0.05 s) against none: damaged bodies hop briefly.
-    for extra in ((), ('validity.max_airborne_s=100',)):
+    # Our launch rule (no support for 0.05 s) against none: damaged bodies hop briefly; and the rule that
+    # forgives the hops the limp joints cause (a launch only if the body flies with them frozen too).
+    for extra in ((), ('validity.max_airborne_s=100',), ('validity.launch_damage=frozen',)):
         for k in (1, 2, 4, 8):
             sets = (f'damage.spec=k:{k}',) + extra
             damaged = dict(zip(names, sb.many([(g, sets, None, False) for g in a.genomes])))

@@ -77,6 +77,10 @@ struct ValidityParams {
   // (boxes, burial, rugged, pen): "flat" = on flat ground, in a trial of its own; "trial" = in the
   // trial itself. The flat and tunnel worlds always judge it in the trial (docs/MODEL.md "Validity").
   std::string launch_world;
+  // How the launch rule judges a body with limp damaged joints (damage.mode "limp"): "trial" = as any
+  // body, in the trial; "frozen" = a launch counts only if the same controller, with those joints frozen
+  // straight, launches too, so that hops the limp joints cause are not a launch (docs/MODEL.md "Validity").
+  std::string launch_damage;
 };
 
 // The arena around the body: ground plus obstacles (docs/WORLDS.md). Sizes are in segment diameters,

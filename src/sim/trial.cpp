@@ -61,6 +61,14 @@ int airborne_substeps_allowed(double max_airborne_s, double dt) {
   return steps >= std::numeric_limits<int>::max() ? std::numeric_limits<int>::max() : static_cast<int>(steps);
 }
 
+bool exceeds_launch_bounds(const Config& config, const TrialResult& r) {
+  const double dt = config.trial.control_dt() / config.physics.substeps;
+  // max_airborne_s is a whole number of sub-steps times dt: compared in sub-steps, as the trial does.
+  const long long airborne = std::llround(r.max_airborne_s / dt);
+  return airborne > airborne_substeps_allowed(config.validity.max_airborne_s, dt) ||
+         r.max_com_rise > config.validity.max_com_rise_diameters * 2 * config.body.radius;
+}
+
 TrialResult run_trial(const Config& config, Controller& controller, FrameSink* sink, TrialOptions options) {
   TrialResult result;
   std::unique_ptr<Scene> built;

@@ -68,6 +68,11 @@ struct TrialOptions {
 // which made one control step airborne a launch at 20 or 40 sub-steps but not at 5 or 10.
 int airborne_substeps_allowed(double max_airborne_s, double dt);
 
+// Whether a trial's measured flights or rise exceed the launch rule's bounds, whether or not the trial
+// judged them (TrialOptions::judge_launch): for the callers that judge a launch by a trial of their own
+// (tasks/evaluate.h).
+bool exceeds_launch_bounds(const Config& config, const TrialResult& r);
+
 // The trial of `config`. It takes the Config because it reads every section of the simulator's: the
 // scene's (world, body, actuator, contact, physics, mujoco, damage) and trial and validity, all but those of
 // the layers above (genome, fitness, gp); a struct of them would be the Config less three sections, built

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 
+#include "core/damage_spec.h"
 #include "gp/genome_controller.h"
 #include "sim/worlds/layout.h"
 #include "tasks/joint_spread.h"
@@ -36,25 +37,42 @@ bool launch_judged_on_flat(const Config& config) {
          std::find(worlds.begin(), worlds.end(), config.world.name) != worlds.end();
 }
 
+// A body with limp damaged joints whose launches count only if they persist with those joints frozen
+// (validity.launch_damage = "frozen").
+bool launch_judged_frozen(const Config& config) {
+  return config.validity.launch_damage == "frozen" && config.damage.mode == "limp" &&
+         !damaged_joints(config.damage.spec, config.body.segments - 1).empty();
+}
+
 // Called with the trial's result before anything else runs the controller again.
 using AfterTrial = std::function<void(sim::TrialResult&)>;
 
+// Makes `result` invalid with the flags of the trial that judged it, each prefixed "PREFIX:".
+void judged_by(sim::TrialResult& result, const sim::TrialResult& judge, const std::string& prefix) {
+  if (judge.valid) return;
+  result.valid = false;
+  for (const auto& flag : judge.flags) result.flags.push_back(prefix + ":" + flag);
+}
+
 // The trial in the config's world, without its score: validity judged as evaluate.h says.
 sim::TrialResult run_judged(const Config& config, sim::Controller& controller, sim::FrameSink* sink,
-                            sim::TrialOptions options, const AfterTrial& after) {
+                            sim::TrialOptions options, const AfterTrial& after = {}) {
   const bool on_flat = launch_judged_on_flat(config);
-  options.judge_launch = !on_flat;
+  const bool frozen = !on_flat && launch_judged_frozen(config);
+  options.judge_launch = !on_flat && !frozen;
   sim::TrialResult result = sim::run_trial(config, controller, sink, options);
   if (after) after(result);
+  const sim::TrialOptions judge_options{.to_full_length = options.to_full_length};
+  if (frozen && result.valid && sim::exceeds_launch_bounds(config, result)) {
+    // The limp body flew: a launch only if the same controller flies with the damaged joints frozen too.
+    Config locked = config;
+    locked.damage.mode = "frozen";
+    judged_by(result, sim::run_trial(locked, controller, nullptr, judge_options), "frozen");
+  }
   if (on_flat && result.valid) {
     Config flat = config;
     flat.world.name = "flat";
-    const sim::TrialResult judge =
-        sim::run_trial(flat, controller, nullptr, {.to_full_length = options.to_full_length});
-    if (!judge.valid) {
-      result.valid = false;
-      for (const auto& flag : judge.flags) result.flags.push_back("flat:" + flag);
-    }
+    judged_by(result, run_judged(flat, controller, nullptr, judge_options), "flat");
   }
   return result;
 }
