@@ -48,7 +48,7 @@ const std::vector<Section>& paper_sections() {
        .verdicts = tunnel_verdicts},
       {.name = "head",
        .experiment = "head",
-       .run_order = 6,
+       .run_order = 7,
        .heading = "3.1 Head elevation",
        .claim = "A standstill posture holding the head as high as it can: about 3 diameters, 20 % of the length "
                 "(Fig. 7).",
@@ -73,9 +73,21 @@ const std::vector<Section>& paper_sections() {
        .plot = "recovery.svg",
        .plot_figure = "12a",
        .verdicts = adaptation_verdicts},
+      {.name = "adaptation_frozen_launch",
+       .experiment = "adaptation",
+       .run_order = 6,
+       .heading = "3.3 Adaptation to damage, a limp joint's hops not a launch",
+       .claim = "Ours: the adaptation section again, with the launch rule judging a damaged body by what its "
+                "controller does (validity.launch_damage=frozen): a flight of the limp body is a launch only if the "
+                "same controller flies with the damaged joints frozen straight. A limp joint lets the campaign's "
+                "healthy gaits hop; a bounding or flying controller flies with the joints frozen too.",
+       .overrides = {"validity.launch_damage=frozen"},
+       .plot = "recovery.svg",
+       .plot_figure = "12a",
+       .verdicts = adaptation_frozen_launch_verdicts},
       {.name = "serpenoid",
        .experiment = "serpenoid",
-       .run_order = 7,
+       .run_order = 8,
        .heading = "The human design",
        .claim = "Not in the seed (its motivation, Section 1: an automated design better than a human's). A grid of "
                 "compound serpenoid sidewinders, scored as evolved gaits are."},

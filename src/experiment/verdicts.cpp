@@ -328,8 +328,13 @@ void robustness_verdicts(const SectionTables& tables, std::vector<Verdict>& out)
                  });
 }
 
-void adaptation_verdicts(const SectionTables& tables, std::vector<Verdict>& out) {
-  const auto adaptation = tables.table("adaptation", "adaptation");
+namespace {
+
+// The rows of an adaptation section `name`, headed `heading`: recovery by velocity (the seed's measure)
+// and by our fitness, per damage level, graded against the seed's Fig. 12a.
+void adaptation_rows(const SectionTables& tables, const std::string& name, const std::string& heading,
+                     std::vector<Verdict>& out) {
+  const auto adaptation = tables.table(name, "adaptation");
   for (std::size_t level = 0; level < std::size(paper::kDamageLevels); ++level) {
     const int k = paper::kDamageLevels[level];
     const double seed = paper::kRecoveryPct[level];
@@ -337,7 +342,7 @@ void adaptation_verdicts(const SectionTables& tables, std::vector<Verdict>& out)
     for (const Test test : {Test::Seed, Test::Ours}) {
       const bool by_velocity = test == Test::Seed;
       Verdict v =
-          verdict("3.3 adaptation",
+          verdict(heading,
                   by_velocity ? fmt::format("recovery with {} damaged: {} (Fig. 12a)", k, paper::kRecovery[level])
                               : fmt::format("the same, by our fitness ({} damaged)", k),
                   test);
@@ -374,6 +379,16 @@ void adaptation_verdicts(const SectionTables& tables, std::vector<Verdict>& out)
       out.push_back(v);
     }
   }
+}
+
+}  // namespace
+
+void adaptation_verdicts(const SectionTables& tables, std::vector<Verdict>& out) {
+  adaptation_rows(tables, "adaptation", "3.3 adaptation", out);
+}
+
+void adaptation_frozen_launch_verdicts(const SectionTables& tables, std::vector<Verdict>& out) {
+  adaptation_rows(tables, "adaptation_frozen_launch", "3.3 adaptation, limp hops no launch", out);
 }
 
 void seed_literal_verdicts(const SectionTables& tables, std::vector<Verdict>& out) {
@@ -418,9 +433,17 @@ Figure verdict_figure(const Verdict& v) {
 }
 
 std::vector<std::string> paper_answer(const std::vector<Verdict>& verdicts) {
-  std::vector<std::string> recovery;
-  for (const Verdict& v : verdicts)
-    if (v.section == "3.3 adaptation" && v.test == Test::Seed) recovery.push_back(v.ours.empty() ? "?" : v.ours);
+  // Recovery by the seed's measure per damage level, in one adaptation section; "not run yet" if it is not.
+  const auto recovery_of = [&](const std::string& section) -> std::string {
+    std::vector<std::string> recovery;
+    bool any = false;
+    for (const Verdict& v : verdicts)
+      if (v.section == section && v.test == Test::Seed) {
+        recovery.push_back(v.ours.empty() ? "?" : v.ours);
+        any = any || !v.ours.empty();
+      }
+    return any ? fmt::format("{}", fmt::join(recovery, " / ")) : "not run yet";
+  };
   return {
       fmt::format("By the seed's own tests ({}); by ours ({}).", tally(verdicts, Test::Seed),
                   tally(verdicts, Test::Ours)),
@@ -434,9 +457,10 @@ std::vector<std::string> paper_answer(const std::vector<Verdict>& verdicts) {
       fmt::format("Velocity kept among obstacles: {} over every best-of-run gait, {} over the sidewinding ones "
                   "(the seed: 60-80 %).",
                   figure_of(verdicts, "3.2 robustness", Test::Seed), figure_of(verdicts, "3.2 robustness", Test::Ours)),
-      fmt::format("Recovery from {} damaged segments by the seed's measure: {} (the seed: {} %).",
-                  fmt::join(paper::kDamageLevels, " / "), fmt::join(recovery, " / "),
-                  fmt::join(paper::kRecoveryPct, " / ")),
+      fmt::format("Recovery from {} damaged segments by the seed's measure: {} (the seed: {} %); with a limp "
+                  "joint's hops not a launch: {}.",
+                  fmt::join(paper::kDamageLevels, " / "), recovery_of("3.3 adaptation"),
+                  fmt::join(paper::kRecoveryPct, " / "), recovery_of("3.3 adaptation, limp hops no launch")),
   };
 }
 

@@ -300,8 +300,9 @@ TEST(PaperVerdicts, GradesAndAnEmptyDirectory) {
   const test::ScratchDir empty("paper_empty");
   const auto verdicts = experiment::paper_verdicts(empty.path().string());
   // 4 sidewinding (the seed's definition, ours, the helix, the loop), forward, 2 tunnel, head, 2 robustness, the
-  // seed's and our adaptation row for each of 4 damage levels, and the seed's own setup's sidewinding.
-  ASSERT_EQ(verdicts.size(), 19u);
+  // seed's and our adaptation row for each of 4 damage levels, the same 8 under the launch rule that forgives a
+  // limp joint's hops, and the seed's own setup's sidewinding.
+  ASSERT_EQ(verdicts.size(), 27u);
   for (const auto& v : verdicts) EXPECT_EQ(v.outcome, Outcome::NotRun) << v.claim;
 }
 
@@ -347,7 +348,7 @@ TEST(PaperVerdicts, EachRuleOnSummariesWrittenForIt) {
          {"damaged_joints", "recovery_final_pct", "generation_reaching_100"},
          {{"1", "95", "12"}, {"2", "40", "not reached"}, {"4", "77", "not reached"}, {"8", "10", "not reached"}}});
   const auto v = experiment::paper_verdicts(dir.path().string());
-  ASSERT_EQ(v.size(), 19u);
+  ASSERT_EQ(v.size(), 27u);
   // Counts: the exact binomial interval of 10/10 (0.69 .. 1) spans partly and reproduced, so does 9/10's.
   EXPECT_EQ(v[0].test, experiment::Test::Seed);
   EXPECT_EQ(v[0].ours, "10/10");
@@ -380,6 +381,7 @@ TEST(PaperVerdicts, EachRuleOnSummariesWrittenForIt) {
   EXPECT_EQ(v[13].outcome, Outcome::Not);  // 40 < 47
   EXPECT_EQ(v[15].outcome, Outcome::Reproduced);
   EXPECT_EQ(v[17].outcome, Outcome::Not);
+  for (int i = 18; i < 26; ++i) EXPECT_EQ(v[i].outcome, Outcome::NotRun) << i;  // adaptation_frozen_launch
 }
 
 // Where our test differs from the seed's, the two rows differ as their tests do: a gait that does not sidewind
@@ -405,8 +407,24 @@ TEST(PaperVerdicts, TheSeedsRowsAndOursDifferWhereTheirTestsDo) {
                         {"2", "50", "not reached", "20", "50 50 50 50", "0 10 30 40"},
                         {"4", "50", "not reached", "50", "50 50 50 50", "50 50 50 50"},
                         {"8", "50", "not reached", "50", "50 50 50 50", "50 50 50 50"}}});
+  const auto v_before = experiment::paper_answer(experiment::paper_verdicts(dir.path().string()));
+  EXPECT_NE(v_before[4].find("with a limp joint's hops not a launch: not run yet."), std::string::npos) << v_before[4];
+  // The adaptation section whose launch rule forgives a limp joint's hops reads its own summary.
+  write("adaptation_frozen_launch", {"adaptation",
+                                     "",
+                                     {"damaged_joints", "recovery_final_pct", "generation_reaching_100",
+                                      "velocity_recovery_final_pct", "recovery_runs", "velocity_recovery_runs"},
+                                     {{"1", "90", "20", "110", "90 90 90 90", "110 110 110 110"},
+                                      {"2", "80", "not reached", "95", "80 80 80 80", "95 95 95 95"},
+                                      {"4", "70", "not reached", "70", "70 70 70 70", "70 70 70 70"},
+                                      {"8", "60", "not reached", "60", "60 60 60 60", "60 60 60 60"}}});
   const auto v = experiment::paper_verdicts(dir.path().string());
-  ASSERT_EQ(v.size(), 19u);
+  ASSERT_EQ(v.size(), 27u);
+  EXPECT_EQ(v[18].section, "3.3 adaptation, limp hops no launch");
+  EXPECT_EQ(v[18].source, "adaptation_frozen_launch");
+  EXPECT_EQ(v[18].ours, "110.0 %");
+  EXPECT_EQ(v[18].outcome, Outcome::Reproduced);
+  EXPECT_EQ(v[19].ours, "90.0 %; the mean reaches 100 %: generation 20");
   EXPECT_EQ(v[0].ours, "2/3 (measured: 1 rolling helix, 1 static-contact wave)");
   EXPECT_EQ(v[1].ours, "1/3");  // run 1 is commanded in unison and loses more than half at the fine step
   EXPECT_EQ(v[2].ours, "1/2");  // of the two sidewinders, one is a helix
@@ -424,6 +442,9 @@ TEST(PaperVerdicts, TheSeedsRowsAndOursDifferWhereTheirTestsDo) {
   EXPECT_NE(answer[1].find("2/3"), std::string::npos);
   EXPECT_NE(answer[3].find("66.7 %"), std::string::npos);
   EXPECT_NE(answer[4].find("100.0 % / 20.0 % / 50.0 % / 50.0 %"), std::string::npos);
+  EXPECT_NE(answer[4].find("with a limp joint's hops not a launch: 110.0 % / 95.0 % / 70.0 % / 60.0 %."),
+            std::string::npos)
+      << answer[4];
 }
 
 TEST(PaperVerdicts, AnIntervalGradedTwoWaysIsInconclusive) {
