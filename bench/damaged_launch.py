@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """The evidence for validity.launch_damage (docs/MODEL.md "Validity", docs/RESULTS.md "Adaptation when a limp
-joint's hops are not a launch"): which gaits the launch rule flags on a damaged body, as today ("trial") and
-when a limp body's flight counts only if the same controller flies with the damaged joints frozen ("frozen").
+joint's hops are not a launch"): which gaits the launch rule flags on a damaged body, as today ("trial"),
+when a limp body's flight counts only if the same controller flies with the damaged joints frozen straight
+too (the first half of "controller", shown to say what each half does), and under "controller" (frozen
+straight or working).
 `snakebot eval` only; prints one Markdown table, every row with the gaits it covers.
 
     python3 bench/damaged_launch.py [--binary build/snakebot] [--jobs 2]
@@ -48,9 +50,13 @@ def main():
     def launched(genome, sets):
         cmd = [a.binary, 'eval', genome, '--json', '--set', 'fitness.confirm_finer=0']
         for s in sets:
-            cmd += ['--set', s]
+            if s != 'frozen only':
+                cmd += ['--set', s]
         out = subprocess.run(cmd, capture_output=True, text=True, check=True, cwd=ROOT).stdout
-        return any(f.endswith('launch') for f in json.loads(out)['flags'])
+        flags = json.loads(out)['flags']
+        if 'frozen only' in sets:  # not a config value: "controller", reading its frozen trial's flag alone
+            return any(f.endswith('launch') and 'healthy:' not in f for f in flags)
+        return any(f.endswith('launch') for f in flags)
 
     with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(a.jobs) as pool:
         def written(name, xml):
@@ -77,16 +83,17 @@ def main():
                                      ('vertical waves that bound healthy', waves, ()),
                                      ('whips that fly a light healthy body', whips, light)):
             cells = []
-            for rule in ('trial', 'frozen'):
-                calls = [(g, base + (f'damage.spec={d}', f'validity.launch_damage={rule}')) for g in genomes
-                         for d in DAMAGE]
+            for rule in ('trial', 'frozen only', 'controller'):
+                sets = ('validity.launch_damage=' + ('controller' if rule == 'frozen only' else rule),)
+                calls = [(g, base + (f'damage.spec={d}',) + sets + ((rule,) if rule == 'frozen only' else ()))
+                         for g in genomes for d in DAMAGE]
                 flags = list(pool.map(lambda c: launched(*c), calls))
                 per = [sum(flags[i::len(DAMAGE)]) for i in range(len(DAMAGE))]
                 cells.append(' / '.join(str(n) for n in per))
             rows.append([label, str(len(genomes))] + cells)
     print('| gaits | n | launches with 1 / 2 / 4 / 8 limp joints, `launch_damage = "trial"` (today) | '
-          'the same, `launch_damage = "frozen"` |')
-    print('|---|---|---|---|')
+          'judged with the joints frozen only | `launch_damage = "controller"` (frozen or working) |')
+    print('|---|---|---|---|---|')
     for r in rows:
         print('| ' + ' | '.join(r) + ' |')
 

@@ -14,7 +14,7 @@ GENOME defaults to the shipped evolved sidewinder and the shipped serpenoid; pas
   adaptation                      the start of `experiment adaptation`: the gaits damaged (1, 2, 4, 8), the
                                   fittest valid one against the fittest healthy gait (its recovery at
                                   generation 0 before the random genomes), with our launch rule, without,
-                                  and with validity.launch_damage=frozen
+                                  and with validity.launch_damage=controller
   world.box_mass, box_size        velocity kept in boxes and burial
   world.rugged_obstacles          static / dynamic, velocity kept in rugged
   world.pen_margin_diameters      1 / 2 / 4, velocity kept in pen
@@ -216,7 +216,7 @@ def adaptation_section(sb, a, names, flat):
     rows = []
     # Our launch rule (no support for 0.05 s) against none: damaged bodies hop briefly; and the rule that
     # forgives the hops the limp joints cause (a launch only if the body flies with them frozen too).
-    for extra in ((), ('validity.max_airborne_s=100',), ('validity.launch_damage=frozen',)):
+    for extra in ((), ('validity.max_airborne_s=100',), ('validity.launch_damage=controller',)):
         for k in (1, 2, 4, 8):
             sets = (f'damage.spec=k:{k}',) + extra
             damaged = dict(zip(names, sb.many([(g, sets, None, False) for g in a.genomes])))

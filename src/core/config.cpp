@@ -162,7 +162,7 @@ const std::vector<Field>& fields() {
       real_field("validity.max_com_rise_diameters", &C::validity, &ValidityParams::max_com_rise_diameters, 0, 1e6),
       real_field("validity.max_segment_speed", &C::validity, &ValidityParams::max_segment_speed, 0, 1e6),
       choice_field("validity.launch_world", &C::validity, &ValidityParams::launch_world, {"flat", "trial"}),
-      choice_field("validity.launch_damage", &C::validity, &ValidityParams::launch_damage, {"trial", "frozen"}),
+      choice_field("validity.launch_damage", &C::validity, &ValidityParams::launch_damage, {"trial", "controller"}),
       choice_field("world.name", &C::world, &WorldParams::name, {"flat", "boxes", "burial", "rugged", "pen", "tunnel"}),
       int_field("world.seed", &C::world, &WorldParams::seed, 0, std::numeric_limits<int64_t>::max()),
       int_field("world.box_count", &C::world, &WorldParams::box_count, 0, 10000),

@@ -78,8 +78,9 @@ struct ValidityParams {
   // trial itself. The flat and tunnel worlds always judge it in the trial (docs/MODEL.md "Validity").
   std::string launch_world;
   // How the launch rule judges a body with limp damaged joints (damage.mode "limp"): "trial" = as any
-  // body, in the trial; "frozen" = a launch counts only if the same controller, with those joints frozen
-  // straight, launches too, so that hops the limp joints cause are not a launch (docs/MODEL.md "Validity").
+  // body, in the trial; "controller" = its flight is a launch only if the same controller also flies with
+  // those joints frozen straight or with them working, so that hops the limp joints cause are not a launch
+  // (docs/MODEL.md "Validity").
   std::string launch_damage;
 };
 

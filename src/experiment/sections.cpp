@@ -73,18 +73,19 @@ const std::vector<Section>& paper_sections() {
        .plot = "recovery.svg",
        .plot_figure = "12a",
        .verdicts = adaptation_verdicts},
-      {.name = "adaptation_frozen_launch",
+      {.name = "adaptation_limp_hops",
        .experiment = "adaptation",
        .run_order = 6,
        .heading = "3.3 Adaptation to damage, a limp joint's hops not a launch",
        .claim = "Ours: the adaptation section again, with the launch rule judging a damaged body by what its "
-                "controller does (validity.launch_damage=frozen): a flight of the limp body is a launch only if the "
-                "same controller flies with the damaged joints frozen straight. A limp joint lets the campaign's "
-                "healthy gaits hop; a bounding or flying controller flies with the joints frozen too.",
-       .overrides = {"validity.launch_damage=frozen"},
+                "controller does (validity.launch_damage=controller): a flight of the limp body is a launch only if "
+                "the same controller flies with the damaged joints frozen straight or with them working. A limp "
+                "joint lets the campaign's healthy gaits hop; a bounding or flying controller flies in one of the "
+                "two.",
+       .overrides = {"validity.launch_damage=controller"},
        .plot = "recovery.svg",
        .plot_figure = "12a",
-       .verdicts = adaptation_frozen_launch_verdicts},
+       .verdicts = adaptation_limp_hops_verdicts},
       {.name = "serpenoid",
        .experiment = "serpenoid",
        .run_order = 8,

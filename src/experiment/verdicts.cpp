@@ -387,8 +387,8 @@ void adaptation_verdicts(const SectionTables& tables, std::vector<Verdict>& out)
   adaptation_rows(tables, "adaptation", "3.3 adaptation", out);
 }
 
-void adaptation_frozen_launch_verdicts(const SectionTables& tables, std::vector<Verdict>& out) {
-  adaptation_rows(tables, "adaptation_frozen_launch", "3.3 adaptation, limp hops no launch", out);
+void adaptation_limp_hops_verdicts(const SectionTables& tables, std::vector<Verdict>& out) {
+  adaptation_rows(tables, "adaptation_limp_hops", "3.3 adaptation, limp hops no launch", out);
 }
 
 void seed_literal_verdicts(const SectionTables& tables, std::vector<Verdict>& out) {

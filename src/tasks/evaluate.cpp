@@ -37,10 +37,10 @@ bool launch_judged_on_flat(const Config& config) {
          std::find(worlds.begin(), worlds.end(), config.world.name) != worlds.end();
 }
 
-// A body with limp damaged joints whose launches count only if they persist with those joints frozen
-// (validity.launch_damage = "frozen").
-bool launch_judged_frozen(const Config& config) {
-  return config.validity.launch_damage == "frozen" && config.damage.mode == "limp" &&
+// A body with limp damaged joints whose launches count only if its controller causes them
+// (validity.launch_damage = "controller").
+bool launch_judged_by_cause(const Config& config) {
+  return config.validity.launch_damage == "controller" && config.damage.mode == "limp" &&
          !damaged_joints(config.damage.spec, config.body.segments - 1).empty();
 }
 
@@ -58,16 +58,23 @@ void judged_by(sim::TrialResult& result, const sim::TrialResult& judge, const st
 sim::TrialResult run_judged(const Config& config, sim::Controller& controller, sim::FrameSink* sink,
                             sim::TrialOptions options, const AfterTrial& after = {}) {
   const bool on_flat = launch_judged_on_flat(config);
-  const bool frozen = !on_flat && launch_judged_frozen(config);
-  options.judge_launch = !on_flat && !frozen;
+  const bool by_cause = !on_flat && launch_judged_by_cause(config);
+  options.judge_launch = !on_flat && !by_cause;
   sim::TrialResult result = sim::run_trial(config, controller, sink, options);
   if (after) after(result);
   const sim::TrialOptions judge_options{.to_full_length = options.to_full_length};
-  if (frozen && result.valid && sim::exceeds_launch_bounds(config, result)) {
-    // The limp body flew: a launch only if the same controller flies with the damaged joints frozen too.
-    Config locked = config;
-    locked.damage.mode = "frozen";
-    judged_by(result, sim::run_trial(locked, controller, nullptr, judge_options), "frozen");
+  if (by_cause && result.valid && sim::exceeds_launch_bounds(config, result)) {
+    // The limp body flew. The limp joints' doing only if the same controller keeps the body on the ground
+    // both with those joints frozen straight (what the limp joint does, removed) and with them working (what
+    // it commands them to do, restored).
+    Config frozen = config;
+    frozen.damage.mode = "frozen";
+    judged_by(result, sim::run_trial(frozen, controller, nullptr, judge_options), "frozen");
+    if (result.valid) {
+      Config healthy = config;
+      healthy.damage.spec = "";
+      judged_by(result, sim::run_trial(healthy, controller, nullptr, judge_options), "healthy");
+    }
   }
   if (on_flat && result.valid) {
     Config flat = config;

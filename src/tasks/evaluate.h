@@ -9,12 +9,13 @@
 // obstacle that lifts the body or lets it fall is the world's doing, not the gait's (docs/MODEL.md
 // "Validity").
 //
-// Launch of a damaged body: with validity.launch_damage = "frozen" and limp damaged joints, the trial runs
-// without the launch rule; if its flights or rise exceed the rule's bounds, the same controller is run
-// with those joints frozen straight (damage.mode "frozen"), and only a launch there makes the trial
-// invalid, flag "frozen:launch". A limp joint that lets the body hop is the damage's doing; a controller
-// that bounds or flies does so with the joints frozen too (docs/MODEL.md "Validity"). In an obstacle
-// world both apply: the flat trial is judged so ("flat:frozen:launch").
+// Launch of a damaged body: with validity.launch_damage = "controller" and limp damaged joints, the trial
+// runs without the launch rule; if its flights or rise exceed the rule's bounds, the same controller is run
+// with those joints frozen straight (damage.mode "frozen") and, if it launches not there, with them
+// working (no damage): a launch in either makes the trial invalid, flag "frozen:launch" or
+// "healthy:launch". A limp joint that lets the body hop is the damage's doing; a controller that bounds or
+// flies does so in one of the two (docs/MODEL.md "Validity"). In an obstacle world both apply: the flat
+// trial is judged so ("flat:frozen:launch").
 //
 // With fitness.confirm_finer = F > 0, a valid trial that scored above 0 is run again with F times the
 // physics sub-steps (the confirming trial) and the score is the first trial's with

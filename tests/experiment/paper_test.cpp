@@ -381,7 +381,7 @@ TEST(PaperVerdicts, EachRuleOnSummariesWrittenForIt) {
   EXPECT_EQ(v[13].outcome, Outcome::Not);  // 40 < 47
   EXPECT_EQ(v[15].outcome, Outcome::Reproduced);
   EXPECT_EQ(v[17].outcome, Outcome::Not);
-  for (int i = 18; i < 26; ++i) EXPECT_EQ(v[i].outcome, Outcome::NotRun) << i;  // adaptation_frozen_launch
+  for (int i = 18; i < 26; ++i) EXPECT_EQ(v[i].outcome, Outcome::NotRun) << i;  // adaptation_limp_hops
 }
 
 // Where our test differs from the seed's, the two rows differ as their tests do: a gait that does not sidewind
@@ -410,18 +410,18 @@ TEST(PaperVerdicts, TheSeedsRowsAndOursDifferWhereTheirTestsDo) {
   const auto v_before = experiment::paper_answer(experiment::paper_verdicts(dir.path().string()));
   EXPECT_NE(v_before[4].find("with a limp joint's hops not a launch: not run yet."), std::string::npos) << v_before[4];
   // The adaptation section whose launch rule forgives a limp joint's hops reads its own summary.
-  write("adaptation_frozen_launch", {"adaptation",
-                                     "",
-                                     {"damaged_joints", "recovery_final_pct", "generation_reaching_100",
-                                      "velocity_recovery_final_pct", "recovery_runs", "velocity_recovery_runs"},
-                                     {{"1", "90", "20", "110", "90 90 90 90", "110 110 110 110"},
-                                      {"2", "80", "not reached", "95", "80 80 80 80", "95 95 95 95"},
-                                      {"4", "70", "not reached", "70", "70 70 70 70", "70 70 70 70"},
-                                      {"8", "60", "not reached", "60", "60 60 60 60", "60 60 60 60"}}});
+  write("adaptation_limp_hops", {"adaptation",
+                                 "",
+                                 {"damaged_joints", "recovery_final_pct", "generation_reaching_100",
+                                  "velocity_recovery_final_pct", "recovery_runs", "velocity_recovery_runs"},
+                                 {{"1", "90", "20", "110", "90 90 90 90", "110 110 110 110"},
+                                  {"2", "80", "not reached", "95", "80 80 80 80", "95 95 95 95"},
+                                  {"4", "70", "not reached", "70", "70 70 70 70", "70 70 70 70"},
+                                  {"8", "60", "not reached", "60", "60 60 60 60", "60 60 60 60"}}});
   const auto v = experiment::paper_verdicts(dir.path().string());
   ASSERT_EQ(v.size(), 27u);
   EXPECT_EQ(v[18].section, "3.3 adaptation, limp hops no launch");
-  EXPECT_EQ(v[18].source, "adaptation_frozen_launch");
+  EXPECT_EQ(v[18].source, "adaptation_limp_hops");
   EXPECT_EQ(v[18].ours, "110.0 %");
   EXPECT_EQ(v[18].outcome, Outcome::Reproduced);
   EXPECT_EQ(v[19].ours, "90.0 %; the mean reaches 100 %: generation 20");

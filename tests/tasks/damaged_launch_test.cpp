@@ -1,8 +1,9 @@
 // Tests for the launch rule of a damaged body, validity.launch_damage (tasks/evaluate.h, docs/MODEL.md
-// "Validity"): with "frozen", a limp body's flights are a launch only if the same controller flies with the
-// damaged joints frozen straight. Constructed cases of both kinds on the real simulator, and held-out
-// gaits: the campaign's healthy sidewinders damaged (their hops are the limp joints'), and the bests that
-// evolution found with no launch rule at all (seed_literal: bounding gaits), which must still fail it.
+// "Validity"): with "controller", a limp body's flights are a launch only if the same controller flies with
+// the damaged joints frozen straight or with them working. Constructed cases of both kinds on the real
+// simulator, and held-out gaits: the campaign's healthy sidewinders damaged (their hops are the limp
+// joints'), and the bests that evolution found with no launch rule at all (seed_literal: bounding gaits),
+// which must still fail it.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -47,7 +48,7 @@ gp::Genome whip(double c) {
 TEST(DamagedLaunch, ABoundingGaitWithLimpJointsIsStillALaunch) {
   for (const char* damage : {"damage.spec=\"k:1\"", "damage.spec=\"k:2\"", "damage.spec=\"k:4\""}) {
     auto wave = bounding_wave();
-    const gp::Score r = tasks::scored_trial(config_with({damage, "validity.launch_damage=frozen"}), wave);
+    const gp::Score r = tasks::scored_trial(config_with({damage, "validity.launch_damage=controller"}), wave);
     EXPECT_FALSE(r.trial.valid) << damage;
     EXPECT_EQ(r.trial.flags, std::vector<std::string>{"frozen:launch"}) << damage;
     EXPECT_EQ(r.fitness, 0.0) << damage;
@@ -60,7 +61,7 @@ TEST(DamagedLaunch, AFlyingLightBodyWithLimpJointsIsStillALaunch) {
     const std::vector<std::string> light = {"body.segment_mass=0.034", "damage.spec=\"k:2\""};
     const gp::Score as_today = tasks::scored_trial(config_with(light), whip(c));
     std::vector<std::string> frozen = light;
-    frozen.push_back("validity.launch_damage=frozen");
+    frozen.push_back("validity.launch_damage=controller");
     const gp::Score r = tasks::scored_trial(config_with(frozen), whip(c));
     if (!as_today.trial.valid) ++flew;
     if (!r.trial.valid) {
@@ -83,7 +84,7 @@ TEST(DamagedLaunch, HopsThatTheLimpJointsCauseAreNotALaunch) {
   const gp::Score as_today = tasks::scored_trial(config, g);
   EXPECT_FALSE(as_today.trial.valid);
   EXPECT_EQ(as_today.trial.flags, std::vector<std::string>{"launch"});
-  config.validity.launch_damage = "frozen";
+  config.validity.launch_damage = "controller";
   const gp::Score forgiven = tasks::scored_trial(config, g);
   EXPECT_TRUE(forgiven.trial.valid);
   EXPECT_GT(forgiven.trial.max_airborne_s, config.validity.max_airborne_s);  // it did fly, and was judged
@@ -94,27 +95,22 @@ TEST(DamagedLaunch, HopsThatTheLimpJointsCauseAreNotALaunch) {
   EXPECT_LE(frozen.max_airborne_s, config.validity.max_airborne_s);
 }
 
-TEST(DamagedLaunch, TheBestsEvolvedWithoutALaunchRuleStillFailItButOne) {
+TEST(DamagedLaunch, TheBestsEvolvedWithoutALaunchRuleStillFailIt) {
   // seed_literal's bests: evolved with no launch rule, they bound (docs/RESULTS.md). Held out: the rule
-  // was chosen before they were judged by it. 19 of the 20 cases fail it. The one it forgives, run 7 with
-  // joints 4 and 9 limp, is the marginal flyer among them: healthy, its longest flight is 0.10 s; with the
-  // two joints frozen it keeps a sphere on the ground; limp, they let it hop for 0.13 s (docs/RESULTS.md
-  // "Adaptation when a limp joint's hops are not a launch").
+  // was chosen before they were judged by it. Run 7 with joints 4 and 9 limp is the case the frozen trial
+  // alone would forgive (frozen, it keeps a sphere on the ground; limp, it hops for 0.13 s); healthy, it
+  // flies for 0.10 s, so its trial with the joints working judges it.
   int judged = 0;
   for (const auto& entry : fs::directory_iterator(kCampaign / "seed_literal" / "runs")) {
     if (!fs::exists(entry.path() / "best.xml")) continue;
     const gp::Genome g = gp::read_genome_file((entry.path() / "best.xml").string());
     for (const char* damage : {"k:1", "k:2"}) {
-      Config config = config_with({"validity.launch_damage=frozen"});
+      Config config = config_with({"validity.launch_damage=controller"});
       config.damage.spec = damage;
       const gp::Score r = tasks::scored_trial(config, g);
-      const bool forgiven = entry.path().filename() == "run_07" && std::string(damage) == "k:2";
-      EXPECT_EQ(r.trial.valid, forgiven) << entry.path() << " " << damage;
-      if (forgiven) {
-        EXPECT_GT(r.trial.max_airborne_s, config.validity.max_airborne_s);
-        config.damage.mode = "frozen";
-        EXPECT_LE(tasks::scored_trial(config, g).trial.max_airborne_s, config.validity.max_airborne_s);
-      }
+      EXPECT_FALSE(r.trial.valid) << entry.path() << " " << damage;
+      if (entry.path().filename() == "run_07" && std::string(damage) == "k:2")
+        EXPECT_EQ(r.trial.flags, std::vector<std::string>{"healthy:launch"});
       ++judged;
     }
   }
@@ -126,7 +122,7 @@ TEST(DamagedLaunch, TheRuleChangesNothingForAHealthyOrAFrozenBody) {
   for (const std::vector<std::string>& sets :
        {std::vector<std::string>{}, std::vector<std::string>{"damage.spec=\"k:2\"", "damage.mode=frozen"}}) {
     std::vector<std::string> frozen = sets;
-    frozen.push_back("validity.launch_damage=frozen");
+    frozen.push_back("validity.launch_damage=controller");
     const gp::Score a = tasks::scored_trial(load_config({}, sets), g);
     const gp::Score b = tasks::scored_trial(load_config({}, frozen), g);
     EXPECT_EQ(a.fitness, b.fitness);
@@ -141,10 +137,21 @@ TEST(DamagedLaunch, TheRuleChangesNothingForAHealthyOrAFrozenBody) {
   }
 }
 
+TEST(DamagedLaunch, AWaveThatBoundsWithItsJointsWorkingIsALaunchThoughItStaysDownFrozen) {
+  // A vertical travelling wave (A = 0.8, 1.2 Hz, omega_s 1.2) bounds healthy; with joints 4 and 9 limp it
+  // still flies (0.09 s), with them frozen it does not: the trial with the joints working judges it.
+  sim::SerpenoidController wave({0.8, 0.0, 2 * std::numbers::pi * 1.2 * 0.05, 1.2, 0.0});
+  const gp::Score r =
+      tasks::scored_trial(config_with({"damage.spec=\"k:2\"", "validity.launch_damage=controller"}), wave);
+  EXPECT_FALSE(r.trial.valid);
+  EXPECT_EQ(r.trial.flags, std::vector<std::string>{"healthy:launch"});
+  EXPECT_GT(r.trial.max_airborne_s, 0.05);
+}
+
 TEST(DamagedLaunch, InAnObstacleWorldTheFlatTrialIsJudgedWithTheJointsFrozen) {
   auto wave = bounding_wave();
   const gp::Score r = tasks::scored_trial(
-      config_with({"world.name=burial", "damage.spec=\"k:2\"", "validity.launch_damage=frozen"}), wave);
+      config_with({"world.name=burial", "damage.spec=\"k:2\"", "validity.launch_damage=controller"}), wave);
   EXPECT_FALSE(r.trial.valid);
   EXPECT_EQ(r.trial.flags, std::vector<std::string>{"flat:frozen:launch"});
 }
