@@ -53,6 +53,9 @@ Table runs_table(const std::vector<RunRecord>& runs, const std::string& experime
            "cs_loop_ratio",
            "valid",
            "fitness_fine_step",
+           "fitness_guarded",
+           "valid_guarded",
+           "flags_guarded",
            "seconds",
            "gait_class",
            "body_shape",
@@ -82,6 +85,9 @@ Table runs_table(const std::vector<RunRecord>& runs, const std::string& experime
                                     fixed(r.cs_loop.ratio, 3),
                                     r.valid ? "yes" : "no",
                                     fixed(r.fine_step_fitness, 3),
+                                    fixed(r.guarded.fitness, 3),
+                                    r.guarded.trial.valid ? "yes" : "no",
+                                    fmt::format("{}", fmt::join(r.guarded.trial.flags, " ")),
                                     fixed(r.seconds, 0),
                                     r.shape.name(),
                                     report::shape_name(r.shape.shape),
@@ -176,6 +182,11 @@ Series evolve_series(const ExperimentOptions& o, const Config& config, Summary& 
             mean_sd_range(fine), "not in the seed",
             "the same gaits re-evaluated; a large drop means an integrator artefact"});
   s.figure({"valid best gaits", fmt::format("{}/{}", valid, count), "not in the seed", ""});
+  int valid_guarded = 0;
+  for (const auto& r : runs) valid_guarded += r.guarded.trial.valid;
+  s.figure({"best gaits valid under our guards", fmt::format("{}/{}", valid_guarded, count), "not in the seed",
+            "each best scored again with the defaults' measured part, confirming trial and launch rule (runs.csv "
+            "fitness_guarded, flags_guarded); the same as the valid best gaits for a run made under them"});
   s.figure({"generations used", mean_sd_range(stats_of(generations), 1), "up to 31 (Table 1)", "incl. generation 0"});
   // Not this command's --threads: a campaign's runs may have been made by several commands, each with its own.
   s.figure({"wall time of the runs", fmt::format("{:.0f} s", seconds), "not in the seed",

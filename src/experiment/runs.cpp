@@ -85,6 +85,15 @@ double fine_step_fitness(const Config& config, const std::string& genome_path) {
   return tasks::scored_trial(fine_step_config(config), gp::read_genome_file(genome_path)).fitness;
 }
 
+Config guarded_config(const Config& config) {
+  const Config defaults = load_config();
+  Config guarded = config;
+  guarded.fitness.measure_from = defaults.fitness.measure_from;
+  guarded.fitness.confirm_finer = defaults.fitness.confirm_finer;
+  guarded.validity = defaults.validity;
+  return guarded;
+}
+
 double joint_spread(const Config& config, const std::string& genome_path) {
   return tasks::commanded_joint_spread(config, gp::read_genome_file(genome_path));
 }
@@ -123,6 +132,7 @@ RunRecord read_and_recheck_run(const std::string& dir) {
   RunRecord r = read_run(dir);
   const Config config = load_recorded_config(dir + "/config.toml");
   r.fine_step_fitness = fine_step_fitness(config, dir + "/best.xml");
+  r.guarded = tasks::scored_trial(guarded_config(config), gp::read_genome_file(dir + "/best.xml"));
   r.joint_spread_rad = joint_spread(config, dir + "/best.xml");
   const report::Recording recording =
       report::record_trial(config, gp::read_genome_file(dir + "/best.xml"), dir + "/best.xml");

@@ -8,6 +8,7 @@
 
 #include "core/config.h"
 #include "experiment/options.h"
+#include "gp/score.h"
 #include "report/gait_measures.h"
 #include "report/gait_shape.h"
 
@@ -30,6 +31,7 @@ struct RunRecord {
   double velocity = 0;  // best.json: the centre of mass's velocity over the whole trial (the seed's measure)
   std::map<std::string, double> extra;  // the task's figures of the best
   double fine_step_fitness = 0;         // the best re-evaluated at fine_step_config's sub-steps
+  gp::Score guarded;                    // the best scored under our guards (guarded_config)
   double joint_spread_rad = 0;          // how differently the best commands its joints (joint_spread)
   report::LoopShape cs_loop;            // the central segment's loop around the centre of mass (seed Fig. 4a)
   report::GaitShape shape;              // the body's shape, its contacts and tracks, measured (gait_shape.h)
@@ -80,5 +82,10 @@ double joint_spread(const Config& config, const std::string& genome_path);
 inline constexpr int kFineSubsteps = 40;
 Config fine_step_config(const Config& config);
 double fine_step_fitness(const Config& config, const std::string& genome_path);
+
+// `config` with the fitness guards and validity rules of the defaults (the measured part of the trial, the
+// confirming trial, the launch rule; docs/MODEL.md "Validity"): how a run made without them (section
+// seed_literal) scores under the campaign's own rules. A run made under them scores its best fitness again.
+Config guarded_config(const Config& config);
 
 }  // namespace snakebot::experiment
