@@ -67,12 +67,12 @@ target_link_libraries(snakebot_lib PUBLIC PkgConfig::ODE LibXml2::LibXml2 tomlpl
                       CLI11::CLI11 fmt::fmt TBB::tbb nlohmann_json::nlohmann_json Threads::Threads
                       PkgConfig::NLOPT mujoco::mujoco)
 
-# Islands over MPI (src/dist/, docs/CLUSTER.md) are optional: without MPI everything else builds and
+# Islands over MPI (src/cluster/, docs/CLUSTER.md) are optional: without MPI everything else builds and
 # tests, and `evolve` simply has no --islands flag.
 find_package(MPI COMPONENTS CXX)
 if(MPI_CXX_FOUND)
-  file(GLOB DIST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/dist/*.cpp)
-  target_sources(snakebot_lib PRIVATE ${DIST_SOURCES})
+  file(GLOB CLUSTER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cluster/*.cpp)
+  target_sources(snakebot_lib PRIVATE ${CLUSTER_SOURCES})
   target_link_libraries(snakebot_lib PUBLIC MPI::MPI_CXX)
   target_compile_definitions(snakebot_lib PUBLIC SNAKEBOT_WITH_MPI)
 endif()
@@ -84,7 +84,7 @@ option(SNAKEBOT_TESTS "Build the tests" ON)
 if(SNAKEBOT_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
-  # tests/MODULE/FILE_test.cpp tests src/MODULE/FILE.* (its first line says which); tests/dist/ has its own
+  # tests/MODULE/FILE_test.cpp tests src/MODULE/FILE.* (its first line says which); tests/cluster/ has its own
   # binary below.
   set(TEST_SOURCES)
   foreach(module core sim gp tasks report experiment cli)
@@ -139,13 +139,13 @@ if(SNAKEBOT_TESTS)
   endforeach()
   if(MPI_CXX_FOUND)
     # Unit tests of the island model (one process), then real `mpirun -np 2` runs checked by a script.
-    file(GLOB DIST_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/dist/*.cpp)
-    add_executable(snakebot_dist_tests ${DIST_TEST_SOURCES})
-    target_link_libraries(snakebot_dist_tests PRIVATE snakebot_lib GTest::gtest_main)
-    gtest_discover_tests(snakebot_dist_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+    file(GLOB CLUSTER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/cluster/*.cpp)
+    add_executable(snakebot_cluster_tests ${CLUSTER_TEST_SOURCES})
+    target_link_libraries(snakebot_cluster_tests PRIVATE snakebot_lib GTest::gtest_main)
+    gtest_discover_tests(snakebot_cluster_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
     foreach(case migration determinism resume corrupt single lock)
       add_test(NAME islands.mpi.${case}
-               COMMAND ${CMAKE_SOURCE_DIR}/tests/dist/islands_mpi.sh ${case} $<TARGET_FILE:snakebot>
+               COMMAND ${CMAKE_SOURCE_DIR}/tests/cluster/islands_mpi.sh ${case} $<TARGET_FILE:snakebot>
                        ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/islands_mpi_${case})
       set_tests_properties(islands.mpi.${case} PROPERTIES TIMEOUT 120 RESOURCE_LOCK mpi)
     endforeach()

@@ -19,7 +19,7 @@
 #include "gp/run_progress.h"
 #ifdef SNAKEBOT_WITH_MPI
 #include "cli/island_options.h"
-#include "dist/island_command.h"
+#include "cluster/island_command.h"
 #endif
 
 namespace snakebot::cli {
@@ -74,7 +74,7 @@ void run_evolve(const EvolveOptions& o) {
 #ifdef SNAKEBOT_WITH_MPI
   if (o.islands.enabled) {
     if (!o.resume.empty()) check_resume_options(o);
-    dist::IslandCommand command;
+    cluster::IslandCommand command;
     command.settings = o.islands.chosen_settings();
     command.settings_given = o.islands.settings_given();
     command.resume = o.resume;
@@ -83,7 +83,7 @@ void run_evolve(const EvolveOptions& o) {
     command.threads = o.threads;
     command.quiet = o.quiet;
     command.new_config = [&o] { return new_run_config(o); };
-    return dist::run_islands_command(command);
+    return cluster::run_islands_command(command);
   }
 #endif
   if (!o.resume.empty()) check_resume_options(o);

@@ -24,9 +24,9 @@ void IslandOptions::add_to(CLI::App& cmd) {
   for (const char* flag : kSettingFlags) cmd.get_option(flag)->needs(cmd.get_option("--islands"));
 }
 
-dist::IslandSettings IslandOptions::chosen_settings() const {
-  dist::IslandSettings s = settings;
-  s.topology = *dist::topology_named(topology);  // CLI::IsMember checked the name
+cluster::IslandSettings IslandOptions::chosen_settings() const {
+  cluster::IslandSettings s = settings;
+  s.topology = *cluster::topology_named(topology);  // CLI::IsMember checked the name
   return s;
 }
 

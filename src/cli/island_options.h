@@ -4,18 +4,18 @@
 #include <string>
 #include <vector>
 
-#include "dist/island_settings.h"
+#include "cluster/island_settings.h"
 
 namespace snakebot::cli {
 
 struct IslandOptions {
   bool enabled = false;
-  dist::IslandSettings settings;  // its topology set from `topology` by chosen_settings()
+  cluster::IslandSettings settings;  // its topology set from `topology` by chosen_settings()
   std::string topology = "ring";
   CLI::App* command = nullptr;
 
   void add_to(CLI::App& command);
-  dist::IslandSettings chosen_settings() const;
+  cluster::IslandSettings chosen_settings() const;
   std::vector<std::string> settings_given() const;  // --migration-interval, --migrants, --topology, as given
 };
 

@@ -36,7 +36,7 @@ GenomeMeta meta(const Config& config, int generation, const Score& r) {
 
 // SNAKEBOT_TEST_KILL_BEFORE_CHECKPOINT=G ends the process (SIGKILL) at the worst moment for a resume:
 // generation G's outputs written, its checkpoint not yet (tests/cli/cmd_evolve_test.cpp). The island run
-// has the same hook before its commit (dist/archipelago.cpp).
+// has the same hook before its commit (cluster/archipelago.cpp).
 void kill_before_checkpoint_if_requested(int generation) {
   const char* v = std::getenv("SNAKEBOT_TEST_KILL_BEFORE_CHECKPOINT");
   if (v != nullptr && std::to_string(generation) == v) std::raise(SIGKILL);

@@ -1,7 +1,7 @@
 // Tests for core/limits.h, as core/files.cpp, core/config.cpp, gp/genome_xml.cpp, gp/checkpoint.cpp and
 // report/recording.cpp apply it. The limits for hostile input (docs/HARDENING.md "Limits"): a file, config,
 // genome, checkpoint or recording that asks for absurd sizes is refused with one line, before the memory it
-// asks for is allocated. (Migrant messages: tests/dist/migration_test.cpp.)
+// asks for is allocated. (Migrant messages: tests/cluster/migration_test.cpp.)
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -1,4 +1,4 @@
-// Fuzz target for dist/migration.h: one message of migrants as it arrives from another island over MPI
+// Fuzz target for cluster/migration.h: one message of migrants as it arrives from another island over MPI
 // (genome XML texts separated by NUL bytes). At most --migrants texts are read; every one of them is
 // refused with a reason or accepted; an accepted one respects the receiving island's gp.max_depth and gp.max_nodes and
 // writes back to itself.
@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string>
 
+#include "cluster/migration.h"
 #include "core/config.h"
-#include "dist/migration.h"
 #include "gp/genome.h"
 #include "gp/genome_xml.h"
 #include "support/fuzz_check.h"
@@ -18,11 +18,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const GpParams gp = load_config().gp;
   const std::string message(reinterpret_cast<const char*>(data), size);
   constexpr std::size_t kMigrants = 8;  // the sender's --migrants
-  const dist::Unpacked unpacked = dist::unpack(message, kMigrants);
+  const cluster::Unpacked unpacked = cluster::unpack(message, kMigrants);
   fuzz::require(unpacked.texts.size() <= kMigrants, "more texts unpacked than --migrants");
   for (const std::string& xml : unpacked.texts) {
     std::string reason;
-    const std::optional<gp::Genome> migrant = dist::receive_migrant(xml, gp, reason);
+    const std::optional<gp::Genome> migrant = cluster::receive_migrant(xml, gp, reason);
     if (!migrant) {
       fuzz::require(!reason.empty() && reason.find('\n') == std::string::npos,
                     "a refused migrant without a one-line reason: " + reason);
@@ -34,7 +34,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                     "an accepted migrant above gp.max_nodes");
     }
     const std::string written = gp::genome_to_xml(*migrant);
-    fuzz::require(dist::unpack(dist::pack({written}), 1).texts == std::vector<std::string>{written},
+    fuzz::require(cluster::unpack(cluster::pack({written}), 1).texts == std::vector<std::string>{written},
                   "a written migrant does not survive pack and unpack");
   }
   return 0;

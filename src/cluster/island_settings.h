@@ -4,9 +4,9 @@
 // directory records them in archipelago.json, and --resume takes them from there.
 #include <nlohmann/json.hpp>
 
-#include "dist/island_topology.h"
+#include "cluster/island_topology.h"
 
-namespace snakebot::dist {
+namespace snakebot::cluster {
 
 struct IslandSettings {
   int migration_interval = 5;  // M: migrate into the populations of generations M, 2M, ...
@@ -23,4 +23,4 @@ IslandSettings island_settings_from_json(const nlohmann::ordered_json& j, const 
 // is exactly today's `evolve`; the others take well-separated streams (splitmix64 of seed and rank).
 long long island_seed(long long seed, int rank);
 
-}  // namespace snakebot::dist
+}  // namespace snakebot::cluster

@@ -1,4 +1,4 @@
-#include "dist/archipelago_history.h"
+#include "cluster/archipelago_history.h"
 
 #include <fmt/format.h>
 
@@ -7,7 +7,7 @@
 #include "core/json_row.h"
 #include "gp/selection.h"
 
-namespace snakebot::dist {
+namespace snakebot::cluster {
 namespace {
 
 gp::Score as_result(bool valid, double fitness) {
@@ -112,4 +112,4 @@ ArchipelagoRow archipelago_row_from_json(const nlohmann::ordered_json& j) {
   return a;
 }
 
-}  // namespace snakebot::dist
+}  // namespace snakebot::cluster

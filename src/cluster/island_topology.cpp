@@ -1,6 +1,6 @@
-#include "dist/island_topology.h"
+#include "cluster/island_topology.h"
 
-namespace snakebot::dist {
+namespace snakebot::cluster {
 
 std::string_view name(Topology topology) { return topology == Topology::Ring ? "ring" : "all"; }
 
@@ -25,4 +25,4 @@ std::vector<int> sources(Topology topology, int rank, int islands) {
   return destinations(Topology::All, rank, islands);
 }
 
-}  // namespace snakebot::dist
+}  // namespace snakebot::cluster

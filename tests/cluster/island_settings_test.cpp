@@ -1,11 +1,11 @@
-// Tests for dist/island_settings.cpp: per-island seeds and the settings' JSON.
+// Tests for cluster/island_settings.cpp: per-island seeds and the settings' JSON.
 #include <gtest/gtest.h>
 
 #include <set>
 
-#include "dist/island_settings.h"
+#include "cluster/island_settings.h"
 
-namespace snakebot::dist {
+namespace snakebot::cluster {
 namespace {
 
 TEST(DistSettings, IslandZeroKeepsTheRunSeedAndTheOthersDiffer) {
@@ -25,4 +25,4 @@ TEST(DistSettings, JsonRoundTrip) {
 }
 
 }  // namespace
-}  // namespace snakebot::dist
+}  // namespace snakebot::cluster

@@ -1,16 +1,16 @@
 #pragma once
 // The island model (docs/CLUSTER.md): one population per MPI rank, evolving with the one-population
 // engine (gp/engine.h) one generation at a time; every M generations the islands exchange their best N
-// genomes as XML text (dist/migration.h), and after every generation they take the termination decision
+// genomes as XML text (cluster/migration.h), and after every generation they take the termination decision
 // together. Every call below is collective: every rank of MPI_COMM_WORLD makes it, MPI initialized.
 #include <string>
 #include <vector>
 
+#include "cluster/island_settings.h"
 #include "core/config.h"
-#include "dist/island_settings.h"
 #include "gp/genome.h"
 
-namespace snakebot::dist {
+namespace snakebot::cluster {
 
 struct IslandRun {
   int threads = 1;     // trials in parallel on each rank
@@ -26,4 +26,4 @@ void evolve_islands(const Config& config, const IslandSettings& settings, std::v
 // Continues the island run in `dir` from its last complete generation, with as many ranks as it had.
 void resume_islands(const std::string& dir, const IslandRun& run);
 
-}  // namespace snakebot::dist
+}  // namespace snakebot::cluster

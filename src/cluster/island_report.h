@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "dist/migration.h"
+#include "cluster/migration.h"
 #include "gp/generation_stats.h"
 #include "gp/termination.h"
 
-namespace snakebot::dist {
+namespace snakebot::cluster {
 
 struct IslandReport {
   gp::GenerationStats row;      // the generation just evaluated, migration trials included
@@ -31,4 +31,4 @@ IslandReport island_report_from_text(const std::string& text);
 // True when island a's best so far beats island b's (the same order as gp::better).
 bool better_best(const IslandReport& a, const IslandReport& b);
 
-}  // namespace snakebot::dist
+}  // namespace snakebot::cluster

@@ -1,4 +1,4 @@
-#include "dist/archipelago_directory.h"
+#include "cluster/archipelago_directory.h"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 #include "core/error.h"
 #include "core/files.h"
 
-namespace snakebot::dist {
+namespace snakebot::cluster {
 namespace {
 
 namespace fs = std::filesystem;
@@ -123,4 +123,4 @@ void ArchipelagoDirectory::commit(const ArchipelagoRecord& record, const std::ve
   write_file_atomically(dir_ + "/" + kRecord, record_json(record));
 }
 
-}  // namespace snakebot::dist
+}  // namespace snakebot::cluster

@@ -1,12 +1,12 @@
-// Tests for dist/archipelago_history.cpp: the combined row of the archipelago as one population and the
+// Tests for cluster/archipelago_history.cpp: the combined row of the archipelago as one population and the
 // global stagnation count.
 #include <gtest/gtest.h>
 
 #include <vector>
 
-#include "dist/archipelago_history.h"
+#include "cluster/archipelago_history.h"
 
-namespace snakebot::dist {
+namespace snakebot::cluster {
 namespace {
 
 IslandReport island(int generation, double best, std::vector<double> fitness, int evaluations, double seconds) {
@@ -50,4 +50,4 @@ TEST(DistHistory, StagnationCountsGenerationsSinceTheGlobalBestImproved) {
 }
 
 }  // namespace
-}  // namespace snakebot::dist
+}  // namespace snakebot::cluster

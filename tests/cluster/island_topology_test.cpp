@@ -1,12 +1,12 @@
-// Tests for dist/island_topology.cpp: who sends migrants to whom (ring, all), and the names.
+// Tests for cluster/island_topology.cpp: who sends migrants to whom (ring, all), and the names.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <vector>
 
-#include "dist/island_topology.h"
+#include "cluster/island_topology.h"
 
-namespace snakebot::dist {
+namespace snakebot::cluster {
 namespace {
 
 TEST(DistTopology, RingSendsToTheNextAndReceivesFromThePrevious) {
@@ -30,4 +30,4 @@ TEST(DistTopology, RingSendsToTheNextAndReceivesFromThePrevious) {
 }
 
 }  // namespace
-}  // namespace snakebot::dist
+}  // namespace snakebot::cluster

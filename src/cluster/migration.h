@@ -1,7 +1,7 @@
 #pragma once
 // Migration between islands (seed Section 2.2: genomes travel as their XML text). What is sent, how a
 // message is framed, how an arrival is checked and where it enters the population. No MPI here: the
-// transport is dist/mpi_collectives.h, so all of this is testable in one process.
+// transport is cluster/mpi_collectives.h, so all of this is testable in one process.
 #include <optional>
 #include <span>
 #include <string>
@@ -11,7 +11,7 @@
 #include "gp/genome.h"
 #include "gp/individual.h"
 
-namespace snakebot::dist {
+namespace snakebot::cluster {
 
 // One line of migration.log.
 struct MigrationRecord {
@@ -50,4 +50,4 @@ std::size_t replace_worst(std::vector<gp::Genome>& population, std::span<const g
 bool corrupt_migrant_requested();
 std::string corrupted(const std::string& xml);
 
-}  // namespace snakebot::dist
+}  // namespace snakebot::cluster

@@ -1,4 +1,4 @@
-#include "dist/island_settings.h"
+#include "cluster/island_settings.h"
 
 #include <fmt/format.h>
 
@@ -6,7 +6,7 @@
 
 #include "core/error.h"
 
-namespace snakebot::dist {
+namespace snakebot::cluster {
 
 nlohmann::ordered_json to_json(const IslandSettings& s) {
   return {{"migration_interval", s.migration_interval},
@@ -40,4 +40,4 @@ long long island_seed(long long seed, int rank) {
   return static_cast<long long>(z >> 1);
 }
 
-}  // namespace snakebot::dist
+}  // namespace snakebot::cluster

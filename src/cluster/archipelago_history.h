@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "dist/island_report.h"
+#include "cluster/island_report.h"
 #include "gp/generation_stats.h"
 
-namespace snakebot::dist {
+namespace snakebot::cluster {
 
 // One generation of the whole archipelago, as if its islands were one population.
 struct ArchipelagoRow {
@@ -35,4 +35,4 @@ std::string combined_history_csv(const std::vector<ArchipelagoRow>& rows);
 nlohmann::ordered_json to_json(const ArchipelagoRow& row);
 ArchipelagoRow archipelago_row_from_json(const nlohmann::ordered_json& j);
 
-}  // namespace snakebot::dist
+}  // namespace snakebot::cluster

@@ -1,4 +1,4 @@
-#include "dist/migration.h"
+#include "cluster/migration.h"
 
 #include <fmt/format.h>
 
@@ -9,7 +9,7 @@
 #include "gp/genome_xml.h"
 #include "gp/selection.h"
 
-namespace snakebot::dist {
+namespace snakebot::cluster {
 
 std::vector<std::string> emigrants(std::span<const gp::Individual> pop, int count) {
   std::vector<std::string> texts;
@@ -77,4 +77,4 @@ bool corrupt_migrant_requested() {
 
 std::string corrupted(const std::string& xml) { return xml.substr(0, xml.size() / 2); }
 
-}  // namespace snakebot::dist
+}  // namespace snakebot::cluster

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace snakebot::dist {
+namespace snakebot::cluster {
 
 // MPI_Init_thread / MPI_Finalize. MPI is called from the main thread only (TBB workers never do), so
 // MPI_THREAD_FUNNELED is enough.
@@ -39,4 +39,4 @@ void agree_or_throw(const std::string& error);
 // Ends every rank of the job (an unexpected failure on one rank would otherwise leave the rest blocked).
 [[noreturn]] void abort_job(int status);
 
-}  // namespace snakebot::dist
+}  // namespace snakebot::cluster

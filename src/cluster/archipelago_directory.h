@@ -10,7 +10,7 @@
 //   archipelago.json                     the commit record: settings, generations done, which checkpoint
 //                                        slot is complete, combined history, migration records
 // Only rank 0 writes, every file atomically, archipelago.json last; it holds the directory's lock
-// (core/dir_lock.h, taken in dist/archipelago.cpp) from before create() or open() to the end of the job.
+// (core/dir_lock.h, taken in cluster/archipelago.cpp) from before create() or open() to the end of the job.
 // The island checkpoints alternate between two slots, so when a job dies while writing generation g's,
 // the slot archipelago.json names still holds generation g-1 of every island, and --resume restarts all
 // of them from the same point.
@@ -18,14 +18,14 @@
 #include <string>
 #include <vector>
 
+#include "cluster/archipelago_history.h"
+#include "cluster/island_report.h"
+#include "cluster/island_settings.h"
+#include "cluster/migration.h"
 #include "core/config.h"
-#include "dist/archipelago_history.h"
-#include "dist/island_report.h"
-#include "dist/island_settings.h"
-#include "dist/migration.h"
 #include "gp/termination.h"
 
-namespace snakebot::dist {
+namespace snakebot::cluster {
 
 // What archipelago.json holds.
 struct ArchipelagoRecord {
@@ -67,4 +67,4 @@ class ArchipelagoDirectory {
   Config config_;
 };
 
-}  // namespace snakebot::dist
+}  // namespace snakebot::cluster

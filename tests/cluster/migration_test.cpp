@@ -1,13 +1,13 @@
-// Tests for dist/migration.cpp.
+// Tests for cluster/migration.cpp.
 // Migration without MPI: what is sent, framing, the check on arrival (a malformed or oversized migrant is
 // rejected with its reason, never thrown), and where arrivals enter the population.
 #include <gtest/gtest.h>
 
+#include "cluster/migration.h"
 #include "core/config.h"
-#include "dist/migration.h"
 #include "gp/genome_xml.h"
 
-namespace snakebot::dist {
+namespace snakebot::cluster {
 namespace {
 
 // Constants kept inside the grammar's range (tenths).
@@ -100,4 +100,4 @@ TEST(DistMigration, AnIslandKeepsAtLeastItsBestMember) {
 }
 
 }  // namespace
-}  // namespace snakebot::dist
+}  // namespace snakebot::cluster

@@ -1,15 +1,15 @@
-#include "dist/island_command.h"
+#include "cluster/island_command.h"
 
 #include <fmt/format.h>
 
 #include <cstdlib>
 
+#include "cluster/archipelago.h"
+#include "cluster/mpi_collectives.h"
 #include "core/error.h"
-#include "dist/archipelago.h"
-#include "dist/mpi_collectives.h"
 #include "gp/seed_genomes.h"
 
-namespace snakebot::dist {
+namespace snakebot::cluster {
 namespace {
 
 void run(const IslandCommand& command) {
@@ -51,4 +51,4 @@ void run_islands_command(const IslandCommand& command) {
   std::exit(2);
 }
 
-}  // namespace snakebot::dist
+}  // namespace snakebot::cluster

@@ -1,4 +1,4 @@
-#include "dist/mpi_collectives.h"
+#include "cluster/mpi_collectives.h"
 
 #include <mpi.h>
 
@@ -8,7 +8,7 @@
 
 #include "core/error.h"
 
-namespace snakebot::dist {
+namespace snakebot::cluster {
 namespace {
 
 void check(int status, const char* what) {
@@ -110,4 +110,4 @@ void abort_job(int status) {
   std::abort();
 }
 
-}  // namespace snakebot::dist
+}  // namespace snakebot::cluster

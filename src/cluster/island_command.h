@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
+#include "cluster/island_settings.h"
 #include "core/config.h"
-#include "dist/island_settings.h"
 
-namespace snakebot::dist {
+namespace snakebot::cluster {
 
 // What `evolve --islands` was asked for; `new_config` is called for a new run only.
 struct IslandCommand {
@@ -26,4 +26,4 @@ struct IslandCommand {
 // rank 0 only; the other ranks exit with status 2 after it, so the message is printed once.
 void run_islands_command(const IslandCommand& command);
 
-}  // namespace snakebot::dist
+}  // namespace snakebot::cluster

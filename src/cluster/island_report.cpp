@@ -1,11 +1,11 @@
-#include "dist/island_report.h"
+#include "cluster/island_report.h"
 
 #include <limits>
 #include <nlohmann/json.hpp>
 
 #include "gp/selection.h"
 
-namespace snakebot::dist {
+namespace snakebot::cluster {
 namespace {
 
 using Json = nlohmann::ordered_json;
@@ -62,4 +62,4 @@ bool better_best(const IslandReport& a, const IslandReport& b) {
   return gp::better(ra, rb);
 }
 
-}  // namespace snakebot::dist
+}  // namespace snakebot::cluster

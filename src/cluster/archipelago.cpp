@@ -1,4 +1,4 @@
-#include "dist/archipelago.h"
+#include "cluster/archipelago.h"
 
 #include <fmt/format.h>
 
@@ -10,11 +10,11 @@
 #include <optional>
 #include <set>
 
+#include "cluster/archipelago_directory.h"
+#include "cluster/mpi_collectives.h"
 #include "core/dir_lock.h"
 #include "core/error.h"
 #include "core/files.h"
-#include "dist/archipelago_directory.h"
-#include "dist/mpi_collectives.h"
 #include "gp/checkpoint.h"
 #include "gp/engine.h"
 #include "gp/genome_xml.h"
@@ -22,7 +22,7 @@
 #include "gp/serpenoid_genome.h"
 #include "tasks/evaluate.h"
 
-namespace snakebot::dist {
+namespace snakebot::cluster {
 namespace {
 
 struct World {
@@ -313,4 +313,4 @@ void resume_islands(const std::string& path, const IslandRun& run) {
   run_or_abort(w, *dir, record, state, run);
 }
 
-}  // namespace snakebot::dist
+}  // namespace snakebot::cluster

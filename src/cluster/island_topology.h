@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-namespace snakebot::dist {
+namespace snakebot::cluster {
 
 enum class Topology { Ring, All };
 
@@ -17,4 +17,4 @@ std::vector<int> destinations(Topology topology, int rank, int islands);
 // The islands that send to `rank`, ascending: migrants are inserted in this order, so it is fixed.
 std::vector<int> sources(Topology topology, int rank, int islands);
 
-}  // namespace snakebot::dist
+}  // namespace snakebot::cluster
