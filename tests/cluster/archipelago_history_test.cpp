@@ -20,7 +20,7 @@ IslandReport island(int generation, double best, std::vector<double> fitness, in
   return r;
 }
 
-TEST(DistHistory, CombinedRowIsTheArchipelagoAsOnePopulation) {
+TEST(ClusterHistory, CombinedRowIsTheArchipelagoAsOnePopulation) {
   const ArchipelagoRow a = combine({island(3, 5, {1, 5, 2}, 3, 1.5), island(3, 9, {9, 0, 4}, 2, 2.5)});
   EXPECT_EQ(a.generation, 3);
   EXPECT_EQ(a.best, 9);
@@ -34,7 +34,7 @@ TEST(DistHistory, CombinedRowIsTheArchipelagoAsOnePopulation) {
   EXPECT_EQ(archipelago_row_from_json(to_json(a)), a);
 }
 
-TEST(DistHistory, StagnationCountsGenerationsSinceTheGlobalBestImproved) {
+TEST(ClusterHistory, StagnationCountsGenerationsSinceTheGlobalBestImproved) {
   std::vector<ArchipelagoRow> rows;
   for (double best : {1.0, 3.0, 3.0, 2.0}) {
     ArchipelagoRow r;

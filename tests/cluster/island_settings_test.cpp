@@ -8,7 +8,7 @@
 namespace snakebot::cluster {
 namespace {
 
-TEST(DistSettings, IslandZeroKeepsTheRunSeedAndTheOthersDiffer) {
+TEST(ClusterSettings, IslandZeroKeepsTheRunSeedAndTheOthersDiffer) {
   EXPECT_EQ(island_seed(42, 0), 42);
   std::set<long long> seeds;
   for (int r = 0; r < 100; ++r) {
@@ -19,7 +19,7 @@ TEST(DistSettings, IslandZeroKeepsTheRunSeedAndTheOthersDiffer) {
   EXPECT_NE(island_seed(42, 1), island_seed(43, 1));
 }
 
-TEST(DistSettings, JsonRoundTrip) {
+TEST(ClusterSettings, JsonRoundTrip) {
   const IslandSettings s{3, 4, Topology::All};
   EXPECT_EQ(island_settings_from_json(to_json(s), "t"), s);
 }

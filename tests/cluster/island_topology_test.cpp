@@ -9,7 +9,7 @@
 namespace snakebot::cluster {
 namespace {
 
-TEST(DistTopology, RingSendsToTheNextAndReceivesFromThePrevious) {
+TEST(ClusterTopology, RingSendsToTheNextAndReceivesFromThePrevious) {
   EXPECT_EQ(destinations(Topology::Ring, 0, 3), std::vector<int>{1});
   EXPECT_EQ(destinations(Topology::Ring, 2, 3), std::vector<int>{0});
   EXPECT_EQ(sources(Topology::Ring, 0, 3), std::vector<int>{2});

@@ -27,7 +27,7 @@ gp::Individual member(double c, double fitness) {
   return {g, gp::canonical(g), r};
 }
 
-TEST(DistMigration, EmigrantsAreTheBestDistinctGenomesAsXml) {
+TEST(ClusterMigration, EmigrantsAreTheBestDistinctGenomesAsXml) {
   const std::vector<gp::Individual> pop = {member(1, 10), member(2, 30), member(2, 30), member(3, 20)};
   const std::vector<std::string> texts = emigrants(pop, 2);
   ASSERT_EQ(texts.size(), 2u);
@@ -35,14 +35,14 @@ TEST(DistMigration, EmigrantsAreTheBestDistinctGenomesAsXml) {
   EXPECT_EQ(gp::parse_genome_xml(texts[1], "t"), constant_genome(3));
 }
 
-TEST(DistMigration, PackAndUnpackKeepEveryText) {
+TEST(ClusterMigration, PackAndUnpackKeepEveryText) {
   const std::vector<std::string> texts = {"<a/>", "", "<b>x</b>"};
   EXPECT_EQ(unpack(pack(texts), texts.size()).texts, texts);
   EXPECT_EQ(unpack(pack(texts), texts.size()).surplus, 0u);
   EXPECT_TRUE(unpack("", 4).texts.empty());
 }
 
-TEST(DistMigration, AMessageOfMoreTextsThanMigrantsKeepsOnlyTheFirstAndCountsTheRest) {
+TEST(ClusterMigration, AMessageOfMoreTextsThanMigrantsKeepsOnlyTheFirstAndCountsTheRest) {
   // A million empty texts: counted, never copied (docs/HARDENING.md "Limits").
   const std::string hostile = "<a/>" + std::string(1000000, '\0') + "tail";
   const Unpacked u = unpack(hostile, 3);
@@ -50,7 +50,7 @@ TEST(DistMigration, AMessageOfMoreTextsThanMigrantsKeepsOnlyTheFirstAndCountsThe
   EXPECT_EQ(u.surplus, 1000000u - 2u);  // 1,000,000 separators end 1,000,000 texts; "tail" is one more
 }
 
-TEST(DistMigration, ValidMigrantIsAccepted) {
+TEST(ClusterMigration, ValidMigrantIsAccepted) {
   const Config config = load_config();
   std::string reason;
   const auto g = receive_migrant(gp::genome_to_xml(constant_genome(5)), config.gp, reason);
@@ -59,7 +59,7 @@ TEST(DistMigration, ValidMigrantIsAccepted) {
   EXPECT_TRUE(reason.empty());
 }
 
-TEST(DistMigration, MalformedMigrantIsRejectedWithAReason) {
+TEST(ClusterMigration, MalformedMigrantIsRejectedWithAReason) {
   const Config config = load_config();
   for (const std::string& bad : {corrupted(gp::genome_to_xml(constant_genome(5))), std::string("not xml"),
                                  std::string("<genome/>"), std::string()}) {
@@ -70,7 +70,7 @@ TEST(DistMigration, MalformedMigrantIsRejectedWithAReason) {
   }
 }
 
-TEST(DistMigration, MigrantOverTheSizeLimitsIsRejected) {
+TEST(ClusterMigration, MigrantOverTheSizeLimitsIsRejected) {
   Config config = load_config();
   gp::Genome big = constant_genome(1);
   big.h.nodes = {gp::Node{gp::Op::Add}, gp::Node{gp::Op::Const, 1}, gp::Node{gp::Op::Const, 2}};
@@ -80,7 +80,7 @@ TEST(DistMigration, MigrantOverTheSizeLimitsIsRejected) {
   EXPECT_NE(reason.find("gp.max_nodes"), std::string::npos) << reason;
 }
 
-TEST(DistMigration, ArrivalsReplaceTheWorstFirst) {
+TEST(ClusterMigration, ArrivalsReplaceTheWorstFirst) {
   const std::vector<gp::Individual> pop = {member(1, 10), member(2, 5), member(3, 30), member(4, 7)};
   std::vector<gp::Genome> population;
   for (const auto& m : pop) population.push_back(m.genome);
@@ -91,7 +91,7 @@ TEST(DistMigration, ArrivalsReplaceTheWorstFirst) {
   EXPECT_EQ(population[2], constant_genome(3));
 }
 
-TEST(DistMigration, AnIslandKeepsAtLeastItsBestMember) {
+TEST(ClusterMigration, AnIslandKeepsAtLeastItsBestMember) {
   const std::vector<gp::Individual> pop = {member(1, 10), member(2, 5)};
   std::vector<gp::Genome> population = {pop[0].genome, pop[1].genome};
   EXPECT_EQ(replace_worst(population, pop, {constant_genome(8), constant_genome(9), constant_genome(7)}), 1u);
