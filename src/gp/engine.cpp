@@ -57,22 +57,23 @@ std::vector<Individual> Engine::evaluate_population(const std::vector<Genome>& p
   // job, so the two threads share one batch with one tail instead of two (docs/PERFORMANCE.md "Parallel
   // efficiency"); the results are the same as confirming in rounds.
   const bool confirm_all = evaluator_.pending && evaluator_.confirm_top >= 1.0;
-  std::vector<char> confirmed_now(todo.size(), 0);
-  const auto results = parallel_.map<Score>(todo.size(), [&](std::size_t k) {
-    Score r = evaluator_.first(*todo[k]);
-    if (confirm_all && evaluator_.pending(r)) {
-      r = evaluator_.confirm(*todo[k], r);
-      confirmed_now[k] = 1;
-    }
-    return r;
-  });
-  int confirmations = static_cast<int>(std::count(confirmed_now.begin(), confirmed_now.end(), 1));
-  for (const auto& [key, k] : todo_index) cache.emplace(key, results[k]);
+  std::vector<TrialJob> jobs;
+  jobs.reserve(todo.size());
+  for (const Genome* g : todo) jobs.push_back({g, nullptr, confirm_all});
+  const std::vector<TrialOutcome> results = run_jobs(jobs);
+  int confirmations = static_cast<int>(
+      std::count_if(results.begin(), results.end(), [](const TrialOutcome& r) { return r.confirmed; }));
+  for (const auto& [key, k] : todo_index) cache.emplace(key, results[k].score);
   confirmations += confirm(distinct, cache);
   for (Individual& ind : pop) ind.result = cache.at(ind.key);
   simulated = static_cast<int>(todo.size());
   if (confirmed) *confirmed = confirmations;
   return pop;
+}
+
+std::vector<TrialOutcome> Engine::run_jobs(std::span<const TrialJob> jobs) {
+  if (evaluator_.batch) return evaluator_.batch(jobs);
+  return parallel_.map<TrialOutcome>(jobs.size(), [&](std::size_t k) { return run_trial_job(evaluator_, jobs[k]); });
 }
 
 int Engine::confirm(const std::vector<std::pair<std::string, const Genome*>>& keys, FitnessCache& cache) {
@@ -97,11 +98,10 @@ int Engine::confirm(const std::vector<std::pair<std::string, const Genome*>>& ke
     for (std::size_t place = 0; place < std::min(best, order.size()); ++place)
       if (evaluator_.pending(cache.at(keys[order[place]].first))) batch.push_back(order[place]);
     if (batch.empty()) return confirmations;
-    const auto results = parallel_.map<Score>(batch.size(), [&](std::size_t k) {
-      const auto& [key, genome] = keys[batch[k]];
-      return evaluator_.confirm(*genome, cache.at(key));
-    });
-    for (std::size_t k = 0; k < batch.size(); ++k) cache[keys[batch[k]].first] = results[k];
+    std::vector<TrialJob> jobs;
+    for (std::size_t k : batch) jobs.push_back({keys[k].second, &cache.at(keys[k].first), false});
+    const std::vector<TrialOutcome> results = run_jobs(jobs);
+    for (std::size_t k = 0; k < batch.size(); ++k) cache[keys[batch[k]].first] = results[k].score;
     confirmations += static_cast<int>(batch.size());
   }
 }
@@ -120,10 +120,14 @@ Individual Engine::nlopt_search(const Individual& parent, double step, std::uint
     ind.key = canonical(ind.genome);
     auto it = cache.find(ind.key);
     if (it == cache.end()) {
-      it = cache.emplace(ind.key, evaluator_.first(ind.genome)).first;
+      const TrialJob first{&ind.genome, nullptr, false};
+      it = cache.emplace(ind.key, run_jobs(std::span(&first, 1)).front().score).first;
       ++simulated;
     }
-    if (evaluator_.pending && evaluator_.pending(it->second)) it->second = evaluator_.confirm(ind.genome, it->second);
+    if (evaluator_.pending && evaluator_.pending(it->second)) {
+      const TrialJob confirming{&ind.genome, &it->second, false};
+      it->second = run_jobs(std::span(&confirming, 1)).front().score;
+    }
     ind.result = it->second;
     if (better(ind.result, best.result)) best = ind;
     return ind.result.fitness;

@@ -88,6 +88,9 @@ class Engine {
   Individual nlopt_search(const Individual& parent, double step, std::uint64_t seed, FitnessCache& cache,
                           int& simulated);
 
+  // Every trial the engine runs goes through here: to evaluator_.batch if set, else to its own threads.
+  std::vector<TrialOutcome> run_jobs(std::span<const TrialJob> jobs);
+
   // Runs the confirming trials of evaluate_population() over the distinct genomes `keys` (first occurrence first).
   int confirm(const std::vector<std::pair<std::string, const Genome*>>& keys, FitnessCache& cache);
 

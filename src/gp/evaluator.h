@@ -7,6 +7,7 @@
 
 #include "gp/genome.h"
 #include "gp/score.h"
+#include "gp/trial_job.h"
 
 namespace snakebot::gp {
 
@@ -25,6 +26,9 @@ struct Evaluator {
   std::function<bool(const Score&)> pending;  // empty: nothing ever needs confirming
   std::function<Score(const Genome&, const Score& first)> confirm;
   double confirm_top = 1.0;
+  // Empty: the engine runs its batches of trials on its own threads. Set: it hands every batch to this
+  // instead (cluster/trial_farm.h: over MPI ranks), which must give what run_trial_job gives for each job.
+  BatchRunner batch;
 
   Evaluator() = default;
   // A single trial that is the whole score (tests, fakes).
