@@ -67,8 +67,8 @@ target_link_libraries(snakebot_lib PUBLIC PkgConfig::ODE LibXml2::LibXml2 tomlpl
                       CLI11::CLI11 fmt::fmt TBB::tbb nlohmann_json::nlohmann_json Threads::Threads
                       PkgConfig::NLOPT mujoco::mujoco)
 
-# Islands over MPI (src/cluster/, docs/CLUSTER.md) are optional: without MPI everything else builds and
-# tests, and `evolve` simply has no --islands flag.
+# MPI (src/cluster/, docs/CLUSTER.md: islands, and one population farmed over the ranks) is optional:
+# without it everything else builds and tests, and `evolve` simply has no --islands flag.
 find_package(MPI COMPONENTS CXX)
 if(MPI_CXX_FOUND)
   file(GLOB CLUSTER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cluster/*.cpp)
@@ -138,7 +138,7 @@ if(SNAKEBOT_TESTS)
     endif()
   endforeach()
   if(MPI_CXX_FOUND)
-    # Unit tests of the island model (one process), then real `mpirun -np 2` runs checked by a script.
+    # Unit tests of src/cluster/ (one process), then real `mpirun -np 2` runs checked by a script.
     file(GLOB CLUSTER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/cluster/*.cpp)
     add_executable(snakebot_cluster_tests ${CLUSTER_TEST_SOURCES})
     target_link_libraries(snakebot_cluster_tests PRIVATE snakebot_lib GTest::gtest_main)
@@ -148,6 +148,13 @@ if(SNAKEBOT_TESTS)
                COMMAND ${CMAKE_SOURCE_DIR}/tests/cluster/islands_mpi.sh ${case} $<TARGET_FILE:snakebot>
                        ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/islands_mpi_${case})
       set_tests_properties(islands.mpi.${case} PROPERTIES TIMEOUT 120 RESOURCE_LOCK mpi)
+    endforeach()
+    # One population farmed over the ranks (plain `evolve` / `experiment` under mpirun): 2-3 ranks.
+    foreach(case identity confirm killed flags campaign)
+      add_test(NAME farm.mpi.${case}
+               COMMAND ${CMAKE_SOURCE_DIR}/tests/cluster/farm_mpi.sh ${case} $<TARGET_FILE:snakebot>
+                       ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/farm_mpi_${case})
+      set_tests_properties(farm.mpi.${case} PROPERTIES TIMEOUT 300 RESOURCE_LOCK mpi)
     endforeach()
   endif()
 endif()

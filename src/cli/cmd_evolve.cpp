@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <memory>
+#include <optional>
 
 #include "cli/commands.h"
 #include "cli/config_options.h"
@@ -17,8 +18,11 @@
 #include "experiment/evolve_run.h"
 #include "gp/run_directory.h"
 #include "gp/run_progress.h"
+#include "tasks/evaluate.h"
 #ifdef SNAKEBOT_WITH_MPI
 #include "cli/island_options.h"
+#include "cli/mpi_launch.h"
+#include "cluster/farm_command.h"
 #include "cluster/island_command.h"
 #endif
 
@@ -37,6 +41,7 @@ struct EvolveOptions {
   bool quiet = false;
 #ifdef SNAKEBOT_WITH_MPI
   IslandOptions islands;  // --islands and its settings (docs/CLUSTER.md)
+  int rank0_threads = 0;  // farming: rank 0's own trial slots (default --threads)
 #endif
   CLI::App* command = nullptr;
   bool given(const char* option) const { return command->count(option) > 0; }
@@ -70,23 +75,11 @@ Config new_run_config(const EvolveOptions& o) {
   return load_config(o.config.files, overrides, o.scenario.values());
 }
 
-void run_evolve(const EvolveOptions& o) {
-#ifdef SNAKEBOT_WITH_MPI
-  if (o.islands.enabled) {
-    if (!o.resume.empty()) check_resume_options(o);
-    cluster::IslandCommand command;
-    command.settings = o.islands.chosen_settings();
-    command.settings_given = o.islands.settings_given();
-    command.resume = o.resume;
-    command.out = o.out.empty() ? default_out_dir() : o.out;
-    command.seed_genomes = o.seed_genomes;
-    command.threads = o.threads;
-    command.quiet = o.quiet;
-    command.new_config = [&o] { return new_run_config(o); };
-    return cluster::run_islands_command(command);
-  }
-#endif
-  if (!o.resume.empty()) check_resume_options(o);
+// The run itself, in its directory, its genomes scored by `evaluator`; returns the exit status (0, or
+// kInterruptedStatus after a stop). `stop_on_signal`: Ctrl-C / SIGTERM stop after the current generation.
+// Not under mpirun: there the signal ends every rank (mpirun's way), so no rank may wait for the others to
+// finish the generation; the last checkpoint is complete and --resume continues, as for the islands.
+int evolve_in_directory(const EvolveOptions& o, const experiment::EvaluatorFactory& evaluator, bool stop_on_signal) {
   // The run directory, and with it the directory's lock (core/dir_lock.h), lives in this block only, so that
   // a stopped run lets go of it (and removes its .lock) before std::exit, which runs no destructors.
   bool finished = false;
@@ -103,10 +96,14 @@ void run_evolve(const EvolveOptions& o) {
                  o.resume.empty() ? "starting" : "resuming", dir, state.generation, gp.population, gp.generations,
                  gp.seed, o.threads);
 
-    const StopSignal stop;
-    finished = experiment::evolve(
-        run, state,
-        {.threads = o.threads, .quiet = o.quiet, .label = "", .stop_requested = [&stop] { return stop.requested(); }});
+    std::optional<StopSignal> stop;
+    if (stop_on_signal) stop.emplace();
+    finished = experiment::evolve(run, state,
+                                  {.threads = o.threads,
+                                   .quiet = o.quiet,
+                                   .label = "",
+                                   .stop_requested = [&stop] { return stop && stop->requested(); },
+                                   .evaluator = evaluator});
     if (finished) {
       fmt::print("{}\n", gp::summary_line(gp, state, dir));
     } else {
@@ -114,11 +111,51 @@ void run_evolve(const EvolveOptions& o) {
                  state.generation - 1, dir);
     }
   }
-  if (!finished) {
-    std::fflush(stdout);
-    std::exit(kInterruptedStatus);
-  }
+  if (!finished) return kInterruptedStatus;
   if (!o.quiet) fmt::print(stderr, "evolve: report in {}/report.html\n", dir);
+  return 0;
+}
+
+void exit_unless_zero(int status) {
+  if (status == 0) return;
+  std::fflush(stdout);
+  std::exit(status);
+}
+
+void run_evolve(const EvolveOptions& o) {
+#ifdef SNAKEBOT_WITH_MPI
+  if (o.islands.enabled) {
+    if (o.given("--rank0-threads"))
+      throw UserError("--rank0-threads: applies to one population farmed over the ranks, not to --islands");
+    if (!o.resume.empty()) check_resume_options(o);
+    cluster::IslandCommand command;
+    command.settings = o.islands.chosen_settings();
+    command.settings_given = o.islands.settings_given();
+    command.resume = o.resume;
+    command.out = o.out.empty() ? default_out_dir() : o.out;
+    command.seed_genomes = o.seed_genomes;
+    command.threads = o.threads;
+    command.quiet = o.quiet;
+    command.new_config = [&o] { return new_run_config(o); };
+    return cluster::run_islands_command(command);
+  }
+  if (mpi_launch()) {
+    // One population, its trials farmed out to the ranks: the run of plain evolve, file for file.
+    if (!o.resume.empty()) check_resume_options(o);
+    return exit_unless_zero(
+        cluster::run_farmed({.threads = o.threads,
+                             .own_threads = o.given("--rank0-threads") ? o.rank0_threads : o.threads,
+                             .quiet = o.quiet,
+                             .lead = [&o](cluster::TrialFarm& farm) {
+                               return evolve_in_directory(
+                                   o, [&farm](const Config& c) { return farm.evaluator(c); }, false);
+                             }}));
+  }
+  if (o.given("--rank0-threads"))
+    throw UserError("--rank0-threads: applies under mpirun (one population farmed over the ranks) only");
+#endif
+  if (!o.resume.empty()) check_resume_options(o);
+  exit_unless_zero(evolve_in_directory(o, tasks::genome_evaluator, true));
 }
 
 }  // namespace
@@ -142,6 +179,10 @@ void add_evolve_command(CLI::App& app) {
   cmd->add_flag("--quiet", opts->quiet, "No progress lines");
 #ifdef SNAKEBOT_WITH_MPI
   opts->islands.add_to(*cmd);
+  cmd->add_option("--rank0-threads", opts->rank0_threads,
+                  "Under mpirun without --islands: trials rank 0 runs itself besides handing them out "
+                  "(default --threads; 0: none)")
+      ->check(CLI::Range(0, 4096));
 #endif
   cmd->callback([opts] { run_evolve(*opts); });
 }

@@ -7,12 +7,18 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 
 #include "cli/commands.h"
 #include "cli/config_options.h"
 #include "cli/scenario_options.h"
 #include "cli/stop_signal.h"
+#include "core/error.h"
 #include "experiment/experiment.h"
+#ifdef SNAKEBOT_WITH_MPI
+#include "cli/mpi_launch.h"
+#include "cluster/farm_command.h"
+#endif
 
 namespace snakebot::cli {
 namespace {
@@ -24,6 +30,7 @@ struct Options {
   std::string algorithm;
   ConfigOptions config;
   ScenarioOptions scenario;
+  int rank0_threads = 0;  // under mpirun: rank 0's own trial slots (default --threads)
   CLI::App* command = nullptr;
 };
 
@@ -61,6 +68,23 @@ std::string command_line(const Options& o) {
   return fmt::format("{}", fmt::join(quoted, " "));
 }
 
+// Runs the experiment in this process (rank 0 of a farmed job: its GP runs' trials through e.evaluator);
+// returns the exit status. `stop_on_signal`: Ctrl-C stops after the current generation -- not under mpirun,
+// where the signal ends every rank and the same command continues (cmd_evolve.cpp says why).
+int run_here(experiment::ExperimentOptions& e, bool stop_on_signal) {
+  std::optional<StopSignal> stop;
+  if (stop_on_signal) stop.emplace();
+  e.stop_requested = [&stop] { return stop && stop->requested(); };
+  try {
+    experiment::run_experiment(e);
+  } catch (const experiment::Interrupted&) {
+    fmt::print(stderr, "experiment: stopped; continue with: {}\n", e.command_line);
+    return kInterruptedStatus;
+  }
+  fmt::print("{}/summary.md\n", e.out);
+  return 0;
+}
+
 void run(Options& o) {
   auto& e = o.experiment;
   if (o.command->count("--runs")) e.runs = o.runs;
@@ -72,16 +96,31 @@ void run(Options& o) {
   e.overrides = o.config.overrides;
   e.scenario = o.scenario.values();
   e.command_line = command_line(o);
-  const StopSignal stop;
-  e.stop_requested = [&stop] { return stop.requested(); };
-  try {
-    experiment::run_experiment(e);
-  } catch (const experiment::Interrupted&) {
-    fmt::print(stderr, "experiment: stopped; continue with: {}\n", e.command_line);
-    std::fflush(stdout);
-    std::exit(kInterruptedStatus);
+#ifdef SNAKEBOT_WITH_MPI
+  if (mpi_launch()) {
+    // Every GP run's trials farmed out to the ranks; rank 0 does everything else, so the files are those of
+    // a one-machine experiment.
+    const int status =
+        cluster::run_farmed({.threads = e.threads,
+                             .own_threads = o.command->count("--rank0-threads") ? o.rank0_threads : e.threads,
+                             .quiet = e.quiet,
+                             .lead = [&e](cluster::TrialFarm& farm) {
+                               e.evaluator = [&farm](const Config& c) { return farm.evaluator(c); };
+                               return run_here(e, false);
+                             }});
+    if (status != 0) {
+      std::fflush(stdout);
+      std::exit(status);
+    }
+    return;
   }
-  fmt::print("{}/summary.md\n", e.out);
+  if (o.command->count("--rank0-threads"))
+    throw UserError("--rank0-threads: applies under mpirun (the runs' trials farmed over the ranks) only");
+#endif
+  if (const int status = run_here(e, true); status != 0) {
+    std::fflush(stdout);
+    std::exit(status);
+  }
 }
 
 }  // namespace
@@ -115,6 +154,11 @@ void add_experiment_command(CLI::App& app) {
   cmd->add_option("--threads", e.threads, "Parallel trials (default: all cores); results do not depend on it")
       ->check(CLI::Range(1, 4096));
   cmd->add_flag("--quiet", e.quiet, "No progress lines");
+#ifdef SNAKEBOT_WITH_MPI
+  cmd->add_option("--rank0-threads", o->rank0_threads,
+                  "Under mpirun: trials rank 0 runs itself besides handing them out (default --threads; 0: none)")
+      ->check(CLI::Range(0, 4096));
+#endif
   cmd->add_flag("--summarize-only", e.summarize_only,
                 "paper: write DIR/paper.html and DIR/summary.* from the files in DIR, and run nothing");
   o->config.add_to(*cmd);

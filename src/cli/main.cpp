@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "cli/commands.h"
+#include "cli/mpi_launch.h"
 #include "core/error.h"
 
 int main(int argc, char** argv) {
@@ -23,10 +24,11 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    fmt::print(stderr, "snakebot: {}\n", e.what());
+    // Under mpirun every rank parses the same command line: rank 0 says what is wrong, once.
+    if (!snakebot::cli::secondary_rank()) fmt::print(stderr, "snakebot: {}\n", e.what());
     return 2;
   } catch (const snakebot::UserError& e) {
-    fmt::print(stderr, "snakebot: {}\n", e.what());
+    if (!snakebot::cli::secondary_rank()) fmt::print(stderr, "snakebot: {}\n", e.what());
     return 2;
   } catch (const std::exception& e) {
     fmt::print(stderr, "snakebot: internal error: {}\n", e.what());

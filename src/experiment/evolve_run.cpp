@@ -6,7 +6,6 @@
 
 #include "gp/run_progress.h"
 #include "report/run_report.h"
-#include "tasks/evaluate.h"
 
 namespace snakebot::experiment {
 
@@ -14,7 +13,7 @@ bool evolve(const gp::RunDirectory& run, gp::RunState& state, const EvolveRunOpt
   const Config& config = run.config();
   bool finished = false;
   {
-    gp::Engine engine(config.gp, tasks::genome_evaluator(config), options.threads);
+    gp::Engine engine(config.gp, options.evaluator(config), options.threads);
     finished = engine.run(
         state,
         [&](const gp::RunState& s, std::span<const gp::Individual> evaluated) {

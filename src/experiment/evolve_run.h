@@ -6,14 +6,20 @@
 
 #include "gp/engine.h"
 #include "gp/run_directory.h"
+#include "tasks/evaluate.h"
 
 namespace snakebot::experiment {
+
+// How a run's genomes are scored: tasks::genome_evaluator, or under `mpirun` the same with its trials farmed
+// out to the ranks (cluster/trial_farm.h), which the CLI passes in.
+using EvaluatorFactory = std::function<gp::Evaluator(const Config&)>;
 
 struct EvolveRunOptions {
   int threads = 1;
   bool quiet = false;  // no progress lines on stderr
   std::string label;   // put before every progress line, e.g. "run 3/10 "
   std::function<bool()> stop_requested = [] { return false; };
+  EvaluatorFactory evaluator = tasks::genome_evaluator;
 };
 
 // Evaluates and breeds generations of `state`, recording each in `run` (outputs and checkpoint), until a

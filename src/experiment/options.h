@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/config.h"
+#include "gp/evaluator.h"
 
 namespace snakebot::experiment {
 
@@ -34,6 +35,9 @@ struct ExperimentOptions {
   std::vector<FlagValue> scenario;        // --world/--damage/--task
   std::string command_line;               // as typed, for "Reproduce"
   std::function<bool()> stop_requested = [] { return false; };
+  // How the GP runs score their genomes; empty: tasks::genome_evaluator. Under `mpirun` the CLI gives the
+  // trial farm's (cluster/trial_farm.h), whose results are the same.
+  std::function<gp::Evaluator(const Config&)> evaluator;
 };
 
 // Thrown when a stop was requested (Ctrl-C): the experiment's finished runs are kept and the same command

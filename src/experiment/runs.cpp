@@ -150,7 +150,8 @@ std::vector<RunRecord> run_series(const RunSeries& series, const ExperimentOptio
                   {.threads = options.threads,
                    .quiet = options.quiet,
                    .label = run_label,
-                   .stop_requested = options.stop_requested}))
+                   .stop_requested = options.stop_requested,
+                   .evaluator = options.evaluator ? options.evaluator : EvaluatorFactory(tasks::genome_evaluator)}))
         throw Interrupted{};
     }
     records.push_back(read_and_recheck_run(dir));
