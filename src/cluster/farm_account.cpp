@@ -10,9 +10,11 @@ std::string FarmAccount::line(int ranks, int slots) const {
   };
   return fmt::format(
       "farm: {} ranks, {} trial slots: {} jobs ({} on other ranks), {:.0f} bytes out / {:.0f} back per remote job, "
-      "{:.0f} us per remote job beyond its trial, slots busy {:.1f}% of the batches' time",
+      "{:.0f} us per remote job beyond its trial ({:.0f} of them on its rank), slots busy {:.1f}% of the batches' "
+      "time",
       ranks, slots, jobs, remote_jobs, per(static_cast<double>(bytes_out), remote_jobs),
-      per(static_cast<double>(bytes_back), remote_jobs), 1e6 * per(remote_turnaround - remote_trials, remote_jobs),
+      per(static_cast<double>(bytes_back), remote_jobs), 1e6 * per(remote_turnaround - remote_run, remote_jobs),
+      1e6 * per(remote_on_rank - remote_run, remote_jobs),
       slot_seconds > 0 ? 100.0 * trial_seconds / slot_seconds : 0.0);
 }
 

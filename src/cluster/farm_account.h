@@ -13,13 +13,14 @@ struct FarmAccount {
   std::int64_t bytes_out = 0;    // job messages rank 0 sent
   std::int64_t bytes_back = 0;   // outcome messages rank 0 received
   double remote_turnaround = 0;  // seconds from sending a remote job to reading its outcome, summed
-  double remote_trials = 0;      // seconds the remote jobs ran on their ranks, summed
+  double remote_on_rank = 0;     // seconds from a remote job's arrival to its outcome leaving, summed
+  double remote_run = 0;         // seconds the remote jobs ran on their slots, summed
   double trial_seconds = 0;      // seconds every job ran on its slot, summed
   double batch_seconds = 0;      // wall time of the batches, summed
   double slot_seconds = 0;       // batch wall time x slots, summed: what the slots could have run
 
-  // "farm: R ranks, S trial slots: J jobs (Jr on other ranks), B bytes out / b back per job, U µs per
-  // remote job beyond its trial, slots busy P% of the batches' time".
+  // "farm: R ranks, S trial slots: J jobs (Jr on other ranks), B bytes out / b back per remote job, U us
+  // per remote job beyond its trial (u of them on its rank), slots busy P% of the batches' time".
   std::string line(int ranks, int slots) const;
 };
 

@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <thread>
@@ -53,13 +54,15 @@ std::optional<MPI_Status> probe(int source, int tag) {
 
 // Both sides poll instead of blocking in MPI, whose blocking calls spin on a core (Open MPI): a rank that
 // waits -- rank 0 between outcomes, a serving rank between generations -- then leaves its core to the trials
-// of a rank beside it. The pause is short against a trial (10-300 ms) and grows while nothing comes.
+// of a rank beside it. The pause grows to 200 us while nothing comes (short against a trial's 10-300 ms: a
+// job waits at most that long on each side), and to 2 ms after half a second of nothing (between runs).
 class Backoff {
  public:
   void progressed() { idle_ = 0; }
   void idle() {
-    idle_ = std::min(idle_ + 1, 50);
-    std::this_thread::sleep_for(std::chrono::microseconds(20 * idle_));
+    ++idle_;
+    const int us = idle_ < 10 ? 20 * idle_ : idle_ < 2500 ? 200 : 2000;
+    std::this_thread::sleep_for(std::chrono::microseconds(us));
   }
 
  private:
@@ -151,8 +154,9 @@ std::vector<gp::TrialOutcome> TrialFarm::run(const std::string& config_toml, con
       if (r.id >= jobs.size()) throw std::runtime_error("trial farm: an outcome for no job");
       account_.bytes_back += static_cast<std::int64_t>(text.size());
       account_.remote_turnaround += seconds_since(sent[r.id]);
-      account_.remote_trials += r.seconds;
-      account_.trial_seconds += r.seconds;
+      account_.remote_on_rank += r.times.on_rank;
+      account_.remote_run += r.times.run;
+      account_.trial_seconds += r.times.run;
       outcomes[r.id] = std::move(r.outcome);
       ++credit[static_cast<std::size_t>(status->MPI_SOURCE - 1)];
       ++done;
@@ -178,17 +182,21 @@ void serve_trials(int threads) {
   long jobs_received = 0;
   std::shared_ptr<const gp::Evaluator> evaluator;
   TrialSlots slots(threads);
+  std::map<std::uint64_t, Clock::time_point> arrived;  // of the jobs on this rank
   Backoff backoff;
   try {
     for (;;) {
       bool progressed = false;
       for (TrialSlots::Finished& f : slots.take_finished()) {
-        send_text(outcome_text(f.id, f.outcome, f.seconds), 0, kOutcome);
+        const auto at = arrived.find(f.id);
+        send_text(outcome_text(f.id, f.outcome, {f.seconds, seconds_since(at->second)}), 0, kOutcome);
+        arrived.erase(at);
         progressed = true;
       }
       if (const std::optional<MPI_Status> status = probe(0, MPI_ANY_TAG)) {
         progressed = true;
         const std::string text = receive_text(*status);
+        const auto arrival = Clock::now();
         if (status->MPI_TAG == kStop) return;
         if (status->MPI_TAG == kConfig) {
           evaluator = std::make_shared<const gp::Evaluator>(
@@ -197,6 +205,7 @@ void serve_trials(int threads) {
           if (kill_at && ++jobs_received == *kill_at) std::raise(SIGKILL);
           if (!evaluator) throw std::runtime_error("a trial job before any configuration");
           auto received = std::make_shared<const ReceivedJob>(parse_job(text));
+          arrived[received->id] = arrival;
           slots.submit(received->id, [evaluator, received] { return gp::run_trial_job(*evaluator, received->job()); });
         }
       }

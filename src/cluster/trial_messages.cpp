@@ -59,8 +59,9 @@ ReceivedJob parse_job(const std::string& text) {
   return r;
 }
 
-std::string outcome_text(std::uint64_t id, const gp::TrialOutcome& outcome, double seconds) {
-  return fmt::format("{}\n{}\n{}\n{}", id, outcome.confirmed ? 1 : 0, seconds, gp::to_json(outcome.score).dump());
+std::string outcome_text(std::uint64_t id, const gp::TrialOutcome& outcome, const JobTimes& times) {
+  return fmt::format("{}\n{}\n{} {}\n{}", id, outcome.confirmed ? 1 : 0, times.run, times.on_rank,
+                     gp::to_json(outcome.score).dump());
 }
 
 ReceivedOutcome parse_outcome(const std::string& text) {
@@ -70,10 +71,13 @@ ReceivedOutcome parse_outcome(const std::string& text) {
   const std::string_view confirmed = next_line(text, at);
   if (confirmed != "0" && confirmed != "1") throw std::invalid_argument("trial message: bad confirmed flag");
   r.outcome.confirmed = confirmed == "1";
-  const std::string seconds(next_line(text, at));
-  std::size_t used = 0;
-  r.seconds = std::stod(seconds, &used);  // std::invalid_argument when not a number
-  if (used != seconds.size()) throw std::invalid_argument("trial message: bad seconds");
+  const std::string times(next_line(text, at));
+  std::size_t run_end = 0, on_rank_end = 0;
+  r.times.run = std::stod(times, &run_end);  // std::invalid_argument when not a number
+  if (run_end >= times.size() || times[run_end] != ' ') throw std::invalid_argument("trial message: bad times");
+  const std::string on_rank = times.substr(run_end + 1);
+  r.times.on_rank = std::stod(on_rank, &on_rank_end);
+  if (on_rank_end != on_rank.size()) throw std::invalid_argument("trial message: bad times");
   r.outcome.score = parse_score(std::string_view(text).substr(at));
   return r;
 }

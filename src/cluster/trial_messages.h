@@ -27,13 +27,20 @@ struct ReceivedJob {
 // Throws std::invalid_argument (or snakebot::UserError from the genome parser) for a text job_text did not write.
 ReceivedJob parse_job(const std::string& text);
 
-// "ID\nCONFIRMED(0|1)\nSECONDS\nSCORE JSON"; SECONDS, how long the job ran on its rank, is for the farm's
-// account of its own overhead only (cluster/farm_account.h), never for the results.
-std::string outcome_text(std::uint64_t id, const gp::TrialOutcome& outcome, double seconds);
+// How long a job took on the rank that ran it, for the farm's account of its own overhead
+// (cluster/farm_account.h), never for the results: `run`, its trial(s) on a slot; `on_rank`, from its
+// arrival to its outcome leaving (the run, and any wait for a free slot).
+struct JobTimes {
+  double run = 0;
+  double on_rank = 0;
+};
+
+// "ID\nCONFIRMED(0|1)\nRUN ON_RANK\nSCORE JSON".
+std::string outcome_text(std::uint64_t id, const gp::TrialOutcome& outcome, const JobTimes& times);
 struct ReceivedOutcome {
   std::uint64_t id = 0;
   gp::TrialOutcome outcome;
-  double seconds = 0;
+  JobTimes times;
 };
 ReceivedOutcome parse_outcome(const std::string& text);
 

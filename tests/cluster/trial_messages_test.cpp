@@ -58,10 +58,11 @@ TEST(ClusterTrialMessages, AConfirmingJobCarriesTheFirstTrialsScoreExactly) {
 
 TEST(ClusterTrialMessages, AnOutcomeComesBackToTheLastBit) {
   const gp::TrialOutcome sent{score(), true};
-  const ReceivedOutcome r = parse_outcome(outcome_text(123456789012345ULL, sent, 0.25));
+  const ReceivedOutcome r = parse_outcome(outcome_text(123456789012345ULL, sent, {0.25, 0.5}));
   EXPECT_EQ(r.id, 123456789012345ULL);
   EXPECT_TRUE(r.outcome.confirmed);
-  EXPECT_EQ(r.seconds, 0.25);
+  EXPECT_EQ(r.times.run, 0.25);
+  EXPECT_EQ(r.times.on_rank, 0.5);
   EXPECT_TRUE(same_bits(r.outcome.score, sent.score));
   EXPECT_EQ(r.outcome.score.fitness, sent.score.fitness);
   EXPECT_EQ(r.outcome.score.extra.at("fitness_first"), 2.0 / 3.0);
@@ -75,8 +76,11 @@ TEST(ClusterTrialMessages, TextsThatAreNotMessagesAreRefused) {
   EXPECT_THROW(parse_job("1\nsecond\n" + xml), std::invalid_argument);
   EXPECT_ANY_THROW(parse_job("1\nfirst\n<notagenome/>"));
   EXPECT_ANY_THROW(parse_job("1\nconfirm\n{}\n" + xml));  // a score without its keys
-  EXPECT_THROW(parse_outcome("1\n2\n0\n{}"), std::invalid_argument);
-  EXPECT_THROW(parse_outcome("1\n0\nsoon\n" + gp::to_json(score()).dump()), std::invalid_argument);
+  const std::string json = gp::to_json(score()).dump();
+  EXPECT_THROW(parse_outcome("1\n2\n0 0\n" + json), std::invalid_argument);
+  EXPECT_THROW(parse_outcome("1\n0\nsoon\n" + json), std::invalid_argument);
+  EXPECT_THROW(parse_outcome("1\n0\n0.1\n" + json), std::invalid_argument);
+  EXPECT_THROW(parse_outcome("1\n0\n0.1 x\n" + json), std::invalid_argument);
   EXPECT_THROW(parse_outcome("1\n0"), std::invalid_argument);
 }
 
