@@ -1,10 +1,12 @@
 // Tests for the lazy confirming trials of gp/engine.cpp (Engine::confirm, Evaluator::confirm_top), with a
 // fake trial (no physics): confirming down to a share of the ranking gives exactly the best genomes and
-// order that confirming every genome gives, runs fewer confirming trials, and does not depend on threads.
+// order that confirming every genome gives, runs fewer confirming trials, and does not depend on threads
+// or on who runs the batches (Evaluator::batch, the trial farm's hook).
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <memory>
+#include <span>
 
 #include "core/config.h"
 #include "gp/engine.h"
@@ -117,6 +119,48 @@ TEST(GpConfirmation, ThreadsDoNotChangeWhatIsConfirmed) {
   EXPECT_EQ(n1, n2);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(same(a[i].result, b[i].result)) << i;
+}
+
+// A batch runner that runs the jobs last first, as a farm finishes them in any order.
+BatchRunner backwards(const Evaluator& e, std::shared_ptr<std::atomic<int>> jobs) {
+  return [e, jobs](std::span<const TrialJob> batch) {
+    std::vector<TrialOutcome> out(batch.size());
+    for (std::size_t k = batch.size(); k-- > 0;) out[k] = run_trial_job(e, batch[k]);
+    *jobs += static_cast<int>(batch.size());
+    return out;
+  };
+}
+
+TEST(GpConfirmation, ABatchRunnerRunsEveryTrialAndChangesNothing) {
+  GpParams gp = load_config().gp;
+  gp.population = 40;
+  gp.generations = 3;
+  gp.stagnation = 1000;
+  gp.local_search_every = 1;  // NLopt's search: one job at a time
+  gp.local_search_method = "subplex";
+  gp.local_search_trials = 5;
+  for (const double top : {1.0, 0.2}) {  // first+confirm jobs; confirming rounds
+    FakeScoring own, farmed;
+    Evaluator e = farmed.evaluator(top);
+    const auto jobs = std::make_shared<std::atomic<int>>(0);
+    e.batch = backwards(farmed.evaluator(top), jobs);
+    RunState a = new_run(gp), b = new_run(gp);
+    const auto ignore = [](const RunState&, std::span<const Individual>) {};
+    Engine(gp, own.evaluator(top), 1).run(a, ignore, [] { return false; });
+    Engine(gp, e, 1).run(b, ignore, [] { return false; });
+    ASSERT_EQ(a.history.size(), b.history.size());
+    for (std::size_t i = 0; i < a.history.size(); ++i) {
+      a.history[i].seconds = b.history[i].seconds = 0;
+      EXPECT_EQ(a.history[i], b.history[i]) << "confirm_top " << top << ", generation " << i;
+    }
+    EXPECT_EQ(a.population, b.population);
+    EXPECT_EQ(a.rng, b.rng);
+    EXPECT_EQ(*own.confirms, *farmed.confirms);
+    int trials = 0;  // first trials, the search's included
+    for (const GenerationStats& row : a.history) trials += row.evaluations;
+    EXPECT_GE(*jobs, trials);  // every one of them went through the runner
+    EXPECT_GT(trials, 0);
+  }
 }
 
 TEST(GpConfirmation, AConfirmedGenomeIsNeverConfirmedAgain) {
