@@ -1,6 +1,6 @@
 """What the trial farm is measured against (docs/CLUSTER.md "Measured"): a Python user's master-worker
 evaluation, DEAP's ``toolbox.register("map", executor.map)`` over mpi4py.futures, reduced to its transport.
-Each task sends one genome-sized text (the farm's mean job, ~1.3 KB) and gets back a score-sized one
+Each task sends one genome-sized text (~1.3 KB, an evolved genome's XML) and gets back a score-sized one
 (~0.6 KB), through MPIPoolExecutor.map with chunksize 1 (one individual per task, as toolbox.map does), and
 the task itself does nothing, so the time per task is the executor's overhead per genome.
 

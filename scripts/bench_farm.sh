@@ -3,7 +3,7 @@
 #   1. cost per genome: a run of very short trials (trial.steps=2), so that what the farm adds -- bytes per
 #      job and microseconds per job beyond its trial (hand-out, transfer, parsing, polling) -- is most of it;
 #   2. efficiency: one fixed run (population POP, generations 0-GENS, default trials) in one process and on
-#      2 and 3 ranks of --threads 1 (3 ranks on 2 cores: --oversubscribe), wall time and the farm line
+#      1, 2 and 3 ranks of --threads 1 (3 ranks on 2 cores: --oversubscribe), wall time and the farm line
 #      (slots busy = trial time / (batch wall time x slots)).
 # Every run is also checked to give the one-process history (the identity the tests guard).
 # Usage: scripts/bench_farm.sh [SNAKEBOT] [WORKDIR]   Environment: POP (default 40), GENS (default 2).
@@ -28,7 +28,7 @@ budget=(--seed 1 --threads 1 --set gp.population="$pop" --set gp.generations="$g
 start=$(date +%s.%N)
 "$snakebot" evolve --quiet "${budget[@]}" --out "$work/one" >/dev/null
 echo "1 process: $(echo "$(date +%s.%N) - $start" | bc) s"
-for np in 2 3; do
+for np in 1 2 3; do
   start=$(date +%s.%N)
   line=$("${mpi[@]}" -np "$np" "$snakebot" evolve "${budget[@]}" --out "$work/np$np" 2>&1 >/dev/null | grep '^farm:')
   echo "$np ranks: $(echo "$(date +%s.%N) - $start" | bc) s; $line"
