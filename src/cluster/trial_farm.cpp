@@ -103,9 +103,13 @@ int TrialFarm::slots() const {
 }
 
 gp::Evaluator TrialFarm::evaluator(const Config& config) {
-  gp::Evaluator local = tasks::genome_evaluator(config);
+  // Rank 0's own slots score with the configuration read back from the text the other ranks receive, as
+  // they do, so that no job's result can depend on where it ran (the text holds every value exactly: a
+  // resumed run reads its configuration from it too).
+  std::string toml = to_toml(config);
+  gp::Evaluator local = tasks::genome_evaluator(config_from_toml(toml, "the farm's configuration"));
   gp::Evaluator farmed = local;
-  farmed.batch = [this, toml = to_toml(config), local](std::span<const gp::TrialJob> jobs) {
+  farmed.batch = [this, toml = std::move(toml), local](std::span<const gp::TrialJob> jobs) {
     return run(toml, local, jobs);
   };
   return farmed;
