@@ -156,6 +156,7 @@ if(SNAKEBOT_TESTS)
                        ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/farm_mpi_${case})
       set_tests_properties(farm.mpi.${case} PROPERTIES TIMEOUT 300 RESOURCE_LOCK mpi)
     endforeach()
+    set_tests_properties(farm.mpi.campaign PROPERTIES TIMEOUT 600)  # two tiny campaigns: 2.5-4 min here
   endif()
 endif()
 
