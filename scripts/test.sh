@@ -33,7 +33,7 @@ case $kind in
       # in the default build; so do DocumentedFigures, the docs' figures as the default build prints them
       # (15 processes of real trials), and CommittedCampaign*, the kept campaign's numbers as the default
       # build gives them (a trial per run). Every other test runs here.
-      selection=(-E '^(PaperCli|WorldTrial|ExperimentCli|GpEvolveCli|GpEvolveSim|ScoringSavings|DocumentedFigures|CommittedCampaign|Sections/CommittedCampaign|islands\.mpi|browser_)')
+      selection=(-E '^(PaperCli|WorldTrial|ExperimentCli|GpEvolveCli|GpEvolveSim|ScoringSavings|DocumentedFigures|CommittedCampaign|Sections/CommittedCampaign|islands\.mpi|farm\.mpi|browser_)')
     fi
     cd build-asan ;;
   thread)
