@@ -1,64 +1,92 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <genome>
-  <meta seed="5" generation="4" fitness="41.687820459590135" valid="true" heading_deg="1.1545986659971033"/>
+  <meta seed="5" generation="30" fitness="58.167474155113325" valid="true" heading_deg="2.2326594028441176"/>
   <GenH>
     <cos>
       <sub>
-        <mul>
-          <add>
-            <const value="1.2757914192948983"/>
-            <segment_ID/>
-          </add>
+        <const value="1.2757914192948983"/>
+        <sub>
           <mul>
-            <Pi/>
-            <const value="0.8012161129732946"/>
+            <add>
+              <const value="1.2757914192948983"/>
+              <segment_ID/>
+            </add>
+            <mul>
+              <Pi/>
+              <const value="0.8012161129732946"/>
+            </mul>
           </mul>
-        </mul>
-        <add>
-          <mul>
-            <const value="1.521230920679684"/>
-            <Pi/>
-          </mul>
-          <div>
+          <sub>
+            <const value="0.503426770670746"/>
             <time/>
-            <const value="1.9719238317299592"/>
-          </div>
-        </add>
+          </sub>
+        </sub>
       </sub>
     </cos>
   </GenH>
   <GenV>
-    <sub>
-      <sin>
-        <div>
-          <cos>
-            <time/>
-          </cos>
+    <mul>
+      <div>
+        <cos>
+          <add>
+            <sub>
+              <segment_ID/>
+              <const value="1.366742574427576"/>
+            </sub>
+            <sin>
+              <segment_ID/>
+            </sin>
+          </add>
+        </cos>
+        <sub>
+          <add>
+            <add>
+              <mul>
+                <const value="0.7158301811818555"/>
+                <const value="0.39026591712321346"/>
+              </mul>
+              <sin>
+                <cos>
+                  <div>
+                    <cos>
+                      <mul>
+                        <segment_ID/>
+                        <const value="0.3512826246653913"/>
+                      </mul>
+                    </cos>
+                    <mul>
+                      <const value="0.7158301811818555"/>
+                      <const value="0.39026591712321346"/>
+                    </mul>
+                  </div>
+                </cos>
+              </sin>
+            </add>
+            <Pi/>
+          </add>
           <mul>
-            <const value="0.7158301811818555"/>
-            <const value="0.39026591712321346"/>
+            <Pi/>
+            <const value="0.5593923599275894"/>
+          </mul>
+        </sub>
+      </div>
+      <cos>
+        <div>
+          <add>
+            <sub>
+              <segment_ID/>
+              <const value="1.366742574427576"/>
+            </sub>
+            <sin>
+              <segment_ID/>
+            </sin>
+          </add>
+          <mul>
+            <const value="0.4776214732757451"/>
+            <Pi/>
           </mul>
         </div>
-      </sin>
-      <mul>
-        <cos>
-          <sin>
-            <mul>
-              <const value="1.7786993547383751"/>
-              <add>
-                <Pi/>
-                <time/>
-              </add>
-            </mul>
-          </sin>
-        </cos>
-        <cos>
-          <mul>
-            <time/>
-            <const value="0.6366661862506056"/>
-          </mul>
-        </cos>
-      </mul>
-    </sub>
+      </cos>
+    </mul>
   </GenV>
 </genome>

@@ -1,0 +1,78 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="6" generation="1" fitness="8.77579022487838" valid="true" heading_deg="18.524633077901477"/>
+  <GenH>
+    <div>
+      <sub>
+        <add>
+          <mul>
+            <time/>
+            <Pi/>
+          </mul>
+          <sin>
+            <Pi/>
+          </sin>
+        </add>
+        <cos>
+          <mul>
+            <const value="0.3843045471575586"/>
+            <Pi/>
+          </mul>
+        </cos>
+      </sub>
+      <add>
+        <mul>
+          <cos>
+            <const value="0.8257589188748122"/>
+          </cos>
+          <add>
+            <time/>
+            <Pi/>
+          </add>
+        </mul>
+        <cos>
+          <sub>
+            <time/>
+            <const value="0.8915693616656704"/>
+          </sub>
+        </cos>
+      </add>
+    </div>
+  </GenH>
+  <GenV>
+    <mul>
+      <add>
+        <sub>
+          <add>
+            <segment_ID/>
+            <time/>
+          </add>
+          <mul>
+            <ADF/>
+            <time/>
+          </mul>
+        </sub>
+        <add>
+          <cos>
+            <ADF/>
+          </cos>
+          <mul>
+            <ADF/>
+            <time/>
+          </mul>
+        </add>
+      </add>
+      <sin>
+        <add>
+          <add>
+            <const value="0.14345293328273967"/>
+            <time/>
+          </add>
+          <sin>
+            <time/>
+          </sin>
+        </add>
+      </sin>
+    </mul>
+  </GenV>
+</genome>
