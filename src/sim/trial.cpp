@@ -6,6 +6,7 @@
 #include <memory>
 #include <numbers>
 #include <optional>
+#include <stdexcept>
 
 #include "sim/joint_stops.h"
 #include "sim/scene.h"
@@ -45,6 +46,10 @@ void emit_frame(FrameSink* sink, int step, const Scene& scene, const std::vector
     f.ground_contact.push_back(touched[i] != 0);
   }
   f.com = centre_of_mass(scene);
+  for (int j = 0; j < scene.joints(); ++j) {
+    f.angle_h.push_back(scene.angle_h(j));
+    f.angle_v.push_back(scene.angle_v(j));
+  }
   f.obstacles = scene.dynamic_poses();
   sink->frame(f);
 }
@@ -69,35 +74,20 @@ bool exceeds_launch_bounds(const Config& config, const TrialResult& r) {
          r.max_com_rise > config.validity.max_com_rise_diameters * 2 * config.body.radius;
 }
 
-TrialResult run_trial(const Config& config, Controller& controller, FrameSink* sink, TrialOptions options) {
-  TrialResult result;
-  std::unique_ptr<Scene> built;
-  try {
-    built = make_scene(config);  // settling boxes steps the physics too
-  } catch (const PhysicsFailure&) {
-    add_flag(result, "nonfinite");
-    result.valid = false;
-    return result;
-  }
-  Scene& scene = *built;
+struct TrialStepper::State {
+  Config config;
+  FrameSink* sink = nullptr;
+  TrialOptions options;
+  std::unique_ptr<Scene> scene;  // null: building it failed (the trial is over, "nonfinite")
 
-  const int joints = scene.joints();
-  const double stop = stop_radians(config.actuator);
-  const double gain = config.actuator.gain, max_speed = config.actuator.max_speed;
-  const int substeps = config.physics.substeps;
-  const double dt = config.trial.control_dt() / substeps;
-  const double diameter = 2 * config.body.radius;
+  int joints = 0;
+  double stop = 0, dt = 0, max_rise = 0;
+  int airborne_allowed = 0;
+  std::vector<double> want_h, want_v;
+  std::vector<char> touched;
+  TrialResult result;  // what is measured as the trial goes: com_start, max_com_rise, max_airborne_s
 
-  std::vector<double> want_h(joints), want_v(joints);
-  std::vector<char> touched(scene.segments(), 1);
-  result.com_start = centre_of_mass(scene);
-  if (sink) sink->obstacles(scene.obstacles());
-  emit_frame(sink, 0, scene, touched);
-
-  // Launch (docs/MODEL.md "Validity"): no segment supported for longer than max_airborne_s, or the centre
-  // of mass risen above its start by more than max_com_rise.
-  const double max_rise = config.validity.max_com_rise_diameters * diameter;
-  const int airborne_allowed = airborne_substeps_allowed(config.validity.max_airborne_s, dt);
+  int t = 0;         // control steps started
   int airborne = 0;  // consecutive sub-steps with no segment supported
   // The first rule the trial broke decides its flag. The physics cannot go on after a non-finite state or
   // an explosion; after a launch it can, but the result is decided (fitness 0), so by default the trial
@@ -111,73 +101,137 @@ TrialResult run_trial(const Config& config, Controller& controller, FrameSink* s
     double head_height;
   };
   std::optional<Snapshot> at_launch;
-  const auto fail = [&](const char* flag) {
+
+  void fail(const char* flag) {
     if (!failure) failure = flag;
     broken = true;
-  };
-  const auto done = [&] { return broken || (failure && !options.to_full_length); };
-  try {
-    for (int t = 0; t < config.trial.steps && !done(); ++t) {
-      // Fig. 2 lines 16-25: the genome gives the desired angles at 20 Hz; beyond the stops they are clamped.
-      controller.desired_angles(t, want_h, want_v);
-      for (int j = 0; j < joints; ++j)
-        if (!std::isfinite(want_h[j]) || !std::isfinite(want_v[j])) fail("nonfinite");  // never fed to ODE
-      if (broken) break;
-      clamp_to_stops(want_h, stop);
-      clamp_to_stops(want_v, stop);
-      std::fill(touched.begin(), touched.end(), 0);
-      for (int s = 0; s < substeps && !done(); ++s) {
-        // The servo (velocity proportional to the angle error, Fig. 2 lines 21-24) runs at the physics
-        // rate, as a real servo's inner loop would; its torque is bounded by max_force.
-        for (int j = 0; j < joints; ++j) {
-          double vh = std::clamp(gain * (want_h[j] - scene.angle_h(j)), -max_speed, max_speed);
-          double vv = std::clamp(gain * (want_v[j] - scene.angle_v(j)), -max_speed, max_speed);
-          scene.set_velocity(j, vh, vv);
-        }
-        scene.step(dt);  // Fig. 2 lines 28-32: collide and step (in ODE dSpaceCollide + dWorldStep)
-        if (const char* flag = check_state(scene, config.validity.max_segment_speed)) {
-          fail(flag);
-          break;
-        }
-        for (int i = 0; i < scene.segments(); ++i) touched[i] |= scene.supported(i);
-        if (failure) continue;  // launched, running on for the record: the figures stay frozen
-        airborne = scene.any_supported() ? 0 : airborne + 1;
-        result.max_airborne_s = std::max(result.max_airborne_s, airborne * dt);
-        result.max_com_rise = std::max(result.max_com_rise, centre_of_mass(scene)[2] - result.com_start[2]);
-        if (options.judge_launch && (airborne > airborne_allowed || result.max_com_rise > max_rise)) {
-          failure = "launch";
-          at_launch = Snapshot{centre_of_mass(scene), scene.position(scene.segments() - 1)[2]};
-        }
-      }
-      if (broken) break;
-      if (!failure) ++steps_run;
-      emit_frame(sink, t + 1, scene, touched);
-    }
-  } catch (const PhysicsFailure&) {
-    fail("nonfinite");
   }
+  // Decided: nothing that follows can change the result (unless the record is to run on).
+  bool decided() const { return broken || (failure && !options.to_full_length); }
 
-  if (failure) {
-    add_flag(result, failure);
+  void run_substeps() {
+    Scene& body = *scene;
+    const double gain = config.actuator.gain, max_speed = config.actuator.max_speed;
+    for (int s = 0; s < config.physics.substeps && !decided(); ++s) {
+      // The servo (velocity proportional to the angle error, Fig. 2 lines 21-24) runs at the physics
+      // rate, as a real servo's inner loop would; its torque is bounded by max_force.
+      for (int j = 0; j < joints; ++j) {
+        double vh = std::clamp(gain * (want_h[j] - body.angle_h(j)), -max_speed, max_speed);
+        double vv = std::clamp(gain * (want_v[j] - body.angle_v(j)), -max_speed, max_speed);
+        body.set_velocity(j, vh, vv);
+      }
+      body.step(dt);  // Fig. 2 lines 28-32: collide and step (in ODE dSpaceCollide + dWorldStep)
+      if (const char* flag = check_state(body, config.validity.max_segment_speed)) {
+        fail(flag);
+        return;
+      }
+      for (int i = 0; i < body.segments(); ++i) touched[i] |= body.supported(i);
+      if (failure) continue;  // launched, running on for the record: the figures stay frozen
+      airborne = body.any_supported() ? 0 : airborne + 1;
+      result.max_airborne_s = std::max(result.max_airborne_s, airborne * dt);
+      result.max_com_rise = std::max(result.max_com_rise, centre_of_mass(body)[2] - result.com_start[2]);
+      if (options.judge_launch && (airborne > airborne_allowed || result.max_com_rise > max_rise)) {
+        failure = "launch";
+        at_launch = Snapshot{centre_of_mass(body), body.position(body.segments() - 1)[2]};
+      }
+    }
+  }
+};
+
+TrialStepper::TrialStepper(const Config& config, FrameSink* sink, TrialOptions options)
+    : state_(std::make_unique<State>()) {
+  State& s = *state_;
+  s.config = config;
+  s.sink = sink;
+  s.options = options;
+  try {
+    s.scene = make_scene(config);  // settling boxes steps the physics too
+  } catch (const PhysicsFailure&) {
+    s.fail("nonfinite");
+    return;
+  }
+  const Scene& scene = *s.scene;
+  s.joints = scene.joints();
+  s.stop = stop_radians(config.actuator);
+  s.dt = config.trial.control_dt() / config.physics.substeps;
+  // Launch (docs/MODEL.md "Validity"): no segment supported for longer than max_airborne_s, or the centre
+  // of mass risen above its start by more than max_com_rise.
+  s.max_rise = config.validity.max_com_rise_diameters * 2 * config.body.radius;
+  s.airborne_allowed = airborne_substeps_allowed(config.validity.max_airborne_s, s.dt);
+  s.want_h.assign(s.joints, 0);
+  s.want_v.assign(s.joints, 0);
+  s.touched.assign(scene.segments(), 1);
+  s.result.com_start = centre_of_mass(scene);
+  if (sink) sink->obstacles(scene.obstacles());
+  emit_frame(sink, 0, scene, s.touched);
+}
+
+TrialStepper::~TrialStepper() = default;
+
+bool TrialStepper::done() const { return state_->decided() || state_->t >= state_->config.trial.steps; }
+int TrialStepper::steps_taken() const { return state_->t; }
+int TrialStepper::joints() const { return state_->joints; }
+const Scene* TrialStepper::scene() const { return state_->scene.get(); }
+
+void TrialStepper::step(std::span<const double> h, std::span<const double> v) {
+  State& s = *state_;
+  if (done()) throw std::logic_error("TrialStepper::step: the trial is over");
+  if (h.size() != static_cast<std::size_t>(s.joints) || v.size() != static_cast<std::size_t>(s.joints))
+    throw std::logic_error("TrialStepper::step: one desired angle per joint and actuator");
+  const int t = s.t++;
+  std::copy(h.begin(), h.end(), s.want_h.begin());
+  std::copy(v.begin(), v.end(), s.want_v.begin());
+  for (int j = 0; j < s.joints; ++j)
+    if (!std::isfinite(s.want_h[j]) || !std::isfinite(s.want_v[j])) s.fail("nonfinite");  // never fed to ODE
+  if (s.broken) return;
+  // Fig. 2 lines 16-25: beyond the stops the desired angles are clamped.
+  clamp_to_stops(s.want_h, s.stop);
+  clamp_to_stops(s.want_v, s.stop);
+  std::fill(s.touched.begin(), s.touched.end(), 0);
+  try {
+    s.run_substeps();
+  } catch (const PhysicsFailure&) {
+    s.fail("nonfinite");
+  }
+  if (s.broken) return;
+  if (!s.failure) ++s.steps_run;
+  emit_frame(s.sink, t + 1, *s.scene, s.touched);
+}
+
+TrialResult TrialStepper::result() const {
+  const State& s = *state_;
+  TrialResult result = s.result;
+  if (s.failure) {
+    add_flag(result, s.failure);
     result.valid = false;
   }
-  if (at_launch) {
-    result.com_end = at_launch->com;
-    result.head_height_final = at_launch->head_height;
-  } else if (failure) {
+  if (s.at_launch) {
+    result.com_end = s.at_launch->com;
+    result.head_height_final = s.at_launch->head_height;
+  } else if (s.failure) {
     return result;  // distances of a broken simulation mean nothing: they stay 0
   } else {
-    result.com_end = centre_of_mass(scene);
-    result.head_height_final = scene.position(scene.segments() - 1)[2];
+    result.com_end = centre_of_mass(*s.scene);
+    result.head_height_final = s.scene->position(s.scene->segments() - 1)[2];
   }
   const double dx = result.com_end[0] - result.com_start[0], dy = result.com_end[1] - result.com_start[1];
   result.distance = std::hypot(dx, dy);
-  // A launched trial stopped early: its figures cover the control steps it completed (for the record only;
-  // it scores 0).
-  result.velocity =
-      result.distance / (std::max(1, at_launch ? steps_run : config.trial.steps) * config.trial.control_dt());
+  // Over the control steps completed before the trial was decided: all of them for a valid trial; a launched
+  // trial stopped early covers those it completed (for the record only; it scores 0).
+  result.velocity = result.distance / (std::max(1, s.steps_run) * s.config.trial.control_dt());
   result.heading_deg = result.distance > 1e-9 ? std::atan2(std::abs(dx), std::abs(dy)) * 180.0 / std::numbers::pi : 0;
   return result;
+}
+
+TrialResult run_trial(const Config& config, Controller& controller, FrameSink* sink, TrialOptions options) {
+  TrialStepper trial(config, sink, options);
+  std::vector<double> want_h(trial.joints()), want_v(trial.joints());
+  while (!trial.done()) {
+    // Fig. 2 lines 16-25: the genome gives the desired angles at 20 Hz.
+    controller.desired_angles(trial.steps_taken(), want_h, want_v);
+    trial.step(want_h, want_v);
+  }
+  return trial.result();
 }
 
 }  // namespace snakebot::sim

@@ -3,6 +3,8 @@
 // controller, the servos follow them, and the physics is sub-stepped. It runs in the world and with the
 // damage of the config (sim::Scene) and measures the centre of mass. It returns what it measured; the
 // fitness is the task's (gp::Score, tasks::scored_trial, docs/TASKS.md).
+#include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -19,6 +21,8 @@ struct Frame {
   std::vector<Quat> orientation;     // every segment's orientation
   std::vector<bool> ground_contact;  // per segment: touching the ground or an obstacle during this step
   Vec3 com{};                        // centre of mass
+  // Every joint's angles (radians) about its horizontal and vertical actuator's axis (Scene::angle_h/v).
+  std::vector<double> angle_h, angle_v;
   // The dynamic obstacles' poses, in the order of the dynamic entries of FrameSink::obstacles (empty in
   // worlds without dynamic boxes).
   std::vector<ObstaclePose> obstacles;
@@ -72,6 +76,38 @@ int airborne_substeps_allowed(double max_airborne_s, double dt);
 // judged them (TrialOptions::judge_launch): for the callers that judge a launch by a trial of their own
 // (tasks/evaluate.h).
 bool exceeds_launch_bounds(const Config& config, const TrialResult& r);
+
+class Scene;
+
+// The trial of `config` one control step at a time, for a caller that decides each step's desired angles as
+// it goes (the Python environment, python/). run_trial is a loop over it, so both are one trial: the same
+// desired angles give the same result, bit for bit.
+class TrialStepper {
+ public:
+  // Builds the scene (settling a world's boxes) and shows the sink the obstacles and frame 0. A scene whose
+  // physics failed while settling leaves the trial done at once, invalid ("nonfinite").
+  TrialStepper(const Config& config, FrameSink* sink = nullptr, TrialOptions options = {});
+  ~TrialStepper();
+  TrialStepper(const TrialStepper&) = delete;
+  TrialStepper& operator=(const TrialStepper&) = delete;
+
+  // Over: every control step run, or decided invalid (the physics broken, or launched without
+  // options.to_full_length).
+  bool done() const;
+  int steps_taken() const;  // control steps started so far (the frame last shown to the sink)
+  int joints() const;
+  // One control step with these desired angles (joints() each), clamped to the stops (Fig. 2 lines 16-25).
+  // A non-finite angle ends the trial invalid ("nonfinite") without reaching the physics. Not after done().
+  void step(std::span<const double> h, std::span<const double> v);
+  // The trial's result as if it ended now; once done(), what run_trial returns.
+  TrialResult result() const;
+  // The body and its world (null when building it failed): read, for what the caller observes.
+  const Scene* scene() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 // The trial of `config`. It takes the Config because it reads every section of the simulator's: the
 // scene's (world, body, actuator, contact, physics, mujoco, damage) and trial and validity, all but those of

@@ -54,15 +54,23 @@ void judged_by(sim::TrialResult& result, const sim::TrialResult& judge, const st
   for (const auto& flag : judge.flags) result.flags.push_back(prefix + ":" + flag);
 }
 
-// The trial in the config's world, without its score: validity judged as evaluate.h says.
+// The options of the trial in the config's world: the launch rule judged in it, unless a trial of its own
+// judges it (evaluate.h).
+sim::TrialOptions options_judged(const Config& config, sim::TrialOptions options) {
+  options.judge_launch = !launch_judged_on_flat(config) && !launch_judged_by_cause(config);
+  return options;
+}
+
 sim::TrialResult run_judged(const Config& config, sim::Controller& controller, sim::FrameSink* sink,
-                            sim::TrialOptions options, const AfterTrial& after = {}) {
+                            sim::TrialOptions options, const AfterTrial& after = {});
+
+// After the trial in the config's world, its launch judged by trials of its own where evaluate.h says: the
+// same controller with the damaged joints frozen and working, or on flat ground.
+void judge_launch_after(const Config& config, sim::Controller& controller, sim::TrialResult& result,
+                        bool to_full_length) {
   const bool on_flat = launch_judged_on_flat(config);
   const bool by_cause = !on_flat && launch_judged_by_cause(config);
-  options.judge_launch = !on_flat && !by_cause;
-  sim::TrialResult result = sim::run_trial(config, controller, sink, options);
-  if (after) after(result);
-  const sim::TrialOptions judge_options{.to_full_length = options.to_full_length};
+  const sim::TrialOptions judge_options{.to_full_length = to_full_length};
   if (by_cause && result.valid && sim::exceeds_launch_bounds(config, result)) {
     // The limp body flew. The limp joints' doing only if the same controller keeps the body on the ground
     // both with those joints frozen straight (what the limp joint does, removed) and with them working (what
@@ -81,16 +89,27 @@ sim::TrialResult run_judged(const Config& config, sim::Controller& controller, s
     flat.world.name = "flat";
     judged_by(result, run_judged(flat, controller, nullptr, judge_options), "flat");
   }
+}
+
+// The trial in the config's world, without its score: validity judged as evaluate.h says.
+sim::TrialResult run_judged(const Config& config, sim::Controller& controller, sim::FrameSink* sink,
+                            sim::TrialOptions options, const AfterTrial& after) {
+  sim::TrialResult result = sim::run_trial(config, controller, sink, options_judged(config, options));
+  if (after) after(result);
+  judge_launch_after(config, controller, result, options.to_full_length);
   return result;
+}
+
+gp::Score score_judged(const Task& task, const sim::TrialResult& trial) {
+  if (!trial.valid) return {trial, 0, {}};  // not scored: fitness 0, no task figures
+  return task.score(trial);
 }
 
 gp::Score run_and_score(const Config& config, sim::Controller& controller, sim::FrameSink* sink,
                         sim::TrialOptions options, const AfterTrial& after = {}) {
   std::unique_ptr<Task> task = make_task(config);
   Tee tee(*task, sink);
-  const sim::TrialResult trial = run_judged(config, controller, &tee, options, after);
-  if (!trial.valid) return {trial, 0, {}};  // not scored: fitness 0, no task figures
-  return task->score(trial);
+  return score_judged(*task, run_judged(config, controller, &tee, options, after));
 }
 
 }  // namespace
@@ -169,6 +188,13 @@ gp::Score first_trial(const Config& config, const gp::Genome& genome, sim::Trial
 gp::Score confirm(const Config& config, const gp::Genome& genome, const gp::Score& first) {
   gp::GenomeController controller(genome, terminal_binding(config));
   return confirmed(config, controller, first);
+}
+
+sim::TrialOptions first_trial_options(const Config& config) { return options_judged(config, {}); }
+
+gp::Score score_first_trial(const Config& config, sim::Controller& replay, const Task& task, sim::TrialResult first) {
+  judge_launch_after(config, replay, first, false);
+  return confirmed(config, replay, score_judged(task, first));
 }
 
 gp::Evaluator genome_evaluator(const Config& config) {

@@ -35,6 +35,7 @@
 #include "gp/score.h"
 #include "sim/controller.h"
 #include "sim/trial.h"
+#include "tasks/task.h"
 #include "tasks/terminal_binding.h"
 
 namespace snakebot::tasks {
@@ -55,6 +56,15 @@ gp::Score first_trial(const Config& config, const gp::Genome& genome, sim::Trial
 bool confirmation_pending(const Config& config, const gp::Score& first);
 // the result of scored_trial(genome) given the first trial's result.
 gp::Score confirm(const Config& config, const gp::Genome& genome, const gp::Score& first);
+
+// A first trial run by the caller one control step at a time (sim::TrialStepper; the Python environment,
+// python/), scored as scored_trial scores one:
+// the options it runs with (the launch rule judged in it, or afterwards by a trial of its own, as above);
+sim::TrialOptions first_trial_options(const Config& config);
+// its score, `task` (make_task(config)) having watched its frames: its launch judged with the damaged
+// joints frozen or on flat ground where the config says so, then confirmed, each by running `replay`, a
+// controller commanding at every step what the first trial was commanded.
+gp::Score score_first_trial(const Config& config, sim::Controller& replay, const Task& task, sim::TrialResult first);
 
 // gp::Engine's scoring of genomes by the config: scored_trial(), confirmed down to fitness.confirm_top.
 gp::Evaluator genome_evaluator(const Config& config);

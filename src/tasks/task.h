@@ -19,6 +19,9 @@ class Task : public sim::FrameSink {
   // Scores a valid trial whose frames this task saw: its fitness and the task's figures (extra). Invalid
   // trials are not scored: their fitness is 0, without figures (tasks/evaluate.cpp).
   virtual gp::Score score(const sim::TrialResult& trial) const = 0;
+  // Whether the measured part of the trial has begun (its first frame seen), so that score() can be asked
+  // of the trial so far (the Python environment's reward, python/).
+  bool measuring() const { return start_step_ == 0 || start_com_.has_value(); }
 
  protected:
   // Most tasks need only the trial's summary; those that need the path override this.

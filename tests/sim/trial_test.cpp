@@ -13,6 +13,7 @@
 #include "core/config.h"
 #include "gp/genome_xml.h"
 #include "sim/reference_gaits.h"
+#include "sim/scene.h"
 #include "sim/trial.h"
 #include "support/fixtures.h"
 #include "tasks/evaluate.h"
@@ -207,6 +208,43 @@ TEST(Trial, SinkSeesEveryControlStep) {
   sim::run_trial(load_config({}, {"trial.steps=30"}), still, &count);
   EXPECT_EQ(count.frames, 31);
   EXPECT_EQ(count.segments, 15);
+}
+
+// The step-level trial (TrialStepper, the loop run_trial runs): its result after k steps is that of a trial
+// of k steps, bit for bit, and every frame carries the joints' angles.
+TEST(TrialStepper, TheTrialSoFarIsATrialOfThatLength) {
+  const Config config = load_config({}, {"trial.steps=30"});
+  const Config shorter = load_config({}, {"trial.steps=12"});
+  sim::SerpenoidController gait({0.3, 0.3, 0.2, 0.8, std::numbers::pi / 2});
+  test::LastFrame last;
+  sim::TrialStepper trial(config, &last);
+  std::vector<double> h(trial.joints()), v(trial.joints());
+  while (trial.steps_taken() < 12) {
+    gait.desired_angles(trial.steps_taken(), h, v);
+    trial.step(h, v);
+  }
+  sim::SerpenoidController again({0.3, 0.3, 0.2, 0.8, std::numbers::pi / 2});
+  const sim::TrialResult whole = sim::run_trial(shorter, again);
+  const sim::TrialResult so_far = trial.result();
+  EXPECT_EQ(so_far.com_end, whole.com_end);
+  EXPECT_EQ(so_far.velocity, whole.velocity);
+  EXPECT_EQ(so_far.max_com_rise, whole.max_com_rise);
+  EXPECT_FALSE(trial.done());
+  ASSERT_EQ(last.last.angle_h.size(), 14u);
+  EXPECT_EQ(last.last.angle_v[3], trial.scene()->angle_v(3));
+}
+
+TEST(TrialStepper, ANonFiniteAngleEndsTheTrialInvalidAndNothingSteps) {
+  sim::TrialStepper trial(load_config({}, {"trial.steps=10"}));
+  std::vector<double> h(trial.joints(), 0.0), v(trial.joints(), 0.0);
+  trial.step(h, v);
+  v[5] = std::numeric_limits<double>::quiet_NaN();
+  trial.step(h, v);
+  EXPECT_TRUE(trial.done());
+  const sim::TrialResult r = trial.result();
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.flags, std::vector<std::string>{"nonfinite"});
+  EXPECT_THROW(trial.step(h, v), std::logic_error);  // over: no step after the end
 }
 
 }  // namespace
