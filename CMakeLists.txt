@@ -62,6 +62,9 @@ file(GLOB_RECURSE SNAKEBOT_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 list(REMOVE_ITEM SNAKEBOT_SOURCES ${CMAKE_SOURCE_DIR}/src/cli/main.cpp)
 add_library(snakebot_lib STATIC ${SNAKEBOT_SOURCES} ${EMBEDDED_SOURCES})
+# Position-independent, so that the Python module (a shared object, python/) links the same library as the
+# CLI; every build compiles it so, with or without the module, so that both run the same objects.
+set_target_properties(snakebot_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(snakebot_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/embedded)
 target_link_libraries(snakebot_lib PUBLIC PkgConfig::ODE LibXml2::LibXml2 tomlplusplus::tomlplusplus
                       CLI11::CLI11 fmt::fmt TBB::tbb nlohmann_json::nlohmann_json Threads::Threads
@@ -79,6 +82,28 @@ endif()
 
 add_executable(snakebot src/cli/main.cpp)
 target_link_libraries(snakebot PRIVATE snakebot_lib)
+
+# The Python module `snakebot` (python/, docs/PYTHON.md) is optional, like MPI: without pybind11 (Debian
+# pybind11-dev) or Python's headers everything else builds and tests. Debian's /usr/bin/python3 is the
+# interpreter it is built for unless Python3_EXECUTABLE says otherwise (the first python3 on PATH may be
+# another build, without Debian's NumPy, DEAP and pytest).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development)
+if(Python3_Development_FOUND)
+  set(PYBIND11_FINDPYTHON ON)
+  set(Python_EXECUTABLE ${Python3_EXECUTABLE})
+  find_package(pybind11 CONFIG)
+endif()
+if(SNAKEBOT_SANITIZER_FLAGS OR SNAKEBOT_FUZZ)
+  # A sanitized extension cannot be loaded into the unsanitized interpreter: those builds leave it out.
+  message(STATUS "sanitized build: the Python module is not built")
+elseif(pybind11_FOUND)
+  add_subdirectory(python)
+else()
+  message(STATUS "pybind11 or Python's headers not found: the Python module is not built")
+endif()
 
 option(SNAKEBOT_TESTS "Build the tests" ON)
 if(SNAKEBOT_TESTS)

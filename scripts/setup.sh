@@ -23,9 +23,13 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   openmpi-bin libopenmpi-dev
   gnuplot-nox chromium python3
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-deap python3-matplotlib
   clang-format
 )
 # libboost-dev: Boost.Math's exact binomial interval (core/statistics.cpp), header-only.
+# python3-dev, pybind11-dev, python3-pybind11: the Python module (python/, docs/PYTHON.md), built for
+# /usr/bin/python3; python3-numpy its arrays; python3-pytest its tests; python3-deap and python3-matplotlib
+# its examples (examples/).
 # clang-format: scripts/format.sh, whose --all --check CI runs (.ci/run).
 # libqhull-dev: libmujoco-dev 2.2.2-3's CMake config names /usr/include/libqhull_r but does not depend on it.
 # The sanitized builds and the fuzz targets need clang and its runtime libraries (libFuzzer, the sanitizers).
