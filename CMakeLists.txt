@@ -83,28 +83,6 @@ endif()
 add_executable(snakebot src/cli/main.cpp)
 target_link_libraries(snakebot PRIVATE snakebot_lib)
 
-# The Python module `snakebot` (python/, docs/PYTHON.md) is optional, like MPI: without pybind11 (Debian
-# pybind11-dev) or Python's headers everything else builds and tests. Debian's /usr/bin/python3 is the
-# interpreter it is built for unless Python3_EXECUTABLE says otherwise (the first python3 on PATH may be
-# another build, without Debian's NumPy, DEAP and pytest).
-if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
-  set(Python3_EXECUTABLE /usr/bin/python3)
-endif()
-find_package(Python3 COMPONENTS Interpreter Development)
-if(Python3_Development_FOUND)
-  set(PYBIND11_FINDPYTHON ON)
-  set(Python_EXECUTABLE ${Python3_EXECUTABLE})
-  find_package(pybind11 CONFIG)
-endif()
-if(SNAKEBOT_SANITIZER_FLAGS OR SNAKEBOT_FUZZ)
-  # A sanitized extension cannot be loaded into the unsanitized interpreter: those builds leave it out.
-  message(STATUS "sanitized build: the Python module is not built")
-elseif(pybind11_FOUND)
-  add_subdirectory(python)
-else()
-  message(STATUS "pybind11 or Python's headers not found: the Python module is not built")
-endif()
-
 option(SNAKEBOT_TESTS "Build the tests" ON)
 if(SNAKEBOT_TESTS)
   enable_testing()
@@ -194,4 +172,26 @@ if(SNAKEBOT_BENCH)
     target_link_libraries(snakebot_bench PRIVATE snakebot_lib benchmark::benchmark_main)
     target_compile_definitions(snakebot_bench PRIVATE SNAKEBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endif()
+endif()
+
+# The Python module `snakebot` (python/, docs/PYTHON.md) is optional, like MPI: without pybind11 (Debian
+# pybind11-dev) or Python's headers everything else builds and tests. Debian's /usr/bin/python3 is the
+# interpreter it is built for unless Python3_EXECUTABLE says otherwise (the first python3 on PATH may be
+# another build, without Debian's NumPy, DEAP and pytest).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development)
+if(Python3_Development_FOUND)
+  set(PYBIND11_FINDPYTHON ON)
+  set(Python_EXECUTABLE ${Python3_EXECUTABLE})
+  find_package(pybind11 CONFIG)
+endif()
+if(SNAKEBOT_SANITIZER_FLAGS OR SNAKEBOT_FUZZ)
+  # A sanitized extension cannot be loaded into the unsanitized interpreter: those builds leave it out.
+  message(STATUS "sanitized build: the Python module is not built")
+elseif(pybind11_FOUND)
+  add_subdirectory(python)
+else()
+  message(STATUS "pybind11 or Python's headers not found: the Python module is not built")
 endif()

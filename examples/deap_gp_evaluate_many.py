@@ -5,6 +5,7 @@ individuals written as genomes and scored by the library, with its body, validit
 trial, on --threads threads.
 
     PYTHONPATH=build/python /usr/bin/python3 examples/deap_gp_evaluate_many.py POP GENS SEED [--threads N] [--plain]
+        [--set KEY=VALUE]...
 
 --plain scores by the seed's plain definition, as the peer does (fitness.measure_from = 0 and no
 confirming trial: one simulation per individual). The last line, as the peer's:
@@ -78,12 +79,15 @@ def main():
     parser.add_argument("seed", type=int)
     parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--plain", action="store_true", help="the seed's plain fitness, one simulation each")
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="a config override")
     args = parser.parse_args()
 
     # The peer's `time` is in seconds and its `seg` the joint index 0..13.
     config = snakebot.Config().set("genome.time", "seconds").set("genome.segment_id", "joint")
     if args.plain:
         config.set("fitness.measure_from", 0.0).set("fitness.confirm_finer", 0)
+    for override in args.set:
+        config.override(override)
     random.seed(args.seed)
     tb.register("select", tools.selTournament, tournsize=2)
     pop = tb.pop(n=args.pop)
