@@ -73,24 +73,46 @@ def test_the_gil_is_released_during_a_trial(sidewinding):
     assert spins > 10_000
 
 
-def test_two_threads_score_a_batch_faster_than_one(sidewinding):
+def best_of_interleaved(runs, attempts=2):
+    """The shortest wall time of each way of running, tried in turn `attempts` times, as the machine may be
+    busy with other work."""
+    times = {name: [] for name in runs}
+    for _ in range(attempts):
+        for name, run in runs.items():
+            start = time.perf_counter()
+            run()
+            times[name].append(time.perf_counter() - start)
+    return {name: min(t) for name, t in times.items()}
+
+
+def test_two_python_threads_score_a_batch_faster_than_one(sidewinding):
+    # Two Python threads, each calling evaluate() on half the batch: faster only if evaluate() lets go of
+    # the GIL while the physics runs (held, they would take one thread's time or more). 0.81 of one
+    # thread's time was measured with both cores shared with other jobs.
     config = snakebot.Config().set("trial.steps", 60)
     batch = [sidewinding] * 8
 
-    def seconds(threads):
-        start = time.perf_counter()
-        snakebot.evaluate_many(batch, config, threads=threads)
-        return time.perf_counter() - start
+    def one_thread():
+        for g in batch:
+            snakebot.evaluate(g, config)
 
-    # The best of two attempts each, interleaved, as the machine may be busy with other work: on an idle
-    # machine two threads take 0.5-0.6 of one's time; 0.9 still fails a GIL held (1.0 or more) when the
-    # cores are shared with other jobs.
-    times = {1: [], 2: []}
-    for _ in range(2):
-        for threads in (1, 2):
-            times[threads].append(seconds(threads))
-    one, two = min(times[1]), min(times[2])
-    assert two < 0.9 * one, (one, two)
+    def two_threads():
+        halves = [threading.Thread(target=lambda part=part: [snakebot.evaluate(g, config) for g in part])
+                  for part in (batch[:4], batch[4:])]
+        for t in halves:
+            t.start()
+        for t in halves:
+            t.join()
+
+    t = best_of_interleaved({"one": one_thread, "two": two_threads})
+    assert t["two"] < 0.9 * t["one"], t
+
+
+def test_evaluate_many_on_two_threads_is_faster_than_on_one(sidewinding):
+    config = snakebot.Config().set("trial.steps", 60)
+    batch = [sidewinding] * 8
+    t = best_of_interleaved({n: lambda n=n: snakebot.evaluate_many(batch, config, threads=n) for n in (1, 2)})
+    assert t[2] < 0.9 * t[1], t
 
 
 def test_record_gives_the_trial_as_arrays(sidewinding):
