@@ -24,6 +24,7 @@ add_dependencies(_snakebot python_package)
 # tests/python/ (pytest), run by CTest against the module in the build tree, with the CLI it is compared to.
 if(SNAKEBOT_TESTS)
   add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
-  set_tests_properties(python PROPERTIES TIMEOUT 300
+  # Run alone: two of its tests time one thread against two, which other tests on the cores would blur.
+  set_tests_properties(python PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
                        ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SNAKEBOT_BINARY=$<TARGET_FILE:snakebot>;SNAKEBOT_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 endif()

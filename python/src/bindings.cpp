@@ -19,7 +19,6 @@
 
 #include "core/config.h"
 #include "core/error.h"
-#include "core/files.h"
 #include "gp/genome_controller.h"
 #include "gp/genome_xml.h"
 #include "gp/score_json.h"
