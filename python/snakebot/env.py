@@ -64,8 +64,10 @@ class SnakebotEnv(_Base):
     step, the centre of mass's position and velocity, the segments' contacts during the last step.
     Reward: the increase of the task's fitness of the trial so far, so that an episode's rewards add up to
     its fitness (evaluate()'s for the same commands; floating-point rounding aside).
-    terminated: the trial became invalid (info["flags"]: "launch", "nonfinite", "explosion"; in the obstacle
-    worlds "flat:launch", judged at the end); truncated: every control step ran. info["score"] at the end
+    terminated: the trial became invalid (info["flags"]: "launch", "nonfinite", "explosion"; judged at the
+    end, "flat:launch" in the obstacle worlds, "frozen:launch" / "healthy:launch" with
+    validity.launch_damage = "controller");
+    truncated: every control step ran. info["score"] at the end
     is evaluate()'s dict for the episode.
     """
 

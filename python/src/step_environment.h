@@ -17,8 +17,9 @@
 //
 // Reward: the task's fitness of the trial so far (the trial scored as if it ended at this step; 0 before
 // its measured part begins, fitness.measure_from) minus that of the step before. The last step's fitness is
-// the trial's whole score (judged on flat ground in the obstacle worlds, confirmed at finer physics with
-// fitness.confirm_finer): so the rewards of an episode add up to its fitness, as evaluate() gives it.
+// the trial's whole score (its launch judged on flat ground in the obstacle worlds, or with limp damaged
+// joints frozen and working, validity.launch_damage; confirmed at finer physics with fitness.confirm_finer):
+// so the rewards of an episode add up to its fitness, as evaluate() gives it.
 #include <memory>
 #include <span>
 #include <string>

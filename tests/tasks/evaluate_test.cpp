@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <numbers>
 #include <span>
 #include <vector>
 
 #include "core/config.h"
 #include "gp/genome_controller.h"
 #include "gp/genome_xml.h"
+#include "gp/serpenoid_genome.h"
 #include "sim/trial.h"
 #include "support/fixtures.h"
 #include "tasks/evaluate.h"
@@ -70,6 +72,15 @@ TEST(ScoreFirstTrial, JudgesTheLaunchOnFlatGroundInAnObstacleWorld) {
       "lift.xml");
   const gp::Score expected = tasks::scored_trial(config, genome);
   EXPECT_EQ(expected.trial.flags, std::vector<std::string>{"flat:launch"});
+  expect_same(stepped(config, genome), expected);
+}
+
+TEST(ScoreFirstTrial, JudgesALimpBodysLaunchByItsCause) {
+  // The bounding wave of docs/MODEL.md "Validity" flies with its limp joints frozen too: frozen:launch.
+  const Config config = load_config({}, {"trial.steps=60", "damage.spec=\"k:2\"", "validity.launch_damage=controller"});
+  const gp::Genome genome = gp::serpenoid_genome({0.8, 0.0, 2 * std::numbers::pi * 1.6 * 0.05, 0.8, 0.0});
+  const gp::Score expected = tasks::scored_trial(config, genome);
+  EXPECT_EQ(expected.trial.flags, std::vector<std::string>{"frozen:launch"});
   expect_same(stepped(config, genome), expected);
 }
 
