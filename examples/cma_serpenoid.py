@@ -8,7 +8,8 @@ CRS2 (193.4 at 6,200 trials, docs/RESULTS.md "GP against the human design").
 
 CMA-ES searches the unit cube, mapped linearly onto the optimizer's box (snakebot.serpenoid_box); a point
 outside the cube is scored at its nearest point inside, less a penalty for the distance, so the search is
-pulled back into the box. The last line: RESULT trials=... best=... <the best's five parameters>.
+pulled back into the box. Every generation prints the best so far with its parameters; the last line (also after Ctrl-C):
+RESULT trials=... best=... <the best's five parameters>.
 """
 import argparse
 import math
@@ -45,22 +46,32 @@ def main():
     toolbox.register("update", strategy.update)
 
     trials, best, best_params = 0, -math.inf, None
-    while trials < args.trials:
-        population = toolbox.generate()[: args.trials - trials]
-        inside = [np.clip(ind, 0.0, 1.0) for ind in population]
-        params = [low + width * x for x in inside]
-        genomes = [snakebot.Genome.serpenoid(*p) for p in params]
-        scores = snakebot.evaluate_many(genomes, config, threads=args.threads)
-        trials += len(genomes)
-        for ind, x, p, score in zip(population, inside, params, scores):
-            ind.fitness.values = (score["fitness"] - 100.0 * float(np.linalg.norm(np.asarray(ind) - x)),)
-            if score["fitness"] > best:
-                best, best_params = score["fitness"], p
-        if len(population) == args.lambda_:
-            toolbox.update(population)
-        print(f"trials {trials} best {best:.2f}", flush=True)
+    try:
+        while trials < args.trials:
+            trials, best, best_params = generation(toolbox, args, config, low, width, box, trials, best, best_params)
+    except KeyboardInterrupt:  # stopped early: the best so far is still a result, at the trials spent
+        print("interrupted", flush=True)
     names = " ".join(f"{name} {value:.3f}" for (name, _, _), value in zip(box, best_params))
     print(f"RESULT trials={trials} best={best:.2f} {names}")
+
+
+def generation(toolbox, args, config, low, width, box, trials, best, best_params):
+    """One generation of CMA-ES: lambda points scored (fewer where the budget ends), the strategy updated."""
+    population = toolbox.generate()[: args.trials - trials]
+    inside = [np.clip(ind, 0.0, 1.0) for ind in population]
+    params = [low + width * x for x in inside]
+    genomes = [snakebot.Genome.serpenoid(*p) for p in params]
+    scores = snakebot.evaluate_many(genomes, config, threads=args.threads)
+    trials += len(genomes)
+    for ind, x, p, score in zip(population, inside, params, scores):
+        ind.fitness.values = (score["fitness"] - 100.0 * float(np.linalg.norm(np.asarray(ind) - x)),)
+        if score["fitness"] > best:
+            best, best_params = score["fitness"], p
+    if len(population) == args.lambda_:
+        toolbox.update(population)
+    names = " ".join(f"{name} {value:.3f}" for (name, _, _), value in zip(box, best_params))
+    print(f"trials {trials} best {best:.2f} ({names})", flush=True)
+    return trials, best, best_params
 
 
 if __name__ == "__main__":
