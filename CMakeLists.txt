@@ -1,6 +1,13 @@
 cmake_minimum_required(VERSION 3.25)
 project(snakebot VERSION 0.1.0 LANGUAGES CXX)
 
+# Every Python here (the module, its tests, the scripts' tests) is Debian's /usr/bin/python3 unless
+# Python3_EXECUTABLE says otherwise: the first python3 on PATH may be another build, without Debian's
+# NumPy, DEAP and pytest. Set before the first find_package(Python3), which caches what it finds.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -175,12 +182,8 @@ if(SNAKEBOT_BENCH)
 endif()
 
 # The Python module `snakebot` (python/, docs/PYTHON.md) is optional, like MPI: without pybind11 (Debian
-# pybind11-dev) or Python's headers everything else builds and tests. Debian's /usr/bin/python3 is the
-# interpreter it is built for unless Python3_EXECUTABLE says otherwise (the first python3 on PATH may be
-# another build, without Debian's NumPy, DEAP and pytest).
-if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
-  set(Python3_EXECUTABLE /usr/bin/python3)
-endif()
+# pybind11-dev) or Python's headers everything else builds and tests. It is built for the interpreter
+# chosen at the top of this file.
 find_package(Python3 COMPONENTS Interpreter Development)
 if(Python3_Development_FOUND)
   set(PYBIND11_FINDPYTHON ON)
