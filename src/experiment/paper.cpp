@@ -37,8 +37,9 @@ void fill_paper_summary(const ExperimentOptions& o, Summary& s) {
       "The seed's Section 3 at the budget of each experiment's defaults (Table 1) unless --set says "
       "otherwise: sidewinding (10 runs), robustness (its gaits, 3 worlds of each kind), adaptation (k = 1, 2, 4, "
       "8, 4 runs each), forward and tunnel (10 runs each, as the seed's Figs. 5-6), head (4 runs), the serpenoid "
-      "grid, and ours: sidewinding again under the seed's own setup (seed_literal). Each section is its own "
-      "experiment directory (experiment/sections.cpp); paper.html sets them beside the seed.");
+      "grid, and ours: sidewinding again under the seed's own setup (seed_literal) and adaptation again with a "
+      "limp joint's hops not a launch (adaptation_limp_hops). Each section is its own experiment directory "
+      "(experiment/sections.cpp); paper.html sets them beside the seed.");
   const std::vector<Verdict> verdicts = paper_verdicts(o.out);
   std::string answer;
   for (const std::string& line : paper_answer(verdicts)) answer += "- " + line + "\n";
