@@ -60,12 +60,12 @@ std::optional<double> tunnel_drop(const std::vector<TunnelVelocities>& runs);
 // summaries of a paper directory: a claim whose sections are not finished (no summary.json) is NotRun.
 class SectionTables;
 using VerdictRule = void (*)(const SectionTables& tables, std::vector<Verdict>& out);
-void sidewinding_verdicts(const SectionTables& tables, std::vector<Verdict>& out);   // 4 rows
-void forward_verdicts(const SectionTables& tables, std::vector<Verdict>& out);       // 1
-void tunnel_verdicts(const SectionTables& tables, std::vector<Verdict>& out);        // 2
-void head_verdicts(const SectionTables& tables, std::vector<Verdict>& out);          // 1
-void robustness_verdicts(const SectionTables& tables, std::vector<Verdict>& out);    // 2: the seed's sample, ours
-void adaptation_verdicts(const SectionTables& tables, std::vector<Verdict>& out);    // 8: per k, the seed's, ours
+void sidewinding_verdicts(const SectionTables& tables, std::vector<Verdict>& out);  // 4 rows
+void forward_verdicts(const SectionTables& tables, std::vector<Verdict>& out);      // 1
+void tunnel_verdicts(const SectionTables& tables, std::vector<Verdict>& out);       // 2
+void head_verdicts(const SectionTables& tables, std::vector<Verdict>& out);         // 1
+void robustness_verdicts(const SectionTables& tables, std::vector<Verdict>& out);   // 2: the seed's sample, ours
+void adaptation_verdicts(const SectionTables& tables, std::vector<Verdict>& out);   // 8: per k, the seed's, ours
 // The same 8, for the adaptation section whose launch rule forgives a limp joint's hops.
 void adaptation_limp_hops_verdicts(const SectionTables& tables, std::vector<Verdict>& out);
 void seed_literal_verdicts(const SectionTables& tables, std::vector<Verdict>& out);  // 1
