@@ -20,7 +20,8 @@ execFileSync(binary, ['experiment', 'paper', '--out', paperDir, '--grid-levels',
   '--quiet', '--set', 'gp.population=12', '--set', 'gp.generations=1', '--set', 'trial.steps=20',
   '--set', 'world.box_count=8', '--set', 'world.rugged_count=10'], { stdio: 'inherit' });
 
-const SECTIONS = ['sidewinding', 'forward', 'tunnel', 'head', 'robustness', 'adaptation', 'serpenoid', 'seed_literal'];
+const SECTIONS = ['sidewinding', 'forward', 'tunnel', 'head', 'robustness', 'adaptation', 'adaptation_limp_hops', 'serpenoid',
+  'seed_literal'];
 const browser = await launchBrowser(sourceDir);
 const { check, failed } = checks();
 
@@ -42,7 +43,7 @@ await check('the page opens with the answer in five lines, before the verdicts',
 
 await check('the verdict table has every claim graded (none pending after a finished run)', async () => {
   const outcomes = await page.$$eval('#verdicts tr.verdict', (r) => r.map((e) => e.dataset.outcome));
-  assert.equal(outcomes.length, 19);
+  assert.equal(outcomes.length, 27);
   for (const o of outcomes)
     assert.ok(['reproduced', 'partly', 'not reproduced', 'inconclusive', 'not measured'].includes(o), o);
   assert.equal(await page.locator('p.pending').count(), 0);
@@ -53,7 +54,7 @@ await check('each section shows its figures beside the seed\'s, and its plot', a
     const rows = await page.locator(`#section-${s} table.figures-table tr`).count();
     assert.ok(rows > 2, `${s}: ${rows} rows`);
   }
-  for (const s of ['sidewinding', 'forward', 'tunnel', 'head', 'adaptation'])
+  for (const s of ['sidewinding', 'forward', 'tunnel', 'head', 'adaptation', 'adaptation_limp_hops'])
     assert.equal(await page.locator(`#figure-${s}-plot svg`).count(), 1, `${s} plot`);
 });
 
