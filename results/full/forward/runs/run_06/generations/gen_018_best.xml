@@ -1,0 +1,44 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="6" generation="18" fitness="22.38715435490069" valid="true" heading_deg="18.658261510295983"/>
+  <GenH>
+    <cos>
+      <div>
+        <mul>
+          <Pi/>
+          <const value="0.006729728667682622"/>
+        </mul>
+        <sin>
+          <sin>
+            <segment_ID/>
+          </sin>
+        </sin>
+      </div>
+    </cos>
+  </GenH>
+  <GenV>
+    <sub>
+      <cos>
+        <div>
+          <time/>
+          <segment_ID/>
+        </div>
+      </cos>
+      <cos>
+        <sin>
+          <mul>
+            <sin>
+              <time/>
+            </sin>
+            <cos>
+              <div>
+                <Pi/>
+                <time/>
+              </div>
+            </cos>
+          </mul>
+        </sin>
+      </cos>
+    </sub>
+  </GenV>
+</genome>

@@ -1,0 +1,58 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="7" generation="14" fitness="25.029809872580802" valid="true" heading_deg="11.155832732481066"/>
+  <GenH>
+    <cos>
+      <div>
+        <sin>
+          <sin>
+            <div>
+              <sin>
+                <cos>
+                  <sin>
+                    <sin>
+                      <cos>
+                        <add>
+                          <time/>
+                          <segment_ID/>
+                        </add>
+                      </cos>
+                    </sin>
+                  </sin>
+                </cos>
+              </sin>
+              <sin>
+                <cos>
+                  <sin>
+                    <time/>
+                  </sin>
+                </cos>
+              </sin>
+            </div>
+          </sin>
+        </sin>
+        <sin>
+          <add>
+            <time/>
+            <segment_ID/>
+          </add>
+        </sin>
+      </div>
+    </cos>
+  </GenH>
+  <GenV>
+    <div>
+      <cos>
+        <sin>
+          <sin>
+            <Pi/>
+          </sin>
+        </sin>
+      </cos>
+      <div>
+        <const value="0.43288625509761625"/>
+        <const value="0.0655987724584084"/>
+      </div>
+    </div>
+  </GenV>
+</genome>
