@@ -86,18 +86,19 @@ Field real_field(std::string path, Section Config::*section, double Section::*m,
   return f;
 }
 
-template <class Section>
-Field choice_field(std::string path, Section Config::*section, std::string Section::*m,
-                   std::vector<std::string> allowed) {
+// A choice (core/config_choices.h): its name parsed here, the one place a config's text becomes its value.
+template <class Section, Choice E>
+Field choice_field(std::string path, Section Config::*section, E Section::*m) {
   Field f;
   f.path = path;
   f.set = [=](Config& c, const toml::node& n, const std::string& where) {
     auto v = n.value_exact<std::string>();
     if (!v) throw UserError(fmt::format("{}: {}: expected a string, got {}", where, path, describe(n)));
-    bool ok = false;
-    for (const auto& a : allowed) ok = ok || a == *v;
-    if (!ok) throw UserError(fmt::format("{}: {}: \"{}\" is not one of {}", where, path, *v, fmt::join(allowed, ", ")));
-    member(c, section, m) = *v;
+    const std::optional<E> value = parse_choice<E>(*v);
+    if (!value)
+      throw UserError(
+          fmt::format("{}: {}: \"{}\" is not one of {}", where, path, *v, fmt::join(choice_names<E>(), ", ")));
+    member(c, section, m) = *value;
   };
   f.get = [=](const Config& c) { return fmt::format("\"{}\"", c.*section.*m); };
   return f;
@@ -134,20 +135,20 @@ const std::vector<Field>& fields() {
       real_field("contact.damping", &C::contact, &ContactParams::damping, 0, 1e9),
       int_field("contact.max_contacts", &C::contact, &ContactParams::max_contacts, 1, 16),
       real_field("contact.rolling_resistance", &C::contact, &ContactParams::rolling_resistance, 0, 1),
-      choice_field("physics.engine", &C::physics, &PhysicsParams::engine, {"ode", "mujoco"}),
+      choice_field("physics.engine", &C::physics, &PhysicsParams::engine),
       real_field("physics.gravity", &C::physics, &PhysicsParams::gravity, 0, 100),
       real_field("physics.erp", &C::physics, &PhysicsParams::erp, 0, 1),
       real_field("physics.cfm", &C::physics, &PhysicsParams::cfm, 0, 1),
       int_field("physics.substeps", &C::physics, &PhysicsParams::substeps, 1, 1000),
-      choice_field("physics.solver", &C::physics, &PhysicsParams::solver, {"exact", "quick"}),
+      choice_field("physics.solver", &C::physics, &PhysicsParams::solver),
       int_field("mujoco.inner_steps", &C::mujoco, &MujocoParams::inner_steps, 1, 1000),
       real_field("mujoco.servo_gain", &C::mujoco, &MujocoParams::servo_gain, 0, 1e6),
-      choice_field("mujoco.servo", &C::mujoco, &MujocoParams::servo, {"constraint", "explicit", "actuator"}),
-      choice_field("mujoco.integrator", &C::mujoco, &MujocoParams::integrator, {"euler", "implicit", "rk4"}),
-      choice_field("mujoco.solver", &C::mujoco, &MujocoParams::solver, {"newton", "cg", "pgs"}),
+      choice_field("mujoco.servo", &C::mujoco, &MujocoParams::servo),
+      choice_field("mujoco.integrator", &C::mujoco, &MujocoParams::integrator),
+      choice_field("mujoco.solver", &C::mujoco, &MujocoParams::solver),
       int_field("mujoco.iterations", &C::mujoco, &MujocoParams::iterations, 1, 10000),
       real_field("mujoco.tolerance", &C::mujoco, &MujocoParams::tolerance, 0, 1),
-      choice_field("mujoco.cone", &C::mujoco, &MujocoParams::cone, {"pyramidal", "elliptic"}),
+      choice_field("mujoco.cone", &C::mujoco, &MujocoParams::cone),
       real_field("mujoco.impratio", &C::mujoco, &MujocoParams::impratio, 1e-3, 1e6),
       real_field("mujoco.contact_timeconst", &C::mujoco, &MujocoParams::contact_timeconst, 1e-5, 10),
       real_field("mujoco.contact_dampratio", &C::mujoco, &MujocoParams::contact_dampratio, 1e-3, 100),
@@ -161,9 +162,9 @@ const std::vector<Field>& fields() {
       real_field("validity.max_airborne_s", &C::validity, &ValidityParams::max_airborne_s, 0, 1e6),
       real_field("validity.max_com_rise_diameters", &C::validity, &ValidityParams::max_com_rise_diameters, 0, 1e6),
       real_field("validity.max_segment_speed", &C::validity, &ValidityParams::max_segment_speed, 0, 1e6),
-      choice_field("validity.launch_world", &C::validity, &ValidityParams::launch_world, {"flat", "trial"}),
-      choice_field("validity.launch_damage", &C::validity, &ValidityParams::launch_damage, {"trial", "controller"}),
-      choice_field("world.name", &C::world, &WorldParams::name, {"flat", "boxes", "burial", "rugged", "pen", "tunnel"}),
+      choice_field("validity.launch_world", &C::validity, &ValidityParams::launch_world),
+      choice_field("validity.launch_damage", &C::validity, &ValidityParams::launch_damage),
+      choice_field("world.name", &C::world, &WorldParams::name),
       int_field("world.seed", &C::world, &WorldParams::seed, 0, std::numeric_limits<int64_t>::max()),
       int_field("world.box_count", &C::world, &WorldParams::box_count, 0, 10000),
       real_field("world.box_size_diameters", &C::world, &WorldParams::box_size_diameters, 0.05, 20),
@@ -173,7 +174,7 @@ const std::vector<Field>& fields() {
       int_field("world.pile_width_boxes", &C::world, &WorldParams::pile_width_boxes, 1, 100),
       int_field("world.burial_width_boxes", &C::world, &WorldParams::burial_width_boxes, 1, 100),
       int_field("world.rugged_count", &C::world, &WorldParams::rugged_count, 0, 100000),
-      choice_field("world.rugged_obstacles", &C::world, &WorldParams::rugged_obstacles, {"static", "dynamic"}),
+      choice_field("world.rugged_obstacles", &C::world, &WorldParams::rugged_obstacles),
       real_field("world.rugged_min_diameters", &C::world, &WorldParams::rugged_min_diameters, 0.01, 20),
       real_field("world.rugged_max_diameters", &C::world, &WorldParams::rugged_max_diameters, 0.01, 20),
       real_field("world.rugged_half_extent_bodies", &C::world, &WorldParams::rugged_half_extent_bodies, 0.6, 100),
@@ -184,13 +185,13 @@ const std::vector<Field>& fields() {
       real_field("world.tunnel_length_bodies", &C::world, &WorldParams::tunnel_length_bodies, 0.1, 1000),
       real_field("world.tunnel_height_diameters", &C::world, &WorldParams::tunnel_height_diameters, 0.01, 100),
       string_field("damage.spec", &C::damage, &DamageParams::spec),
-      choice_field("damage.mode", &C::damage, &DamageParams::mode, {"limp", "frozen"}),
-      choice_field("genome.segment_id", &C::genome, &GenomeParams::segment_id, {"joint", "segment"}),
-      choice_field("genome.time", &C::genome, &GenomeParams::time, {"steps", "seconds"}),
-      choice_field("fitness.task", &C::fitness, &FitnessParams::task, {"any", "forward", "tunnel", "head"}),
+      choice_field("damage.mode", &C::damage, &DamageParams::mode),
+      choice_field("genome.segment_id", &C::genome, &GenomeParams::segment_id),
+      choice_field("genome.time", &C::genome, &GenomeParams::time),
+      choice_field("fitness.task", &C::fitness, &FitnessParams::task),
       int_field("fitness.confirm_finer", &C::fitness, &FitnessParams::confirm_finer, 0, 16),
       real_field("fitness.confirm_top", &C::fitness, &FitnessParams::confirm_top, 0, 1),
-      choice_field("fitness.confirm_engine", &C::fitness, &FitnessParams::confirm_engine, {"same", "other"}),
+      choice_field("fitness.confirm_engine", &C::fitness, &FitnessParams::confirm_engine),
       real_field("fitness.min_joint_spread", &C::fitness, &FitnessParams::min_joint_spread, 0, 1),
       real_field("fitness.measure_from", &C::fitness, &FitnessParams::measure_from, 0, 0.9),
       real_field("fitness.head_window", &C::fitness, &FitnessParams::head_window, 0.01, 1),
@@ -213,9 +214,8 @@ const std::vector<Field>& fields() {
       real_field("gp.constant_sigma", &C::gp, &GpParams::constant_sigma, 1e-6, 2),
       int_field("gp.local_search_every", &C::gp, &GpParams::local_search_every, 0, 1000),
       int_field("gp.local_search_trials", &C::gp, &GpParams::local_search_trials, 1, 10000),
-      choice_field("gp.local_search_method", &C::gp, &GpParams::local_search_method,
-                   {"gaussian", "subplex", "bobyqa", "crs2"}),
-      choice_field("gp.local_search_constants", &C::gp, &GpParams::local_search_constants, {"each", "distinct"}),
+      choice_field("gp.local_search_method", &C::gp, &GpParams::local_search_method),
+      choice_field("gp.local_search_constants", &C::gp, &GpParams::local_search_constants),
       real_field("gp.local_search_shrink", &C::gp, &GpParams::local_search_shrink, 0.001, 1),
       int_field("gp.init_serpenoids", &C::gp, &GpParams::init_serpenoids, 0, 1000000),
       int_field("gp.max_trials", &C::gp, &GpParams::max_trials, 0, 1000000000000LL),
@@ -254,6 +254,14 @@ void apply_table(Config& config, const toml::table& table, const std::string& wh
   }
 }
 
+// The choice a recorded text names at `node`, or `fallback` where it names none (or none there is: its own
+// key's check reports that).
+template <Choice E>
+E named_or(toml::node_view<const toml::node> node, E fallback) {
+  const std::optional<std::string> name = node.value_exact<std::string>();
+  return name ? parse_choice<E>(*name).value_or(fallback) : fallback;
+}
+
 toml::table parse_toml(const std::string& text, const std::string& where) {
   try {
     return toml::parse(text, where);
@@ -279,10 +287,11 @@ const std::vector<std::string>& ode_only_keys() {
 // Whether a configuration of physics.engine `engine` and fitness.confirm_engine `confirm_engine` reads the
 // key `path`: the ODE-only keys and mujoco.* belong to one engine each, every other key to both; a
 // confirming trial in the other engine reads both engines' keys.
-bool engine_reads(const std::string& engine, const std::string& confirm_engine, const std::string& path) {
-  if (confirm_engine == "other") return true;
-  if (path.rfind("mujoco.", 0) == 0) return engine == "mujoco";
-  if (std::find(ode_only_keys().begin(), ode_only_keys().end(), path) != ode_only_keys().end()) return engine == "ode";
+bool engine_reads(Engine engine, ConfirmEngine confirm_engine, const std::string& path) {
+  if (confirm_engine == ConfirmEngine::Other) return true;
+  if (path.rfind("mujoco.", 0) == 0) return engine == Engine::Mujoco;
+  if (std::find(ode_only_keys().begin(), ode_only_keys().end(), path) != ode_only_keys().end())
+    return engine == Engine::Ode;
   return true;
 }
 
@@ -303,7 +312,7 @@ const Config& default_config() {
 void check_engine_keys(const Config& c, const Sources& sources) {
   for (const Field& f : fields()) {
     if (engine_reads(c, f.path) || f.get(c) == f.get(default_config())) continue;
-    if (c.physics.engine == "mujoco")
+    if (c.physics.engine == Engine::Mujoco)
       throw UserError(
           fmt::format("{}: {}: {} is an ODE setting; physics.engine \"mujoco\" cannot honour it "
                       "(its contacts are set by mujoco.*)",
@@ -333,15 +342,15 @@ void check_consistency(const Config& c, const Sources& sources) {
   check_engine_keys(c, sources);
   // MuJoCo silently stiffens no constraint beyond a time constant of two steps (its "refsafe"): a shorter
   // one would not be the contact asked for.
-  if (c.fitness.confirm_engine == "other" && c.fitness.confirm_finer == 0)
+  if (c.fitness.confirm_engine == ConfirmEngine::Other && c.fitness.confirm_finer == 0)
     throw UserError(
         fmt::format("{}: fitness.confirm_engine \"other\" needs a confirming trial "
                     "(fitness.confirm_finer >= 1; 1 = the same sub-steps)",
                     sources.at("fitness.confirm_engine")));
-  if (c.physics.engine == "mujoco" || c.fitness.confirm_engine == "other") {
+  if (c.physics.engine == Engine::Mujoco || c.fitness.confirm_engine == ConfirmEngine::Other) {
     // The MuJoCo step of the trials MuJoCo runs: the first ones, or the confirming ones at
     // confirm_finer x the sub-steps.
-    const double step = mujoco_step_seconds(c) / (c.physics.engine == "mujoco" ? 1 : c.fitness.confirm_finer);
+    const double step = mujoco_step_seconds(c) / (c.physics.engine == Engine::Mujoco ? 1 : c.fitness.confirm_finer);
     const std::pair<const char*, double> constants[] = {{"mujoco.contact_timeconst", c.mujoco.contact_timeconst},
                                                         {"mujoco.limit_timeconst", c.mujoco.limit_timeconst},
                                                         {"mujoco.servo_timeconst", c.mujoco.servo_timeconst}};
@@ -389,7 +398,7 @@ void check_consistency(const Config& c, const Sources& sources) {
     throw UserError(fmt::format("{}: damage.spec: {}", sources.at("damage.spec"), e.what()));
   }
   // The tunnel task measures the velocity inside and after the tunnel: without one it means nothing.
-  if (c.fitness.task == "tunnel" && c.world.name != "tunnel")
+  if (c.fitness.task == TaskKind::Tunnel && c.world.name != WorldKind::Tunnel)
     throw UserError(
         fmt::format("{}: fitness.task \"tunnel\" needs world.name \"tunnel\" (e.g. --world tunnel), not \"{}\"",
                     sources.at("fitness.task"), c.world.name));
@@ -426,8 +435,8 @@ Config load_config_texts(const std::vector<ConfigText>& texts, const std::vector
     if (is_recorded) {
       // What the recording engine did not read carries no information (and may be a default of its
       // time): it is not applied.
-      const std::string engine = table["physics"]["engine"].value_or(config.physics.engine);
-      const std::string confirm = table["fitness"]["confirm_engine"].value_or(config.fitness.confirm_engine);
+      const Engine engine = named_or(table["physics"]["engine"], config.physics.engine);
+      const ConfirmEngine confirm = named_or(table["fitness"]["confirm_engine"], config.fitness.confirm_engine);
       apply_table(config, table, where, sources,
                   [&](const std::string& path) { return engine_reads(engine, confirm, path); });
       recorded.insert(where);
@@ -493,7 +502,7 @@ std::string to_toml(const Config& config) {
   return out;
 }
 
-std::string other_engine(const std::string& engine) { return engine == "ode" ? "mujoco" : "ode"; }
+Engine other_engine(Engine engine) { return engine == Engine::Ode ? Engine::Mujoco : Engine::Ode; }
 
 double mujoco_step_seconds(const Config& c) { return c.trial.control_dt() / c.physics.substeps / c.mujoco.inner_steps; }
 

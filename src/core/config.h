@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/config_choices.h"
 #include "core/limits.h"
 
 namespace snakebot {
@@ -33,26 +34,26 @@ struct ContactParams {
 };
 
 struct PhysicsParams {
-  std::string engine;  // "ode" (the reference, sim/ode/) | "mujoco" (sim/mujoco/, docs/MODEL.md "MuJoCo")
+  Engine engine{};  // "ode" (the reference, sim/ode/) | "mujoco" (sim/mujoco/, docs/MODEL.md "MuJoCo")
   double gravity{};
   double erp{};        // ODE: world (joint) error reduction
   double cfm{};        // ODE: world (joint) constraint force mixing
   int substeps{};      // physics steps per control step, in either engine: where the servo command is refreshed
-  std::string solver;  // ODE: "exact" | "quick"
+  OdeSolver solver{};  // ODE: "exact" | "quick"
 };
 
 // The MuJoCo engine's own settings (physics.engine = "mujoco"; docs/MODEL.md "MuJoCo"). Chosen by the
 // physical criteria of that section, never by how gaits score.
 struct MujocoParams {
-  int inner_steps{};       // MuJoCo steps per physics sub-step (its step = sub-step / inner_steps)
-  double servo_gain{};     // N*m*s/rad: the velocity servo's torque per rad/s of error, before the max_force clamp
-  std::string servo;       // "constraint": ODE's AMotor, a velocity constraint bounded by max_force |
-                           // "explicit": torque computed before each step | "actuator": MuJoCo velocity actuators
-  std::string integrator;  // "euler" | "implicit" | "rk4"
-  std::string solver;      // "newton" | "cg" | "pgs"
+  int inner_steps{};    // MuJoCo steps per physics sub-step (its step = sub-step / inner_steps)
+  double servo_gain{};  // N*m*s/rad: the velocity servo's torque per rad/s of error, before the max_force clamp
+  MujocoServo servo{};  // "constraint": ODE's AMotor, a velocity constraint bounded by max_force |
+                        // "explicit": torque computed before each step | "actuator": MuJoCo velocity actuators
+  MujocoIntegrator integrator{};  // "euler" | "implicit" | "rk4"
+  MujocoSolver solver{};          // "newton" | "cg" | "pgs"
   int iterations{};
   double tolerance{};
-  std::string cone;            // "pyramidal" | "elliptic"
+  MujocoCone cone{};           // "pyramidal" | "elliptic"
   double impratio{};           // friction-to-normal impedance ratio
   double contact_timeconst{};  // s: solref of contacts (at least two MuJoCo steps: MuJoCo's safety bound)
   double contact_dampratio{};
@@ -76,28 +77,29 @@ struct ValidityParams {
   // Where the launch rule is judged in the worlds with obstacles a body can be lifted by or fall off
   // (boxes, burial, rugged, pen): "flat" = on flat ground, in a trial of its own; "trial" = in the
   // trial itself. The flat and tunnel worlds always judge it in the trial (docs/MODEL.md "Validity").
-  std::string launch_world;
+  LaunchWorld launch_world{};
   // How the launch rule judges a body with limp damaged joints (damage.mode "limp"): "trial" = as any
   // body, in the trial; "controller" = its flight is a launch only if the same controller also flies with
   // those joints frozen straight or with them working, so that hops the limp joints cause are not a launch
   // (docs/MODEL.md "Validity").
-  std::string launch_damage;
+  LaunchDamage launch_damage{};
 };
 
 // The arena around the body: ground plus obstacles (docs/WORLDS.md). Sizes are in segment diameters,
 // extents in body lengths, so that the worlds scale with the body.
 struct WorldParams {
-  std::string name;               // flat, boxes, burial, rugged, pen, tunnel
-  long long seed{};               // the same seed builds the same world
-  int box_count{};                // boxes, burial: dynamic boxes (seed: 80)
-  double box_size_diameters{};    // edge of a box
-  double box_mass{};              // kg per box
-  double settle_s{};              // dynamic boxes settle this long, the body held still, before the trial
-  double pile_gap_diameters{};    // boxes: clear gap between the body's axis and each pile
-  int pile_width_boxes{};         // boxes: columns of a pile's bottom layer
-  int burial_width_boxes{};       // burial: columns of the bottom layer over the body
-  int rugged_count{};             // rugged: obstacles (seed: 200)
-  std::string rugged_obstacles;   // rugged: "static" (fixed to the ground) or "dynamic" (boxes the body can push)
+  WorldKind name{};             // flat, boxes, burial, rugged, pen, tunnel
+  long long seed{};             // the same seed builds the same world
+  int box_count{};              // boxes, burial: dynamic boxes (seed: 80)
+  double box_size_diameters{};  // edge of a box
+  double box_mass{};            // kg per box
+  double settle_s{};            // dynamic boxes settle this long, the body held still, before the trial
+  double pile_gap_diameters{};  // boxes: clear gap between the body's axis and each pile
+  int pile_width_boxes{};       // boxes: columns of a pile's bottom layer
+  int burial_width_boxes{};     // burial: columns of the bottom layer over the body
+  int rugged_count{};           // rugged: obstacles (seed: 200)
+  // rugged: "static" (fixed to the ground) or "dynamic" (boxes the body can push)
+  RuggedObstacles rugged_obstacles{};
   double rugged_min_diameters{};  // rugged: obstacle edge, uniform in [min, max] (seed: 0.1 .. 1)
   double rugged_max_diameters{};
   double rugged_half_extent_bodies{};  // rugged: the square they are scattered over, around the start
@@ -115,21 +117,22 @@ struct DamageParams {
   std::string spec;
   // "limp": no torque, the joint swings within its stops (our reading of the seed's "complete loss of
   // functionality"); "frozen": the joint locked straight, as a seized gearbox would hold it.
-  std::string mode;
+  DamageMode mode{};
 };
 
 // How the genome's terminals are bound (docs/GENOME.md; gp::TerminalBinding).
 struct GenomeParams {
-  std::string segment_id;  // "joint": joint index 0..13 (ours) | "segment": 1..14, the segment the joint turns (Fig. 1)
-  std::string time;        // "steps": the step counter, as Fig. 2 | "seconds": t / trial.control_hz
+  // "joint": joint index 0..13 (ours) | "segment": 1..14, the segment the joint turns (Fig. 1)
+  SegmentNumbering segment_id{};
+  TimeUnit time{};  // "steps": the step counter, as Fig. 2 | "seconds": t / trial.control_hz
 };
 
 struct FitnessParams {
-  std::string task;                // any, forward, tunnel, head (docs/TASKS.md)
+  TaskKind task{};                 // any, forward, tunnel, head (docs/TASKS.md)
   double measure_from{};           // any/forward/tunnel: displacement counted from this fraction of the trial
   int confirm_finer{};             // the confirming trial's sub-steps = this x physics.substeps; 0 = none
   double confirm_top{};            // evolution: the share of a generation, from the best, confirmed exactly
-  std::string confirm_engine;      // "same" physics.engine, or "other": the confirming trial in the other engine
+  ConfirmEngine confirm_engine{};  // "same" physics.engine, or "other": the confirming trial in the other engine
   double min_joint_spread{};       // rad: a genome commanding its joints closer than this scores 0 ("unison")
   double head_window{};            // head: the final fraction of the trial the elevation is averaged over
   double head_target_diameters{};  // head: the elevation that scores 100 (seed: ~3 diameters)
@@ -151,15 +154,17 @@ struct GpParams {  // seed Table 1
   int max_nodes{};
   long long seed{};
   // Beyond Table 1 (issue 16, docs/GP.md "Beyond Table 1"): 0 turns each off, which is the seed's GP.
-  double constant_mutation_ratio{};    // per offspring: one constant moved by a Gaussian step
-  double constant_sigma{};             // that step's standard deviation (constants live in [0, 2])
-  int local_search_every{};            // every N generations, a (1+λ) search on the best genome's constants
-  int local_search_trials{};           // λ: the trials of one such search
-  std::string local_search_method;     // "gaussian" (the (1+λ) search), "subplex" / "bobyqa" (NLopt, local), "crs2"
-  double local_search_shrink{};        // NLopt methods: first step x this per search since the best last improved
-  std::string local_search_constants;  // NLopt methods: "each" constant a parameter, or "distinct" values
-  int init_serpenoids{};               // generation 0 slots (after seed files) drawn as random compound serpenoids
-  long long max_trials{};              // stop once this many trials are spent (0: no such rule)
+  double constant_mutation_ratio{};  // per offspring: one constant moved by a Gaussian step
+  double constant_sigma{};           // that step's standard deviation (constants live in [0, 2])
+  int local_search_every{};          // every N generations, a (1+λ) search on the best genome's constants
+  int local_search_trials{};         // λ: the trials of one such search
+  // "gaussian" (the (1+λ) search), "subplex" / "bobyqa" (NLopt, local), "crs2" (NLopt, global)
+  LocalSearchMethod local_search_method{};
+  double local_search_shrink{};  // NLopt methods: first step x this per search since the best last improved
+  // NLopt methods: "each" constant a parameter, or "distinct" values
+  LocalSearchConstants local_search_constants{};
+  int init_serpenoids{};   // generation 0 slots (after seed files) drawn as random compound serpenoids
+  long long max_trials{};  // stop once this many trials are spent (0: no such rule)
 };
 
 struct Config {
@@ -177,8 +182,8 @@ struct Config {
   GpParams gp;
 };
 
-// "mujoco" for "ode" and "ode" for "mujoco" (fitness.confirm_engine = "other", experiment transfer).
-std::string other_engine(const std::string& engine);
+// Engine::Mujoco for Engine::Ode and the reverse (fitness.confirm_engine = "other", experiment transfer).
+Engine other_engine(Engine engine);
 
 // The MuJoCo step (s): one physics sub-step divided by mujoco.inner_steps.
 double mujoco_step_seconds(const Config& config);

@@ -154,7 +154,7 @@ std::string world_figures_block(const std::string& dir, const Section& s) {
   if (!run || !fs::exists(*run + "/best.xml")) return "";
   const gp::Genome genome = gp::read_genome_file(*run + "/best.xml");
   std::string figures;
-  for (const std::string& world : s.world_figures) {
+  for (const WorldKind world : s.world_figures) {
     Config config = load_recorded_config(*run + "/config.toml");
     config.world.name = world;
     config.world.seed = 1;

@@ -15,13 +15,13 @@
 namespace snakebot::experiment {
 namespace {
 
-const std::vector<std::string>& kWorlds = sim::obstacle_worlds();
+const std::vector<WorldKind>& kWorlds = sim::obstacle_worlds();
 
 // The gait's own run configuration (when it has one), the experiment's --config files and --set values,
 // then the world.
-Config world_config(const ExperimentOptions& o, const Gait& g, const std::string& world, int world_seed) {
+Config world_config(const ExperimentOptions& o, const Gait& g, WorldKind world, int world_seed) {
   std::vector<std::string> overrides = o.overrides;
-  overrides.push_back("world.name=" + world);
+  overrides.push_back(fmt::format("world.name={}", world));
   overrides.push_back(fmt::format("world.seed={}", world_seed));
   overrides.push_back("fitness.task=any");
   return gait_config(g, o.config_files, overrides);
@@ -42,7 +42,7 @@ void robustness_experiment(const ExperimentOptions& o, const Config&, Summary& s
   };
   std::vector<Job> jobs;
   for (std::size_t i = 0; i < gaits.size(); ++i) {
-    jobs.push_back({i, -1, world_config(o, gaits[i], "flat", 1)});
+    jobs.push_back({i, -1, world_config(o, gaits[i], WorldKind::Flat, 1)});
     for (int w = 0; w < static_cast<int>(kWorlds.size()); ++w)
       for (int k = 1; k <= o.world_seeds; ++k) jobs.push_back({i, w, world_config(o, gaits[i], kWorlds[w], k)});
   }
@@ -74,9 +74,9 @@ void robustness_experiment(const ExperimentOptions& o, const Config&, Summary& s
           "ground, mean over the world seeds",
           {"gait", "flat_velocity", "flat_fitness"},
           {}};
-  for (const auto& w : kWorlds) t.columns.push_back(w + "_pct");
+  for (const auto& w : kWorlds) t.columns.push_back(fmt::format("{}_pct", w));
   t.columns.push_back("mean_pct");
-  for (const auto& w : kWorlds) t.columns.push_back(w + "_fitness_pct");
+  for (const auto& w : kWorlds) t.columns.push_back(fmt::format("{}_fitness_pct", w));
   t.columns.push_back("mean_fitness_pct");
   std::vector<std::vector<double>> per_world(kWorlds.size()), per_world_fitness(kWorlds.size());
   std::vector<double> per_gait, per_gait_fitness;

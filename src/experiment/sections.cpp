@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "experiment/summary_tables.h"
+#include "sim/worlds/layout.h"
 
 namespace snakebot::experiment {
 
@@ -62,7 +63,7 @@ const std::vector<Section>& paper_sections() {
        .heading = "3.2 Robustness",
        .claim = "The evolved sidewinders, unchanged, in worlds of boxes, burial, rugged terrain and a pen keep 60–80 % "
                 "of their flat-ground velocity on average (Figs. 8–11).",
-       .world_figures = {"boxes", "burial", "rugged", "pen"},
+       .world_figures = sim::obstacle_worlds(),
        .verdicts = robustness_verdicts},
       {.name = "adaptation",
        .experiment = "adaptation",

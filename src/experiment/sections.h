@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/config_choices.h"
 #include "experiment/verdicts.h"
 
 namespace snakebot::experiment {
@@ -22,7 +23,7 @@ struct Section {
   std::string plot_figure;                // the seed's figure that plot stands beside
   std::vector<std::string> gait_figures;  // which of the seed's gait figures to show for its best gait
   // Worlds to show the fittest sidewinding gait in, from above with the obstacles drawn (seed Figs. 8-11).
-  std::vector<std::string> world_figures;
+  std::vector<WorldKind> world_figures;
   bool tracks_per_run = false;     // the ground tracks of every run's best, small (seed Fig. 4b), with its class
   VerdictRule verdicts = nullptr;  // its rows of the paper's verdicts; none for a section that grades none
 };

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "core/error.h"
 #include "experiment/experiments.h"
@@ -20,10 +21,10 @@ namespace snakebot::experiment {
 namespace {
 
 // The gait's own run configuration (when it has one), the experiment's --config files and --set values,
-// then the engine (unless empty: the one the gait was evolved in).
-Config engine_config(const ExperimentOptions& o, const Gait& g, const std::string& engine) {
+// then the engine (unless none: the one the gait was evolved in).
+Config engine_config(const ExperimentOptions& o, const Gait& g, std::optional<Engine> engine) {
   std::vector<std::string> overrides = o.overrides;
-  if (!engine.empty()) overrides.push_back(fmt::format("physics.engine=\"{}\"", engine));
+  if (engine) overrides.push_back(fmt::format("physics.engine=\"{}\"", *engine));
   return gait_config(g, o.config_files, overrides);
 }
 
@@ -48,12 +49,12 @@ void transfer_experiment(const ExperimentOptions& o, const Config&, Summary& s) 
     Config config;
   };
   std::vector<gp::Genome> genomes;
-  std::vector<std::string> home_engine;
+  std::vector<Engine> home_engine;
   std::vector<double> spread;
   std::vector<Job> jobs;
   for (std::size_t i = 0; i < gaits.size(); ++i) {
     genomes.push_back(gp::read_genome_file(gaits[i].genome_path));
-    const Config home = engine_config(o, gaits[i], "");
+    const Config home = engine_config(o, gaits[i], std::nullopt);
     home_engine.push_back(home.physics.engine);
     spread.push_back(joint_spread(home, gaits[i].genome_path));
     jobs.push_back({i, true, home});
@@ -98,15 +99,14 @@ void transfer_experiment(const ExperimentOptions& o, const Config&, Summary& s) 
         still_sidewinding += xk == "sidewinding";
       }
     }
-    t.rows.push_back({gaits[i].name, home_engine[i], fixed(hs.fitness, 3), fixed(xs.fitness, 3), kept_cell,
-                      fixed(h.velocity, 4), fixed(x.velocity, 4), fixed(h.heading_deg, 1), fixed(x.heading_deg, 1),
-                      change_cell, hk, xk, fixed(spread[i], 3), fixed(std::min(hs.fitness, xs.fitness), 3)});
+    t.rows.push_back({gaits[i].name, fmt::format("{}", home_engine[i]), fixed(hs.fitness, 3), fixed(xs.fitness, 3),
+                      kept_cell, fixed(h.velocity, 4), fixed(x.velocity, 4), fixed(h.heading_deg, 1),
+                      fixed(x.heading_deg, 1), change_cell, hk, xk, fixed(spread[i], 3),
+                      fixed(std::min(hs.fitness, xs.fitness), 3)});
   }
   if (scored == 0) throw UserError(fmt::format("--from {}: none of its gaits moves in its own engine", o.from));
 
-  const auto count = [&](const std::string& engine) {
-    return std::count(home_engine.begin(), home_engine.end(), engine);
-  };
+  const auto count = [&](Engine engine) { return std::count(home_engine.begin(), home_engine.end(), engine); };
   s.paragraph(fmt::format(
       "{} gaits from {} ({} evolved in ODE, {} in MuJoCo), each scored under its own run's configuration in the "
       "engine it was evolved in and in the other, with the same task, world, damage and scoring (the guarded "
@@ -114,7 +114,7 @@ void transfer_experiment(const ExperimentOptions& o, const Config&, Summary& s) 
       "are docs/MODEL.md \"MuJoCo\". A gait that keeps its fitness and its kind in the other engine is a "
       "property of the body; one that does not is an artefact of its simulator. \"lower of both\" is the "
       "fitness a run would see if every trial were confirmed in the other engine as well.",
-      gaits.size(), o.from, count("ode"), count("mujoco")));
+      gaits.size(), o.from, count(Engine::Ode), count(Engine::Mujoco)));
   s.figure({fmt::format("gaits (moving in their own engine: fitness >= {:g})", kMovingFitness),
             fmt::format("{} ({})", gaits.size(), scored), "the seed evolves and judges in ODE only", ""});
   s.figure({"fitness kept in the other engine (%)", mean_sd_range(stats_of(kept), 1), "not measured (ODE only)",

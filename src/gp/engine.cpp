@@ -112,7 +112,7 @@ Individual Engine::nlopt_search(const Individual& parent, double step, std::uint
   Individual best = parent;
   // With gp.local_search_constants = "distinct", equal constants (a frequency crossover copied into both
   // expressions) are one parameter, so that the search keeps what they share.
-  const bool tie = gp_.local_search_constants == "distinct";
+  const bool tie = gp_.local_search_constants == LocalSearchConstants::Distinct;
   const TiedConstants tied = tie_equal(constants_of(parent.genome));
   const auto objective = [&](const std::vector<double>& values) {
     Individual ind;
@@ -134,11 +134,12 @@ Individual Engine::nlopt_search(const Individual& parent, double step, std::uint
   };
   const std::vector<double> start = tie ? tied.values : constants_of(parent.genome);
   const std::vector<Interval> range(start.size(), Interval{0.0, 2.0});  // the grammar's constants
-  if (gp_.local_search_method == "crs2")
+  if (gp_.local_search_method == LocalSearchMethod::Crs2)
     maximize(objective, range, start, gp_.local_search_trials, seed, GlobalAlgorithm::Crs2);
   else
-    maximize_from(objective, range, start, step, gp_.local_search_trials,
-                  gp_.local_search_method == "bobyqa" ? LocalAlgorithm::Bobyqa : LocalAlgorithm::Subplex);
+    maximize_from(
+        objective, range, start, step, gp_.local_search_trials,
+        gp_.local_search_method == LocalSearchMethod::Bobyqa ? LocalAlgorithm::Bobyqa : LocalAlgorithm::Subplex);
   return best;
 }
 
@@ -158,11 +159,12 @@ int Engine::local_search(RunState& state, std::vector<Individual>& pop) {
   if (constant_count(parent.genome) == 0) return 0;
   int simulated = 0;
   Individual child;
-  if (gp_.local_search_method == "crs2") {
+  if (gp_.local_search_method == LocalSearchMethod::Crs2) {
     // CRS2 is random: its seed is the search's one draw from the run's stream, so the run stays one stream
     // of draws on the main thread, and a search on an unchanged best is a new search, not a retraced one.
     child = nlopt_search(parent, 0, state.rng.next(), state.cache, simulated);
-  } else if (gp_.local_search_method == "subplex" || gp_.local_search_method == "bobyqa") {
+  } else if (gp_.local_search_method == LocalSearchMethod::Subplex ||
+             gp_.local_search_method == LocalSearchMethod::Bobyqa) {
     // A deterministic search from an unchanged best with the same first step retraces its last path, every
     // point of it cached: free, and useless. So each search since the best last improved (state.stale
     // generations ago) starts with a step gp.local_search_shrink times the last one's (1: always sigma).

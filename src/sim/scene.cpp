@@ -10,7 +10,7 @@ namespace snakebot::sim {
 std::unique_ptr<Scene> make_scene(const Config& config) {
   const std::vector<Obstacle> obstacles = start_obstacles(config);
   const SceneConfig scene = scene_config(config);
-  if (config.physics.engine == "mujoco") return std::make_unique<mujoco::MujocoScene>(scene, obstacles);
+  if (config.physics.engine == Engine::Mujoco) return std::make_unique<mujoco::MujocoScene>(scene, obstacles);
   return std::make_unique<ode::OdeScene>(scene, obstacles);
 }
 

@@ -17,7 +17,8 @@ std::vector<Obstacle> settle(const Config& config, const WorldLayout& layout) {
   if (layout.settle_s <= 0) return layout.obstacles;
   // Each engine settles its own boxes: where a pile comes to rest is part of the engine's physics.
   const SceneConfig scene = scene_config(config);
-  if (config.physics.engine == "mujoco") return mujoco::settle_obstacles(scene, layout.obstacles, layout.settle_s);
+  if (config.physics.engine == Engine::Mujoco)
+    return mujoco::settle_obstacles(scene, layout.obstacles, layout.settle_s);
   return ode::settle_obstacles(scene, layout.obstacles, layout.settle_s);
 }
 

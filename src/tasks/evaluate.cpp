@@ -32,15 +32,13 @@ class Tee : public sim::FrameSink {
 
 // The worlds whose obstacles can lift the body or let it fall (docs/WORLDS.md).
 bool launch_judged_on_flat(const Config& config) {
-  const auto& worlds = sim::obstacle_worlds();
-  return config.validity.launch_world == "flat" &&
-         std::find(worlds.begin(), worlds.end(), config.world.name) != worlds.end();
+  return config.validity.launch_world == LaunchWorld::Flat && sim::is_obstacle_world(config.world.name);
 }
 
 // A body with limp damaged joints whose launches count only if its controller causes them
 // (validity.launch_damage = "controller").
 bool launch_judged_by_cause(const Config& config) {
-  return config.validity.launch_damage == "controller" && config.damage.mode == "limp" &&
+  return config.validity.launch_damage == LaunchDamage::Controller && config.damage.mode == DamageMode::Limp &&
          !damaged_joints(config.damage.spec, config.body.segments - 1).empty();
 }
 
@@ -76,7 +74,7 @@ void judge_launch_after(const Config& config, sim::Controller& controller, sim::
     // both with those joints frozen straight (what the limp joint does, removed) and with them working (what
     // it commands them to do, restored).
     Config frozen = config;
-    frozen.damage.mode = "frozen";
+    frozen.damage.mode = DamageMode::Frozen;
     judged_by(result, sim::run_trial(frozen, controller, nullptr, judge_options), "frozen");
     if (result.valid) {
       Config healthy = config;
@@ -86,7 +84,7 @@ void judge_launch_after(const Config& config, sim::Controller& controller, sim::
   }
   if (on_flat && result.valid) {
     Config flat = config;
-    flat.world.name = "flat";
+    flat.world.name = WorldKind::Flat;
     judged_by(result, run_judged(flat, controller, nullptr, judge_options), "flat");
   }
 }
@@ -126,7 +124,7 @@ gp::Score confirmed(const Config& config, sim::Controller& controller, gp::Score
   if (!confirmation_pending(config, result)) return result;
   Config finer = config;
   finer.physics.substeps *= config.fitness.confirm_finer;
-  if (config.fitness.confirm_engine == "other") finer.physics.engine = other_engine(config.physics.engine);
+  if (config.fitness.confirm_engine == ConfirmEngine::Other) finer.physics.engine = other_engine(config.physics.engine);
   const gp::Score confirm = run_and_score(finer, controller, nullptr, {});
   result.extra["fitness_first"] = result.fitness;
   result.extra["fitness_confirm"] = confirm.fitness;

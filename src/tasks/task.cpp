@@ -29,25 +29,25 @@ sim::Vec3 Task::measured_displacement(const sim::TrialResult& r) const {
 }
 
 std::unique_ptr<Task> make_task(const Config& config) {
-  const std::string& name = config.fitness.task;
-  if (name == "any") return std::make_unique<AnyDirection>(config);
-  if (name == "forward") return std::make_unique<Forward>(config);
-  if (name == "tunnel") return std::make_unique<Tunnel>(config);
-  if (name == "head") return std::make_unique<HeadElevation>(config);
-  // The config loader admits only the names above.
-  throw std::logic_error("make_task: unknown task " + name);
+  switch (config.fitness.task) {
+    case TaskKind::Any: return std::make_unique<AnyDirection>(config);
+    case TaskKind::Forward: return std::make_unique<Forward>(config);
+    case TaskKind::Tunnel: return std::make_unique<Tunnel>(config);
+    case TaskKind::Head: return std::make_unique<HeadElevation>(config);
+  }
+  throw std::logic_error("make_task: a task without a class");
 }
 
 std::string fitness_scope(const Config& config) {
   const auto& f = config.fitness;
   std::string part;
-  if (f.task == "head")
+  if (f.task == TaskKind::Head)
     part = fmt::format("head elevation over the final {:.0f} % of the trial", 100 * f.head_window);
   else if (f.measure_from > 0)
     part = fmt::format("displacement from {:.0f} % of the trial on, scaled to a whole trial", 100 * f.measure_from);
   else
     part = "the whole trial";
-  if (f.confirm_finer > 0 && f.confirm_engine == "other")
+  if (f.confirm_finer > 0 && f.confirm_engine == ConfirmEngine::Other)
     part +=
         fmt::format(", the lower of {} at {} sub-steps and {} at {}", config.physics.engine, config.physics.substeps,
                     other_engine(config.physics.engine), config.physics.substeps * f.confirm_finer);

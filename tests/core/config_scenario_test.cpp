@@ -23,7 +23,7 @@ std::string error_of(const std::vector<std::string>& sets, const std::vector<Fla
 
 TEST(ConfigScenario, DefaultsAreTheSeedsFigures) {
   Config c = load_config();
-  EXPECT_EQ(c.world.name, "flat");
+  EXPECT_EQ(c.world.name, WorldKind::Flat);
   EXPECT_EQ(c.world.box_count, 80);                     // seed 3.2: 80 boxes
   EXPECT_EQ(c.world.rugged_count, 200);                 // 200 obstacles...
   EXPECT_DOUBLE_EQ(c.world.rugged_min_diameters, 0.1);  // ...of 0.1 .. 1 diameter
@@ -31,15 +31,15 @@ TEST(ConfigScenario, DefaultsAreTheSeedsFigures) {
   EXPECT_DOUBLE_EQ(c.world.pen_height_diameters, 1.0);    // walls one diameter high
   EXPECT_DOUBLE_EQ(c.world.tunnel_width_diameters, 3.0);  // seed 3.1: three diameters wide
   EXPECT_EQ(c.damage.spec, "");
-  EXPECT_EQ(c.fitness.task, "any");
+  EXPECT_EQ(c.fitness.task, TaskKind::Any);
   EXPECT_DOUBLE_EQ(c.fitness.head_target_diameters, 3.0);  // seed Fig. 7: ~3 diameters
 }
 
 TEST(ConfigScenario, FlagsSetTheirKeyLiterallyAndNameThemselvesInErrors) {
   Config c =
       load_config({}, {"world.name=pen"}, {{"--world", "world.name", "rugged"}, {"--damage", "damage.spec", "3"}});
-  EXPECT_EQ(c.world.name, "rugged");  // flags come after --set
-  EXPECT_EQ(c.damage.spec, "3");      // a string, though it reads as a number
+  EXPECT_EQ(c.world.name, WorldKind::Rugged);  // flags come after --set
+  EXPECT_EQ(c.damage.spec, "3");               // a string, though it reads as a number
   EXPECT_EQ(error_of({}, {{"--world", "world.name", "bogus"}}),
             "--world bogus: world.name: \"bogus\" is not one of flat, boxes, burial, rugged, pen, tunnel");
   EXPECT_EQ(error_of({}, {{"--task", "fitness.task", "bogus"}}),
@@ -73,7 +73,7 @@ TEST(ConfigScenario, StringsReadBackFromTheDump) {
   std::ofstream(f) << text;
   const Config d = load_config({f.string()});
   EXPECT_EQ(d.damage.spec, "3,7");
-  EXPECT_EQ(d.world.name, "burial");
+  EXPECT_EQ(d.world.name, WorldKind::Burial);
   EXPECT_EQ(d.world.seed, 9);
   EXPECT_EQ(to_toml(d), text);
 }

@@ -48,7 +48,7 @@ TEST(Config, DefaultsAreTheSeedTables) {
   EXPECT_EQ(c.gp.generations, 30);
   EXPECT_EQ(c.gp.stagnation, 16);
   EXPECT_DOUBLE_EQ(c.gp.target_fitness, 100);
-  EXPECT_EQ(c.physics.solver, "exact");
+  EXPECT_EQ(c.physics.solver, OdeSolver::Exact);
   EXPECT_DOUBLE_EQ(c.body.length(), 6.0);
 }
 
@@ -58,7 +58,7 @@ TEST(Config, SetOverridesAndFileOverrides) {
   EXPECT_EQ(c.gp.population, 30);  // --set comes after the file
   EXPECT_EQ(c.physics.substeps, 4);
   EXPECT_DOUBLE_EQ(c.body.segment_mass, 2.0);  // an integer is accepted for a real value
-  EXPECT_EQ(c.physics.solver, "quick");
+  EXPECT_EQ(c.physics.solver, OdeSolver::Quick);
 }
 
 TEST(Config, UnknownKeysAreErrors) {
@@ -212,12 +212,13 @@ TEST(Config, EmbeddedDefaultsDefineExactlyTheFields) {
 }
 
 TEST(Config, TheLocalSearchMethodIsTheGaussianSearchUnlessANamedNloptOne) {
-  EXPECT_EQ(load_config().gp.local_search_method, "gaussian");
-  EXPECT_EQ(load_config({}, {"gp.local_search_method=\"bobyqa\""}).gp.local_search_method, "bobyqa");
-  EXPECT_EQ(load_config({}, {"gp.local_search_method=\"crs2\""}).gp.local_search_method, "crs2");
+  EXPECT_EQ(load_config().gp.local_search_method, LocalSearchMethod::Gaussian);
+  EXPECT_EQ(load_config({}, {"gp.local_search_method=\"bobyqa\""}).gp.local_search_method, LocalSearchMethod::Bobyqa);
+  EXPECT_EQ(load_config({}, {"gp.local_search_method=\"crs2\""}).gp.local_search_method, LocalSearchMethod::Crs2);
   EXPECT_THROW(load_config({}, {"gp.local_search_method=\"cmaes\""}), UserError);
-  EXPECT_EQ(load_config().gp.local_search_constants, "each");
-  EXPECT_EQ(load_config({}, {"gp.local_search_constants=\"distinct\""}).gp.local_search_constants, "distinct");
+  EXPECT_EQ(load_config().gp.local_search_constants, LocalSearchConstants::Each);
+  EXPECT_EQ(load_config({}, {"gp.local_search_constants=\"distinct\""}).gp.local_search_constants,
+            LocalSearchConstants::Distinct);
   EXPECT_THROW(load_config({}, {"gp.local_search_constants=\"tied\""}), UserError);
 }
 

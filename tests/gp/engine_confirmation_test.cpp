@@ -137,7 +137,7 @@ TEST(GpConfirmation, ABatchRunnerRunsEveryTrialAndChangesNothing) {
   gp.generations = 3;
   gp.stagnation = 1000;
   gp.local_search_every = 1;  // NLopt's search: one job at a time
-  gp.local_search_method = "subplex";
+  gp.local_search_method = LocalSearchMethod::Subplex;
   gp.local_search_trials = 5;
   for (const double top : {1.0, 0.2}) {  // first+confirm jobs; confirming rounds
     FakeScoring own, farmed;

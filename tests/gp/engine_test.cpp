@@ -289,7 +289,7 @@ TEST(GpEngine, LocalSearchTunesTheBestGenomesConstantsAndCountsItsTrials) {
 
 TEST(GpEngine, AnNloptLocalSearchClimbsFromTheBestGenomesConstantsOnOneStreamOfDraws) {
   ConstantLandscape landscape(4);
-  for (const std::string method : {"subplex", "bobyqa"}) {
+  for (const LocalSearchMethod method : {LocalSearchMethod::Subplex, LocalSearchMethod::Bobyqa}) {
     GpParams gp = landscape.gp;
     gp.local_search_every = 2;
     gp.local_search_trials = 15;
@@ -319,7 +319,7 @@ TEST(GpEngine, ANloptSearchOnAnUnchangedBestRetracesItselfUnlessItsStepShrinks) 
   gp.generations = 6;
   gp.local_search_every = 2;
   gp.local_search_trials = 10;
-  gp.local_search_method = "subplex";
+  gp.local_search_method = LocalSearchMethod::Subplex;
   Genome seed;
   seed.h.nodes = {Node{Op::Mul}, Node{Op::Const, 0.5}, Node{Op::Time}};
   seed.v.nodes = {Node{Op::Mul}, Node{Op::Const, 1.5}, Node{Op::Adf}};
@@ -373,7 +373,7 @@ TEST(GpEngine, ACrs2SearchLeavesTheLocalHillOfTheBestGenomesConstantsOnOneStream
   gp.generations = 3;
   gp.local_search_every = 1;
   gp.local_search_trials = 40;
-  const auto run = [&](const std::string& method, int threads) {
+  const auto run = [&](LocalSearchMethod method, int threads) {
     gp.local_search_method = method;
     RunState state = new_run(gp, {seed});
     Engine engine(gp, two_hills, threads);
@@ -381,7 +381,7 @@ TEST(GpEngine, ACrs2SearchLeavesTheLocalHillOfTheBestGenomesConstantsOnOneStream
         state, [](const RunState&, std::span<const Individual>) {}, [] { return false; }));
     return state;
   };
-  const RunState local = run("subplex", 1), global = run("crs2", 1);
+  const RunState local = run(LocalSearchMethod::Subplex, 1), global = run(LocalSearchMethod::Crs2, 1);
   EXPECT_LE(local.best->result.fitness, 50.0);
   EXPECT_GT(global.best->result.fitness, 95.0);
   EXPECT_GT(global.best->genome.h.nodes[1].value, 1.5);
@@ -389,7 +389,7 @@ TEST(GpEngine, ACrs2SearchLeavesTheLocalHillOfTheBestGenomesConstantsOnOneStream
   // the best has not changed.
   for (const GenerationStats& row : global.history) EXPECT_GT(row.cache_hits + row.evaluations, gp.population);
   // Its seeds come from the run's one stream on the main thread: the same run on two threads.
-  const RunState two = run("crs2", 2);
+  const RunState two = run(LocalSearchMethod::Crs2, 2);
   EXPECT_EQ(two.population, global.population);
   EXPECT_EQ(two.rng, global.rng);
   EXPECT_EQ(two.history.size(), global.history.size());
@@ -416,9 +416,9 @@ TEST(GpEngine, ASearchOnDistinctConstantsMovesEqualOnesAsOne) {
   gp.local_search_every = 1;
   gp.local_search_trials = 40;
   gp.constant_sigma = 0.2;
-  for (const std::string method : {"subplex", "crs2"}) {
+  for (const LocalSearchMethod method : {LocalSearchMethod::Subplex, LocalSearchMethod::Crs2}) {
     gp.local_search_method = method;
-    const auto best = [&](const std::string& constants) {
+    const auto best = [&](LocalSearchConstants constants) {
       gp.local_search_constants = constants;
       RunState state = new_run(gp, {seed});
       Engine engine(gp, landscape, 1);
@@ -426,7 +426,7 @@ TEST(GpEngine, ASearchOnDistinctConstantsMovesEqualOnesAsOne) {
           state, [](const RunState&, std::span<const Individual>) {}, [] { return false; }));
       return state.best->genome;
     };
-    const Genome each = best("each"), distinct = best("distinct");
+    const Genome each = best(LocalSearchConstants::Each), distinct = best(LocalSearchConstants::Distinct);
     EXPECT_NE(each.h.nodes[1].value, each.v.nodes[1].value) << method;
     EXPECT_EQ(distinct.h.nodes[1].value, distinct.v.nodes[1].value) << method;
     EXPECT_NE(distinct.h.nodes[1].value, 0.3) << method;  // it moved, as one

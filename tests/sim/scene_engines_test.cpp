@@ -234,7 +234,8 @@ TEST(MujocoWorlds, EveryWorldBuildsFromItsLayout) {
 // The physical criteria of docs/MODEL.md "MuJoCo" (the calibration), measured in both engines. Each prints
 // its figures: `ctest -R EngineCriteria -V`.
 std::unique_ptr<sim::Scene> scene_of(const Config& c, const std::vector<sim::Obstacle>& obstacles) {
-  if (c.physics.engine == "mujoco") return std::make_unique<sim::mujoco::MujocoScene>(sim::scene_config(c), obstacles);
+  if (c.physics.engine == Engine::Mujoco)
+    return std::make_unique<sim::mujoco::MujocoScene>(sim::scene_config(c), obstacles);
   return std::make_unique<sim::ode::OdeScene>(sim::scene_config(c), obstacles);
 }
 

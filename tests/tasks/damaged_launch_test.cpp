@@ -84,12 +84,12 @@ TEST(DamagedLaunch, HopsThatTheLimpJointsCauseAreNotALaunch) {
   const gp::Score as_today = tasks::scored_trial(config, g);
   EXPECT_FALSE(as_today.trial.valid);
   EXPECT_EQ(as_today.trial.flags, std::vector<std::string>{"launch"});
-  config.validity.launch_damage = "controller";
+  config.validity.launch_damage = LaunchDamage::Controller;
   const gp::Score forgiven = tasks::scored_trial(config, g);
   EXPECT_TRUE(forgiven.trial.valid);
   EXPECT_GT(forgiven.trial.max_airborne_s, config.validity.max_airborne_s);  // it did fly, and was judged
   EXPECT_GT(forgiven.fitness, 50.0);
-  config.damage.mode = "frozen";
+  config.damage.mode = DamageMode::Frozen;
   const sim::TrialResult frozen = tasks::scored_trial(config, g).trial;
   EXPECT_TRUE(frozen.valid);
   EXPECT_LE(frozen.max_airborne_s, config.validity.max_airborne_s);

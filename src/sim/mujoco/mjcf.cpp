@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <numbers>
 
 #include "sim/joint_stops.h"
@@ -23,15 +24,20 @@ std::string solimp(const MujocoParams& p) {
   return fmt::format("{} {} {} 0.5 2", p.solimp_dmin, p.solimp_dmax, p.solimp_width);
 }
 
+// MJCF's spellings of the mujoco section's integrators and solvers (MuJoCo's XML reference), which are not
+// ours; its cones are spelled as ours.
+constexpr auto kMjcfIntegrators = std::to_array<ChoiceName<MujocoIntegrator>>(
+    {{MujocoIntegrator::Euler, "Euler"}, {MujocoIntegrator::Implicit, "implicit"}, {MujocoIntegrator::Rk4, "RK4"}});
+constexpr auto kMjcfSolvers = std::to_array<ChoiceName<MujocoSolver>>(
+    {{MujocoSolver::Newton, "Newton"}, {MujocoSolver::Cg, "CG"}, {MujocoSolver::Pgs, "PGS"}});
+
 std::string option(const SceneConfig& c, const MjcfOptions& o) {
   const auto& p = c.mujoco;
-  const char* integrator = p.integrator == "implicit" ? "implicit" : p.integrator == "rk4" ? "RK4" : "Euler";
-  const char* solver = p.solver == "cg" ? "CG" : p.solver == "pgs" ? "PGS" : "Newton";
   return fmt::format(
       "  <option timestep=\"{}\" gravity=\"0 0 {}\" integrator=\"{}\" solver=\"{}\" iterations=\"{}\" "
       "tolerance=\"{}\" cone=\"{}\" impratio=\"{}\"/>\n",
-      num(o.timestep), num(-c.physics.gravity), integrator, solver, p.iterations, num(p.tolerance), p.cone,
-      num(p.impratio));
+      num(o.timestep), num(-c.physics.gravity), name_in(kMjcfIntegrators, p.integrator),
+      name_in(kMjcfSolvers, p.solver), p.iterations, num(p.tolerance), p.cone, num(p.impratio));
 }
 
 // Buffers sized for every contact the scene can have, so that MuJoCo never drops one (it would warn, and
@@ -67,7 +73,7 @@ bool damaged(const MjcfOptions& o, int joint) {
 // mujoco.servo = "constraint": a powered hinge's servo is a dry-friction constraint row bounded by max_force,
 // whose target velocity the scene sets at every step (MujocoScene::apply_servo). A damaged joint has none.
 std::string servo_constraint(const SceneConfig& c, const MjcfOptions& o, int joint) {
-  if (c.mujoco.servo != "constraint" || damaged(o, joint)) return "";
+  if (c.mujoco.servo != MujocoServo::Constraint || damaged(o, joint)) return "";
   return fmt::format(" frictionloss=\"{}\" solreffriction=\"{}\" solimpfriction=\"{}\"", num(c.actuator.max_force),
                      solref(c.mujoco.servo_timeconst, 1.0), solimp(c.mujoco));
 }
@@ -125,9 +131,9 @@ std::string snake_mjcf(const SceneConfig& c, const std::vector<Obstacle>& obstac
   x += "  </worldbody>\n";
   if (!o.held) {
     // A damaged joint has no actuators at all: nothing drives it, nothing damps it.
-    const char* kind = p.servo == "actuator" ? "velocity" : "motor";
+    const char* kind = p.servo == MujocoServo::Actuator ? "velocity" : "motor";
     x += "  <actuator>\n";
-    for (int j = 0; j + 1 < b.segments && p.servo != "constraint"; ++j)
+    for (int j = 0; j + 1 < b.segments && p.servo != MujocoServo::Constraint; ++j)
       if (!damaged(o, j))
         x += fmt::format("    <{1} name=\"ah{0}\" joint=\"h{0}\"/>\n    <{1} name=\"av{0}\" joint=\"v{0}\"/>\n", j,
                          kind);

@@ -50,7 +50,7 @@ MujocoScene::MujocoScene(const SceneConfig& config, const std::vector<Obstacle>&
   MjcfOptions options;
   options.timestep = mujoco_step_seconds(config);
   options.damaged = damaged;
-  if (config.damage.mode == "frozen") options.frozen = damaged;
+  if (config.damage.mode == DamageMode::Frozen) options.frozen = damaged;
   model_ = compiled_model(snake_mjcf(config, obstacles, options));
   data_ = make_data(*model_);
   const mjModel& m = *model_;
@@ -69,12 +69,12 @@ MujocoScene::MujocoScene(const SceneConfig& config, const std::vector<Obstacle>&
   for (int j : damaged) powered_[j] = 0;
   for (int j = 0; j < joints; ++j)
     for (const char* axis : {"h", "v"})
-      actuator_.push_back(powered_[j] && config.mujoco.servo != "constraint"
+      actuator_.push_back(powered_[j] && config.mujoco.servo != MujocoServo::Constraint
                               ? id_of(m, mjOBJ_ACTUATOR, fmt::format("a{}{}", axis, j))
                               : -1);
   command_.assign(2 * joints, 0.0);
-  velocity_actuators_ = config.mujoco.servo == "actuator";
-  constraint_servo_ = config.mujoco.servo == "constraint";
+  velocity_actuators_ = config.mujoco.servo == MujocoServo::Actuator;
+  constraint_servo_ = config.mujoco.servo == MujocoServo::Constraint;
   command_of_dof_.assign(m.nv, -1);
   for (std::size_t k = 0; k < dof_.size(); ++k)
     if (powered_[k / 2]) command_of_dof_[dof_[k]] = static_cast<int>(k);

@@ -9,7 +9,7 @@ namespace snakebot::sim::ode {
 OdeScene::OdeScene(const SceneConfig& config, const std::vector<Obstacle>& obstacles)
     : world_(config.physics, config.contact, config.body.radius), body_(world_, config.body, config.actuator) {
   for (int j : damaged_joints(config.damage.spec, body_.joints())) {
-    if (config.damage.mode == "frozen")
+    if (config.damage.mode == DamageMode::Frozen)
       body_.freeze_joint(j);
     else
       body_.disable_joint(j);

@@ -22,7 +22,7 @@ constexpr int kSleepSteps = 20;
 World::World(const PhysicsParams& physics, const ContactParams& contact, double radius)
     : contact_(contact),
       rolling_rho_(contact.rolling_resistance * radius),
-      quick_(physics.solver == "quick"),
+      quick_(physics.solver == OdeSolver::Quick),
       scratch_(contact.max_contacts) {
   ensure_ode_ready();
   world_ = dWorldCreate();

@@ -1,7 +1,6 @@
 #pragma once
 // The worlds of seed Section 3 (docs/WORLDS.md): the obstacles around the body's rest pose, built from
 // config.world. The same config (including world.seed) builds the same list, box for box.
-#include <string>
 #include <vector>
 
 #include "core/config.h"
@@ -18,9 +17,10 @@ struct WorldLayout {
 
 // The obstacle worlds of seed Section 3.2 (Figs. 8-11), in the paper's order: where robustness is measured
 // and where the launch rule is judged on flat ground (tasks/evaluate.h). The one list of them.
-const std::vector<std::string>& obstacle_worlds();
+const std::vector<WorldKind>& obstacle_worlds();
+bool is_obstacle_world(WorldKind world);
 
-// Dispatches on config.world.name; "flat" is the ground alone.
+// Dispatches on config.world.name; WorldKind::Flat is the ground alone.
 WorldLayout build_world_layout(const Config& config);
 
 }  // namespace snakebot::sim

@@ -39,7 +39,7 @@ WorldLayout rugged(const Config& config) {
   const double half = w.rugged_half_extent_bodies * config.body.length();
   WorldRng rng(w.seed);
   WorldLayout layout;
-  const bool dynamic = w.rugged_obstacles == "dynamic";
+  const bool dynamic = w.rugged_obstacles == RuggedObstacles::Dynamic;
   const double box_edge = w.box_size_diameters * d, box_density = w.box_mass / (box_edge * box_edge * box_edge);
   // Far more attempts than the square's free area could ever need, so a misconfiguration is an error, not a hang.
   for (long attempts = 0; static_cast<int>(layout.obstacles.size()) < w.rugged_count; ++attempts) {
