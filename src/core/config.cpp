@@ -350,7 +350,8 @@ void check_consistency(const Config& c, const Sources& sources) {
   if (c.physics.engine == Engine::Mujoco || c.fitness.confirm_engine == ConfirmEngine::Other) {
     // The MuJoCo step of the trials MuJoCo runs: the first ones, or the confirming ones at
     // confirm_finer x the sub-steps.
-    const double step = mujoco_step_seconds(c) / (c.physics.engine == Engine::Mujoco ? 1 : c.fitness.confirm_finer);
+    const double step = mujoco_step_seconds(c.mujoco, physics_step_seconds(c)) /
+                        (c.physics.engine == Engine::Mujoco ? 1 : c.fitness.confirm_finer);
     const std::pair<const char*, double> constants[] = {{"mujoco.contact_timeconst", c.mujoco.contact_timeconst},
                                                         {"mujoco.limit_timeconst", c.mujoco.limit_timeconst},
                                                         {"mujoco.servo_timeconst", c.mujoco.servo_timeconst}};
@@ -504,6 +505,10 @@ std::string to_toml(const Config& config) {
 
 Engine other_engine(Engine engine) { return engine == Engine::Ode ? Engine::Mujoco : Engine::Ode; }
 
-double mujoco_step_seconds(const Config& c) { return c.trial.control_dt() / c.physics.substeps / c.mujoco.inner_steps; }
+double physics_step_seconds(const Config& c) { return c.trial.control_dt() / c.physics.substeps; }
+
+double mujoco_step_seconds(const MujocoParams& mujoco, double physics_step) {
+  return physics_step / mujoco.inner_steps;
+}
 
 }  // namespace snakebot

@@ -185,8 +185,13 @@ struct Config {
 // Engine::Mujoco for Engine::Ode and the reverse (fitness.confirm_engine = "other", experiment transfer).
 Engine other_engine(Engine engine);
 
-// The MuJoCo step (s): one physics sub-step divided by mujoco.inner_steps.
-double mujoco_step_seconds(const Config& config);
+// The physics step (s): one control step (1 / trial.control_hz) divided into physics.substeps. Both engines
+// step at it (sim::SceneConfig::dt), the launch rule counts its airborne time in it, and the config checks
+// MuJoCo's time constants against it; this is the one place it is computed.
+double physics_step_seconds(const Config& config);
+
+// The MuJoCo step (s): one physics step divided by mujoco.inner_steps (MuJoCo compiles it into its model).
+double mujoco_step_seconds(const MujocoParams& mujoco, double physics_step);
 
 // A string value given by a flag of its own (e.g. `--world boxes` for world.name): taken literally, and
 // named by the flag in error messages.

@@ -1,8 +1,8 @@
 #pragma once
 // Everything a trial runs in, ready at t = 0, in the engine of physics.engine: the world with the
-// obstacles of config.world at their start poses (docs/WORLDS.md; dynamic boxes already settled,
+// obstacles of the world section at their start poses (docs/WORLDS.md; dynamic boxes already settled,
 // sim/settle.h) and the body of seed Table 2 in its rest pose (sim/rest_pose.h) with the joints of
-// config.damage disabled. The trial (sim/trial.cpp) reads and drives the body only through this interface,
+// the damage section disabled. The trial (sim/trial.cpp) reads and drives the body only through this interface,
 // so nothing above it knows which engine runs: ODE (sim/ode/, the reference) or MuJoCo (sim/mujoco/).
 #include <memory>
 #include <vector>
@@ -10,6 +10,7 @@
 #include "core/config.h"
 #include "sim/obstacle.h"
 #include "sim/physics_failure.h"
+#include "sim/scene_config.h"
 
 namespace snakebot::sim {
 
@@ -53,10 +54,9 @@ class Scene {
   virtual std::vector<ObstaclePose> dynamic_poses() const = 0;
 };
 
-// Builds the scene of `config` in its engine: the obstacles of config.world at their start (sim/settle.h), the
-// rest from scene_config(config) (sim/scene_config.h), all an engine's scene gets. It takes the Config
-// because the world's layout and the cache of settled boxes read it. Settling the boxes of a world steps the
-// physics, so this can throw PhysicsFailure too.
-std::unique_ptr<Scene> make_scene(const Config& config);
+// Builds the scene in the engine of scene.physics: the obstacles of `world` at their start (sim/settle.h),
+// the rest from `scene`, all an engine's scene gets. Settling the boxes of a world steps the physics, so this
+// can throw PhysicsFailure too.
+std::unique_ptr<Scene> make_scene(const WorldParams& world, const SceneConfig& scene);
 
 }  // namespace snakebot::sim

@@ -2,7 +2,7 @@
 // What a scene (sim/scene.h) is built from, in either engine: the body, its actuators, the contact model,
 // the engine's settings and the damage, and the physics step it will be stepped at. Nothing of the
 // world's layout (the obstacles come built and settled, sim/settle.h) or of the trial (its length, servo
-// and validity rules, sim/trial.cpp). The engines' parts take less still: ode::World the physics and
+// and validity rules, sim/trial_config.h). The engines' parts take less still: ode::World the physics and
 // contact sections, ode::SnakeBody the body and actuator ones.
 #include "core/config.h"
 
@@ -15,7 +15,7 @@ struct SceneConfig {
   PhysicsParams physics;
   MujocoParams mujoco;
   DamageParams damage;
-  double dt = 0;  // s per physics step: trial.control_dt() / physics.substeps (MuJoCo compiles it into its model)
+  double dt = 0;  // s per physics step: physics_step_seconds (core/config.h); MuJoCo compiles it into its model
 };
 
 inline SceneConfig scene_config(const Config& config) {
@@ -25,11 +25,7 @@ inline SceneConfig scene_config(const Config& config) {
           config.physics,
           config.mujoco,
           config.damage,
-          config.trial.control_dt() / config.physics.substeps};
+          physics_step_seconds(config)};
 }
-
-// The MuJoCo step (s) of the scene: its physics step divided by mujoco.inner_steps, the value of
-// mujoco_step_seconds(Config) (core/config.h) for the config it came from.
-inline double mujoco_step_seconds(const SceneConfig& config) { return config.dt / config.mujoco.inner_steps; }
 
 }  // namespace snakebot::sim

@@ -66,16 +66,18 @@ int airborne_substeps_allowed(double max_airborne_s, double dt) {
   return steps >= std::numeric_limits<int>::max() ? std::numeric_limits<int>::max() : static_cast<int>(steps);
 }
 
-bool exceeds_launch_bounds(const Config& config, const TrialResult& r) {
-  const double dt = config.trial.control_dt() / config.physics.substeps;
+bool exceeds_launch_bounds(const TrialConfig& config, const TrialResult& r) {
+  const double dt = config.scene.dt;
   // max_airborne_s is a whole number of sub-steps times dt: compared in sub-steps, as the trial does.
   const long long airborne = std::llround(r.max_airborne_s / dt);
   return airborne > airborne_substeps_allowed(config.validity.max_airborne_s, dt) ||
-         r.max_com_rise > config.validity.max_com_rise_diameters * 2 * config.body.radius;
+         r.max_com_rise > config.validity.max_com_rise_diameters * 2 * config.scene.body.radius;
 }
 
 struct TrialStepper::State {
-  Config config;
+  explicit State(const TrialConfig& trial) : config(trial) {}
+
+  TrialConfig config;
   FrameSink* sink = nullptr;
   TrialOptions options;
   std::unique_ptr<Scene> scene;  // null: building it failed (the trial is over, "nonfinite")
@@ -111,8 +113,8 @@ struct TrialStepper::State {
 
   void run_substeps() {
     Scene& body = *scene;
-    const double gain = config.actuator.gain, max_speed = config.actuator.max_speed;
-    for (int s = 0; s < config.physics.substeps && !decided(); ++s) {
+    const double gain = config.scene.actuator.gain, max_speed = config.scene.actuator.max_speed;
+    for (int s = 0; s < config.scene.physics.substeps && !decided(); ++s) {
       // The servo (velocity proportional to the angle error, Fig. 2 lines 21-24) runs at the physics
       // rate, as a real servo's inner loop would; its torque is bounded by max_force.
       for (int j = 0; j < joints; ++j) {
@@ -138,25 +140,24 @@ struct TrialStepper::State {
   }
 };
 
-TrialStepper::TrialStepper(const Config& config, FrameSink* sink, TrialOptions options)
-    : state_(std::make_unique<State>()) {
+TrialStepper::TrialStepper(const TrialConfig& config, FrameSink* sink, TrialOptions options)
+    : state_(std::make_unique<State>(config)) {
   State& s = *state_;
-  s.config = config;
   s.sink = sink;
   s.options = options;
   try {
-    s.scene = make_scene(config);  // settling boxes steps the physics too
+    s.scene = make_scene(config.world, config.scene);  // settling boxes steps the physics too
   } catch (const PhysicsFailure&) {
     s.fail("nonfinite");
     return;
   }
   const Scene& scene = *s.scene;
   s.joints = scene.joints();
-  s.stop = stop_radians(config.actuator);
-  s.dt = config.trial.control_dt() / config.physics.substeps;
+  s.stop = stop_radians(config.scene.actuator);
+  s.dt = config.scene.dt;
   // Launch (docs/MODEL.md "Validity"): no segment supported for longer than max_airborne_s, or the centre
   // of mass risen above its start by more than max_com_rise.
-  s.max_rise = config.validity.max_com_rise_diameters * 2 * config.body.radius;
+  s.max_rise = config.validity.max_com_rise_diameters * 2 * config.scene.body.radius;
   s.airborne_allowed = airborne_substeps_allowed(config.validity.max_airborne_s, s.dt);
   s.want_h.assign(s.joints, 0);
   s.want_v.assign(s.joints, 0);
@@ -223,7 +224,7 @@ TrialResult TrialStepper::result() const {
   return result;
 }
 
-TrialResult run_trial(const Config& config, Controller& controller, FrameSink* sink, TrialOptions options) {
+TrialResult run_trial(const TrialConfig& config, Controller& controller, FrameSink* sink, TrialOptions options) {
   TrialStepper trial(config, sink, options);
   std::vector<double> want_h(trial.joints()), want_v(trial.joints());
   while (!trial.done()) {

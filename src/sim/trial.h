@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "core/config.h"
 #include "sim/controller.h"
 #include "sim/obstacle.h"
+#include "sim/trial_config.h"
 
 namespace snakebot::sim {
 
@@ -75,7 +75,7 @@ int airborne_substeps_allowed(double max_airborne_s, double dt);
 // Whether a trial's measured flights or rise exceed the launch rule's bounds, whether or not the trial
 // judged them (TrialOptions::judge_launch): for the callers that judge a launch by a trial of their own
 // (tasks/evaluate.h).
-bool exceeds_launch_bounds(const Config& config, const TrialResult& r);
+bool exceeds_launch_bounds(const TrialConfig& config, const TrialResult& r);
 
 class Scene;
 
@@ -86,7 +86,7 @@ class TrialStepper {
  public:
   // Builds the scene (settling a world's boxes) and shows the sink the obstacles and frame 0. A scene whose
   // physics failed while settling leaves the trial done at once, invalid ("nonfinite").
-  TrialStepper(const Config& config, FrameSink* sink = nullptr, TrialOptions options = {});
+  TrialStepper(const TrialConfig& config, FrameSink* sink = nullptr, TrialOptions options = {});
   ~TrialStepper();
   TrialStepper(const TrialStepper&) = delete;
   TrialStepper& operator=(const TrialStepper&) = delete;
@@ -109,11 +109,10 @@ class TrialStepper {
   std::unique_ptr<State> state_;
 };
 
-// The trial of `config`. It takes the Config because it reads every section of the simulator's: the
-// scene's (world, body, actuator, contact, physics, mujoco, damage) and trial and validity, all but those of
-// the layers above (genome, fitness, gp); a struct of them would be the Config less three sections, built
-// by every caller. Beneath it each part gets only its own (sim/scene_config.h, sim/ode/world.h).
-TrialResult run_trial(const Config& config, Controller& controller, FrameSink* sink = nullptr,
+// The trial of `config` (a Config converts: sim/trial_config.h). Beneath it each part gets only its own: the
+// world's layout its section and the body (sim/worlds/layout.h), the engines the SceneConfig
+// (sim/scene_config.h), ode::World its physics and contact sections.
+TrialResult run_trial(const TrialConfig& config, Controller& controller, FrameSink* sink = nullptr,
                       TrialOptions options = {});
 
 }  // namespace snakebot::sim

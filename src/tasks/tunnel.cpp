@@ -8,7 +8,7 @@ Tunnel::Tunnel(const Config& config)
     : Task(config),
       body_length_(config.body.length()),
       control_dt_(config.trial.control_dt()),
-      tunnel_(sim::worlds::tunnel_geometry(config)) {}
+      tunnel_(sim::worlds::tunnel_geometry(config.world, config.body)) {}
 
 gp::Score Tunnel::score(const sim::TrialResult& trial) const {
   gp::Score r{trial, per_two_body_lengths(body_length_, std::abs(measured_displacement(trial)[1])), {}};

@@ -42,7 +42,7 @@ TEST(Damage, BadSpecsAreUserErrors) {
 
 TEST(Damage, DamagedJointsHaveTheirMotorsOff) {
   Config c = load_config({}, {"damage.spec=\"2,9\""});
-  sim::ode::OdeScene scene(sim::scene_config(c), sim::start_obstacles(c));
+  sim::ode::OdeScene scene(sim::scene_config(c), sim::start_obstacles(c.world, sim::scene_config(c)));
   for (int j = 0; j < scene.body().joints(); ++j) EXPECT_EQ(scene.body().joint_powered(j), j != 2 && j != 9) << j;
 }
 
@@ -66,7 +66,7 @@ TEST(Damage, AFrozenJointHoldsStraightWhateverIsCommanded) {
   test::LiftHead lift;
   HeadHeight frozen;
   const Config c = load_config({}, {"trial.steps=40", "damage.spec=13", "damage.mode=frozen"});
-  sim::ode::OdeScene scene(sim::scene_config(c), sim::start_obstacles(c));
+  sim::ode::OdeScene scene(sim::scene_config(c), sim::start_obstacles(c.world, sim::scene_config(c)));
   EXPECT_FALSE(scene.body().joint_powered(13));
   EXPECT_TRUE(scene.body().joint_powered(12));
   tasks::scored_trial(c, lift, &frozen);

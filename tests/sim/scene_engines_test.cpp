@@ -46,9 +46,9 @@ void run(sim::Scene& s, const Config& c, double seconds) {
 }
 
 TEST(MujocoBody, RestsWhereOdesBodyRestsWithItsMassesAndStops) {
-  const Config c = engine("mujoco");
-  auto mj = sim::make_scene(c);
-  auto ode = sim::make_scene(engine("ode"));
+  const Config c = engine("mujoco"), in_ode = engine("ode");
+  auto mj = sim::make_scene(c.world, sim::scene_config(c));
+  auto ode = sim::make_scene(in_ode.world, sim::scene_config(in_ode));
   ASSERT_EQ(mj->segments(), 15);
   for (int i = 0; i < mj->segments(); ++i) {
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(mj->position(i)[k], ode->position(i)[k], 1e-12) << i;
@@ -108,7 +108,7 @@ TEST(MujocoBody, AnglesHaveOdesSigns) {
 
 TEST(MujocoBody, TheExplicitServoIsTwoTorqueLimitedMotorsPerJoint) {
   const Config c = engine("mujoco", {"mujoco.servo=\"explicit\""});
-  auto mj = sim::make_scene(c);
+  auto mj = sim::make_scene(c.world, sim::scene_config(c));
   const mjModel& m = dynamic_cast<sim::mujoco::MujocoScene&>(*mj).model();
   EXPECT_EQ(m.nu, 28);
   for (int a = 0; a < m.nu; ++a) {
@@ -124,7 +124,7 @@ TEST(MujocoBody, TheExplicitServoIsTwoTorqueLimitedMotorsPerJoint) {
 TEST(MujocoBody, TheConstraintServoReachesTheCommandedVelocityInOneSubStep) {
   for (const char* name : {"ode", "mujoco"}) {
     const Config c = engine(name);
-    auto s = sim::make_scene(c);
+    auto s = sim::make_scene(c.world, sim::scene_config(c));
     const double dt = c.trial.control_dt() / c.physics.substeps;
     for (int j = 0; j < s->joints(); ++j) s->set_velocity(j, 0, 0);
     s->set_velocity(13, -1.0, 0);  // lift the head at 1 rad/s: its weight needs 3.9 N*m of the 12
@@ -140,7 +140,7 @@ TEST(MujocoBody, TheConstraintServoReachesTheCommandedVelocityInOneSubStep) {
 TEST(MujocoBody, AJointStopsAtTheSeedsFiftyDegrees) {
   for (const char* name : {"ode", "mujoco"}) {
     const Config c = engine(name);
-    auto s = sim::make_scene(c);
+    auto s = sim::make_scene(c.world, sim::scene_config(c));
     const double dt = c.trial.control_dt() / c.physics.substeps;
     for (int i = 0; i < 100; ++i) {  // 1 s: the head driven hard up and sideways, against both stops
       for (int j = 0; j < s->joints(); ++j) s->set_velocity(j, 0, 0);
@@ -160,7 +160,7 @@ TEST(MujocoBody, ADamagedJointExertsNoTorqueAndHangsUnderGravity) {
   sim::run_trial(broken, lift, &damaged);
   EXPECT_GT(healthy.last.position.back()[2], 0.2 + 0.1);
   EXPECT_NEAR(damaged.last.position.back()[2], 0.2, 2e-3);
-  auto s = sim::make_scene(broken);
+  auto s = sim::make_scene(broken.world, sim::scene_config(broken));
   for (int j = 0; j < s->joints(); ++j) EXPECT_EQ(s->joint_powered(j), j != 13) << j;
   const mjModel& m = dynamic_cast<sim::mujoco::MujocoScene&>(*s).model();
   for (int j = 0; j < m.njnt; ++j)  // no servo constraint on the damaged joint's two hinges, one on all others
@@ -176,7 +176,7 @@ TEST(MujocoBody, AFrozenJointHoldsStraightWhateverIsCommanded) {
   const Config c = engine("mujoco", {"trial.steps=40", "damage.spec=13", "damage.mode=frozen"});
   sim::run_trial(c, lift, &frozen);
   EXPECT_NEAR(frozen.last.position.back()[2], 0.2, 2e-3);
-  auto s = sim::make_scene(c);
+  auto s = sim::make_scene(c.world, sim::scene_config(c));
   EXPECT_FALSE(s->joint_powered(13));
 }
 
@@ -207,8 +207,8 @@ TEST(MujocoWorlds, EveryWorldBuildsFromItsLayout) {
     const std::vector<std::string> small = {std::string("world.name=\"") + world + "\"", "world.box_count=20",
                                             "world.settle_s=0.5"};
     const Config c = engine("mujoco", small);
-    const auto layout = sim::build_world_layout(c).obstacles;
-    auto s = sim::make_scene(c);
+    const auto layout = sim::build_world_layout(c.world, c.body).obstacles;
+    auto s = sim::make_scene(c.world, sim::scene_config(c));
     const auto built = s->obstacles();
     ASSERT_EQ(built.size(), layout.size()) << world;
     for (std::size_t k = 0; k < layout.size(); ++k) {
@@ -240,7 +240,7 @@ std::unique_ptr<sim::Scene> scene_of(const Config& c, const std::vector<sim::Obs
 }
 
 double resting_sink(const Config& c) {
-  auto s = sim::make_scene(c);
+  auto s = sim::make_scene(c.world, sim::scene_config(c));
   run(*s, c, 1.0);
   double worst = 0;
   for (int i = 0; i < s->segments(); ++i) worst = std::max(worst, c.body.radius - s->position(i)[2]);

@@ -21,7 +21,7 @@ constexpr double kEps = 1e-9;
 
 std::vector<Obstacle> built(const std::vector<std::string>& sets) {
   Config c = load_config({}, sets);
-  OdeScene scene(scene_config(c), start_obstacles(c));
+  OdeScene scene(scene_config(c), start_obstacles(c.world, scene_config(c)));
   return scene.world().obstacles();
 }
 
@@ -136,7 +136,7 @@ TEST(WorldLayout, BoxesAreTwoPilesOfDynamicBoxesBesideTheBody) {
 
 TEST(WorldLayout, BuriedBodyStartsUnderBoxesAndWhereItLay) {
   Config c = load_config({}, {"world.name=burial"});
-  OdeScene scene(scene_config(c), start_obstacles(c));
+  OdeScene scene(scene_config(c), start_obstacles(c.world, scene_config(c)));
   auto boxes = scene.world().obstacles();
   ASSERT_EQ(boxes.size(), 80u);
   int over_body = 0;
@@ -156,8 +156,8 @@ TEST(WorldLayout, BuriedBodyStartsUnderBoxesAndWhereItLay) {
 TEST(WorldLayout, TheSameSeedBuildsTheSameWorldAndAnotherSeedAnother) {
   for (const char* world : {"rugged", "boxes", "burial"}) {
     auto layout = [&](int seed) {
-      return build_world_layout(
-          load_config({}, {std::string("world.name=") + world, "world.seed=" + std::to_string(seed)}));
+      const Config c = load_config({}, {std::string("world.name=") + world, "world.seed=" + std::to_string(seed)});
+      return build_world_layout(c.world, c.body);
     };
     EXPECT_EQ(layout(1).obstacles, layout(1).obstacles) << world;
     EXPECT_NE(layout(1).obstacles, layout(2).obstacles) << world;

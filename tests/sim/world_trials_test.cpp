@@ -88,13 +88,13 @@ TEST(WorldTrial, SettlingIsDeterministicInAnyThreadAndIsWhatTrialsStartFrom) {
   // A world of its own (seed 5), so that no earlier test has settled it into the cache.
   const Config c = load_config({}, {"world.name=burial", "world.seed=5", "world.box_count=30"});
   std::vector<sim::Obstacle> a, b;
-  std::thread ta([&] { a = sim::settle_obstacles(c); });
-  std::thread tb([&] { b = sim::settle_obstacles(c); });
+  std::thread ta([&] { a = sim::settle_obstacles(c.world, sim::scene_config(c)); });
+  std::thread tb([&] { b = sim::settle_obstacles(c.world, sim::scene_config(c)); });
   ta.join();
   tb.join();
   EXPECT_EQ(a, b);
-  EXPECT_NE(a, sim::build_world_layout(c).obstacles);  // the boxes did fall into place
-  EXPECT_EQ(sim::start_obstacles(c), a);
+  EXPECT_NE(a, sim::build_world_layout(c.world, c.body).obstacles);  // the boxes did fall into place
+  EXPECT_EQ(sim::start_obstacles(c.world, sim::scene_config(c)), a);
 }
 
 TEST(WorldTrial, ASinkSeesEveryObstacleOnceAndTheBoxesEveryFrame) {

@@ -48,7 +48,7 @@ MujocoScene::MujocoScene(const SceneConfig& config, const std::vector<Obstacle>&
   const int joints = config.body.segments - 1;
   const std::vector<int> damaged = damaged_joints(config.damage.spec, joints);
   MjcfOptions options;
-  options.timestep = mujoco_step_seconds(config);
+  options.timestep = mujoco_step_seconds(config.mujoco, config.dt);
   options.damaged = damaged;
   if (config.damage.mode == DamageMode::Frozen) options.frozen = damaged;
   model_ = compiled_model(snake_mjcf(config, obstacles, options));
@@ -185,7 +185,7 @@ std::vector<ObstaclePose> MujocoScene::dynamic_poses() const {
 std::vector<Obstacle> settle_obstacles(const SceneConfig& config, const std::vector<Obstacle>& obstacles,
                                        double seconds) {
   MjcfOptions options;
-  options.timestep = mujoco_step_seconds(config);
+  options.timestep = mujoco_step_seconds(config.mujoco, config.dt);
   options.held = true;
   const auto model = compiled_model(snake_mjcf(config, obstacles, options));
   DataPtr data = make_data(*model);

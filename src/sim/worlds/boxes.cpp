@@ -7,10 +7,9 @@
 
 namespace snakebot::sim::worlds {
 
-WorldLayout boxes(const Config& config) {
-  const auto& w = config.world;
-  const double d = 2 * config.body.radius, edge = w.box_size_diameters * d;
-  const RestFootprint body = rest_footprint(config.body);
+WorldLayout boxes(const WorldParams& w, const BodyParams& snake) {
+  const double d = 2 * snake.radius, edge = w.box_size_diameters * d;
+  const RestFootprint body = rest_footprint(snake);
   const double half_width = pile_width(w.pile_width_boxes, edge) / 2;
   WorldRng rng(w.seed);
   WorldLayout layout;

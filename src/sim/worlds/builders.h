@@ -4,10 +4,10 @@
 
 namespace snakebot::sim::worlds {
 
-WorldLayout boxes(const Config& config);
-WorldLayout burial(const Config& config);
-WorldLayout rugged(const Config& config);
-WorldLayout pen(const Config& config);
-WorldLayout tunnel(const Config& config);
+WorldLayout boxes(const WorldParams& w, const BodyParams& snake);
+WorldLayout burial(const WorldParams& w, const BodyParams& snake);
+WorldLayout rugged(const WorldParams& w, const BodyParams& snake);
+WorldLayout pen(const WorldParams& w, const BodyParams& snake);
+WorldLayout tunnel(const WorldParams& w, const BodyParams& snake);
 
 }  // namespace snakebot::sim::worlds

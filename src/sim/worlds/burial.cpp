@@ -7,10 +7,9 @@
 
 namespace snakebot::sim::worlds {
 
-WorldLayout burial(const Config& config) {
-  const auto& w = config.world;
-  const double d = 2 * config.body.radius;
-  const RestFootprint body = rest_footprint(config.body);
+WorldLayout burial(const WorldParams& w, const BodyParams& snake) {
+  const double d = 2 * snake.radius;
+  const RestFootprint body = rest_footprint(snake);
   WorldRng rng(w.seed);
   PileSpec pile;
   pile.x_centre = body.com[0];

@@ -16,14 +16,14 @@ bool is_obstacle_world(WorldKind world) {
   return std::find(obstacle_worlds().begin(), obstacle_worlds().end(), world) != obstacle_worlds().end();
 }
 
-WorldLayout build_world_layout(const Config& config) {
-  switch (config.world.name) {
+WorldLayout build_world_layout(const WorldParams& world, const BodyParams& body) {
+  switch (world.name) {
     case WorldKind::Flat: return {};
-    case WorldKind::Boxes: return worlds::boxes(config);
-    case WorldKind::Burial: return worlds::burial(config);
-    case WorldKind::Rugged: return worlds::rugged(config);
-    case WorldKind::Pen: return worlds::pen(config);
-    case WorldKind::Tunnel: return worlds::tunnel(config);
+    case WorldKind::Boxes: return worlds::boxes(world, body);
+    case WorldKind::Burial: return worlds::burial(world, body);
+    case WorldKind::Rugged: return worlds::rugged(world, body);
+    case WorldKind::Pen: return worlds::pen(world, body);
+    case WorldKind::Tunnel: return worlds::tunnel(world, body);
   }
   throw std::logic_error("build_world_layout: a world without a builder");
 }

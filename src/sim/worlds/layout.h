@@ -1,6 +1,7 @@
 #pragma once
-// The worlds of seed Section 3 (docs/WORLDS.md): the obstacles around the body's rest pose, built from
-// config.world. The same config (including world.seed) builds the same list, box for box.
+// The worlds of seed Section 3 (docs/WORLDS.md): the obstacles around the body's rest pose, built from the
+// world section and sized to the body. The same world section (including world.seed) builds the same list,
+// box for box.
 #include <vector>
 
 #include "core/config.h"
@@ -20,7 +21,7 @@ struct WorldLayout {
 const std::vector<WorldKind>& obstacle_worlds();
 bool is_obstacle_world(WorldKind world);
 
-// Dispatches on config.world.name; WorldKind::Flat is the ground alone.
-WorldLayout build_world_layout(const Config& config);
+// Dispatches on world.name; WorldKind::Flat is the ground alone.
+WorldLayout build_world_layout(const WorldParams& world, const BodyParams& body);
 
 }  // namespace snakebot::sim

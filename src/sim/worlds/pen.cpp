@@ -8,11 +8,10 @@
 
 namespace snakebot::sim::worlds {
 
-WorldLayout pen(const Config& config) {
-  const auto& w = config.world;
-  const double d = 2 * config.body.radius;
+WorldLayout pen(const WorldParams& w, const BodyParams& snake) {
+  const double d = 2 * snake.radius;
   const double m = w.pen_margin_diameters * d, t = w.wall_thickness_diameters * d, h = w.pen_height_diameters * d;
-  const RestFootprint b = rest_footprint(config.body);
+  const RestFootprint b = rest_footprint(snake);
   const double x0 = b.x_min - m, x1 = b.x_max + m, y0 = b.y_min - m, y1 = b.y_max + m;  // the clear inside
   WorldLayout layout;
   layout.obstacles = {wall(x0 - t, x0, y0 - t, y1 + t, h), wall(x1, x1 + t, y0 - t, y1 + t, h),

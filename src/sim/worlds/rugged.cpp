@@ -32,11 +32,10 @@ bool touches_body(const RestFootprint& body, double x, double y, double edge, do
 
 }  // namespace
 
-WorldLayout rugged(const Config& config) {
-  const auto& w = config.world;
-  const double d = 2 * config.body.radius;
-  const RestFootprint body = rest_footprint(config.body);
-  const double half = w.rugged_half_extent_bodies * config.body.length();
+WorldLayout rugged(const WorldParams& w, const BodyParams& snake) {
+  const double d = 2 * snake.radius;
+  const RestFootprint body = rest_footprint(snake);
+  const double half = w.rugged_half_extent_bodies * snake.length();
   WorldRng rng(w.seed);
   WorldLayout layout;
   const bool dynamic = w.rugged_obstacles == RuggedObstacles::Dynamic;

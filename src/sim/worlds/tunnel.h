@@ -12,6 +12,6 @@ struct TunnelGeometry {
   double height, thickness;
 };
 
-TunnelGeometry tunnel_geometry(const Config& config);
+TunnelGeometry tunnel_geometry(const WorldParams& world, const BodyParams& snake);
 
 }  // namespace snakebot::sim::worlds
