@@ -24,7 +24,8 @@ void run_replay(const ReplayOptions& o) {
   const Config config = load_config(o.config.files, o.config.overrides, o.scenario.values());
   const report::Recording r = report::replay_genome_file(config, o.genome, o.out);
   fmt::print(
-      "{}: wrote {}/report.html, recording.json and 4 figures ({} frames; fitness {:.2f}, heading {:.1f} deg{})\n",
+      "{}: wrote {}/report.html, recording.json and the gait figures ({} frames; fitness {:.2f}, heading {:.1f} "
+      "deg{})\n",
       o.genome, o.out, r.frames.size(), r.result.value("fitness", 0.0), r.result.value("heading_deg", 0.0),
       r.result.value("valid", false) ? "" : ", INVALID");
 }

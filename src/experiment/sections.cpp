@@ -54,7 +54,7 @@ const std::vector<Section>& paper_sections() {
                 "(Fig. 7).",
        .runs = 4,  // the seed shows one posture; four runs give the best and its spread
        .plot = "convergence.svg",
-       .gait_figures = {"front_view", "top_view"},
+       .gait_figures = {"front_view", "top_view", "side_view"},
        .verdicts = head_verdicts},
       {.name = "robustness",
        .experiment = "robustness",

@@ -1,5 +1,5 @@
 #pragma once
-// What the four gait figures share: which frames to draw, the direction of travel, titles, the page
+// What the gait figures share: which frames to draw, the direction of travel, titles, the page
 // layout around one plot area, and drawing the body and the obstacles in a projection.
 #include <functional>
 #include <optional>

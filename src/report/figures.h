@@ -4,6 +4,7 @@
 //   cs_around_cm    path of the central segment relative to the centre of mass (Fig. 4a)
 //   ground_contacts traces of the ground contacts on the ground plane (Fig. 4b)
 //   front_view      the body seen along the direction of travel (Fig. 12b/c, Fig. 7 left)
+//   side_view       the body seen across the direction of travel (a head posture's profile; not a seed figure)
 // Each function returns an <svg> element (no XML declaration) whose ids start with the figure's name.
 // Countable elements carry classes: snapshot (a body pose; also start / end), com-mark, cs-path,
 // cs-mark, contact, obstacle.
@@ -23,6 +24,7 @@ std::string top_view_svg(const Recording& recording, const FigureOptions& option
 std::string cs_around_cm_svg(const Recording& recording, const FigureOptions& options = {});
 std::string ground_contacts_svg(const Recording& recording, const FigureOptions& options = {});
 std::string front_view_svg(const Recording& recording, const FigureOptions& options = {});
+std::string side_view_svg(const Recording& recording, const FigureOptions& options = {});
 
 struct Figure {
   std::string name;     // file stem: NAME.svg
@@ -30,7 +32,7 @@ struct Figure {
   std::string svg;
 };
 
-// All four, in the order above.
+// All five, in the order above.
 std::vector<Figure> gait_figures(const Recording& recording, const FigureOptions& options = {});
 
 }  // namespace snakebot::report

@@ -2,6 +2,7 @@
 // The output of `snakebot replay` (docs/REPORT.md): one directory with
 //   recording.json                      the recording (docs/RECORDING.md)
 //   top_view.svg cs_around_cm.svg ground_contacts.svg front_view.svg   the seed's figures
+//   side_view.svg                       the body's profile (not a seed figure)
 //   report.html                         the self-contained page with the 3D replay and the figures
 #include <string>
 

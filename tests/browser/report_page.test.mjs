@@ -100,10 +100,10 @@ const { page, problems } = await open(pagePath);
 const canvas = page.locator('#view3d canvas');
 const scrub = page.locator('#scrub');
 
-await check('the page shows the gait\'s numbers and the four figures', async () => {
+await check('the page shows the gait\'s numbers and the five figures', async () => {
   assert.match(await page.locator('#result').innerText(), /fitness\s+\d+\.\d\d/);
   assert.equal(await page.locator('#valid-badge').innerText(), recording.result.valid ? 'valid' : 'invalid');
-  assert.equal(await page.locator('figure svg').count(), 4);
+  assert.equal(await page.locator('figure svg').count(), 5);
 });
 
 await check('play/pause toggles playback and playing advances time', async () => {

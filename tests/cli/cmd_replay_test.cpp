@@ -18,8 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kOutputs{"recording.json",      "top_view.svg",   "cs_around_cm.svg",
-                                        "ground_contacts.svg", "front_view.svg", "report.html"};
+const std::vector<std::string> kOutputs{"recording.json", "top_view.svg",  "cs_around_cm.svg", "ground_contacts.svg",
+                                        "front_view.svg", "side_view.svg", "report.html"};
 
 // The JSON text of the page's <script type="application/json" id="snakebot-recording"> element.
 std::string embedded_recording(const std::string& page) {
@@ -55,7 +55,7 @@ void expect_complete_replay(const fs::path& out) {
   EXPECT_EQ(page.find("<script src"), std::string::npos);
   EXPECT_EQ(page.find("<link"), std::string::npos);
   EXPECT_EQ(page.find("@SNAKEBOT_"), std::string::npos);  // every marker was filled
-  for (const char* name : {"top_view", "cs_around_cm", "ground_contacts", "front_view"})
+  for (const char* name : {"top_view", "cs_around_cm", "ground_contacts", "front_view", "side_view"})
     EXPECT_NE(page.find(std::string("<figure id=\"figure-") + name + "\">"), std::string::npos) << name;
 }
 
