@@ -55,12 +55,12 @@ double callback(const std::vector<double>& x, std::vector<double>& /*grad: none,
 // recorded, started again from the best point whenever it stops early. `step` > 0 sets the first steps of
 // a local algorithm; `name` is for the error of an algorithm that stops without evaluating.
 Maximization spend_budget(const std::function<double(const std::vector<double>&)>& objective,
-                          const std::vector<Interval>& bounds, std::vector<double> x, double step, int budget,
+                          const std::vector<Range>& bounds, std::vector<double> x, double step, int budget,
                           nlopt::algorithm algorithm, const std::string& name) {
   if (budget < 1) throw std::invalid_argument("maximize: budget must be at least 1");
   const unsigned n = static_cast<unsigned>(bounds.size());
   std::vector<double> lo, hi;
-  for (const Interval& b : bounds) {
+  for (const Range& b : bounds) {
     lo.push_back(b.lo);
     hi.push_back(b.hi);
   }
@@ -114,14 +114,14 @@ GlobalAlgorithm global_algorithm_named(const std::string& name) {
 }
 
 Maximization maximize(const std::function<double(const std::vector<double>&)>& objective,
-                      const std::vector<Interval>& bounds, int budget, unsigned long seed, GlobalAlgorithm algorithm) {
+                      const std::vector<Range>& bounds, int budget, unsigned long seed, GlobalAlgorithm algorithm) {
   std::vector<double> centre;
-  for (const Interval& b : bounds) centre.push_back((b.lo + b.hi) / 2);
+  for (const Range& b : bounds) centre.push_back((b.lo + b.hi) / 2);
   return maximize(objective, bounds, std::move(centre), budget, seed, algorithm);
 }
 
 Maximization maximize(const std::function<double(const std::vector<double>&)>& objective,
-                      const std::vector<Interval>& bounds, std::vector<double> start, int budget, unsigned long seed,
+                      const std::vector<Range>& bounds, std::vector<double> start, int budget, unsigned long seed,
                       GlobalAlgorithm algorithm) {
   if (start.size() != bounds.size()) throw std::invalid_argument("maximize: start and bounds differ in size");
   for (std::size_t i = 0; i < start.size(); ++i) start[i] = std::clamp(start[i], bounds[i].lo, bounds[i].hi);
@@ -138,7 +138,7 @@ const std::vector<std::string>& local_algorithm_names() {
 std::string local_algorithm_name(LocalAlgorithm a) { return local_algorithm_names().at(static_cast<int>(a)); }
 
 Maximization maximize_from(const std::function<double(const std::vector<double>&)>& objective,
-                           const std::vector<Interval>& bounds, std::vector<double> start, double step, int budget,
+                           const std::vector<Range>& bounds, std::vector<double> start, double step, int budget,
                            LocalAlgorithm algorithm) {
   if (start.size() != bounds.size()) throw std::invalid_argument("maximize_from: start and bounds differ in size");
   if (!(step > 0)) throw std::invalid_argument("maximize_from: step must be positive");

@@ -30,7 +30,8 @@ std::string nlopt_algorithm_name(GlobalAlgorithm a);
 // Throws snakebot::UserError "--algorithm NAME: unknown algorithm (known: ...)".
 GlobalAlgorithm global_algorithm_named(const std::string& name);
 
-struct Interval {
+// One side of a search box: the parameter's bounds, lo <= hi.
+struct Range {
   double lo = 0, hi = 0;
 };
 
@@ -45,13 +46,13 @@ struct Maximization {
 // best point with what remains (the generator running on), so every seed spends the same budget. The
 // objective's exceptions propagate.
 Maximization maximize(const std::function<double(const std::vector<double>&)>& objective,
-                      const std::vector<Interval>& bounds, int budget, unsigned long seed, GlobalAlgorithm algorithm);
+                      const std::vector<Range>& bounds, int budget, unsigned long seed, GlobalAlgorithm algorithm);
 
 // The same from `start` (clamped into the box) instead of the centre: NLopt's x0, which CRS2 makes the
 // first point of its initial population (evaluated first), the rest of it random in the box; the GP's
 // global search on a genome's constants starts from their values (gp/engine.h).
 Maximization maximize(const std::function<double(const std::vector<double>&)>& objective,
-                      const std::vector<Interval>& bounds, std::vector<double> start, int budget, unsigned long seed,
+                      const std::vector<Range>& bounds, std::vector<double> start, int budget, unsigned long seed,
                       GlobalAlgorithm algorithm);
 
 // The local derivative-free algorithms offered (NLopt's names): Rowan's Subplex, Nelder-Mead on a
@@ -66,7 +67,7 @@ std::string local_algorithm_name(LocalAlgorithm a);
 // `start` (clamped into the box; its first evaluation) with first steps of `step` (> 0) in every
 // coordinate. Restarted from its best point, as maximize(), should it stop early.
 Maximization maximize_from(const std::function<double(const std::vector<double>&)>& objective,
-                           const std::vector<Interval>& bounds, std::vector<double> start, double step, int budget,
+                           const std::vector<Range>& bounds, std::vector<double> start, double step, int budget,
                            LocalAlgorithm algorithm);
 
 }  // namespace snakebot

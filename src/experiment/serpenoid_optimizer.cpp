@@ -31,7 +31,7 @@ std::string edges_text(const std::vector<std::string>& edges) {
 }
 
 // One optimizer seed: NLopt proposes, score_serpenoid scores, in this thread from start to end.
-OptimizerSeedRun run_seed(const Config& config, const OptimizerSettings& settings, const std::vector<Interval>& box,
+OptimizerSeedRun run_seed(const Config& config, const OptimizerSettings& settings, const std::vector<Range>& box,
                           long long seed, bool quiet, const std::function<bool()>& stop_requested) {
   OptimizerSeedRun run;
   run.seed = seed;
@@ -90,7 +90,7 @@ OptimizerSearch optimize_serpenoid(const Config& config, const OptimizerSettings
   OptimizerSearch search;
   search.settings = settings;
   search.bounds = optimizer_bounds(config);
-  std::vector<Interval> box;
+  std::vector<Range> box;
   for (const auto& b : search.bounds) box.push_back({b.lo, b.hi});
   // One seed per job, on the project's runner. A job never waits on other jobs (score_serpenoid runs its
   // trials in the calling thread), so each seed's NLopt generator stays on its own thread (maximize.h).

@@ -133,7 +133,7 @@ Individual Engine::nlopt_search(const Individual& parent, double step, std::uint
     return ind.result.fitness;
   };
   const std::vector<double> start = tie ? tied.values : constants_of(parent.genome);
-  const std::vector<Interval> range(start.size(), Interval{0.0, 2.0});  // the grammar's constants
+  const std::vector<Range> range(start.size(), Range{0.0, 2.0});  // the grammar's constants
   if (gp_.local_search_method == "crs2")
     maximize(objective, range, start, gp_.local_search_trials, seed, GlobalAlgorithm::Crs2);
   else

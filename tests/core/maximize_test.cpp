@@ -49,7 +49,7 @@ double ackley(const std::vector<double>& x) {
   return 20 * std::exp(-0.2 * std::sqrt(squares / n)) + std::exp(cosines / n) - 20 - std::numbers::e;
 }
 
-const std::vector<Interval> kUnitBox(5, Interval{0, 1});
+const std::vector<Range> kUnitBox(5, Range{0, 1});
 
 TEST(Maximize, EveryAlgorithmClimbsASmoothHill) {
   for (GlobalAlgorithm a : kAll) {
@@ -166,7 +166,7 @@ TEST(MaximizeFrom, EveryLocalAlgorithmClimbsTheHillFromItsStartWhichItEvaluatesF
 TEST(MaximizeFrom, StaysNearItsStartWhereTheFunctionHasManyLocalMaxima) {
   // Started on the local maximum of Rastrigin at 0.2 (one period below the global one at 1.2) in a box
   // that holds both, a local search improves nothing: it is a local search, not a global one.
-  const std::vector<Interval> box(3, Interval{0, 2});
+  const std::vector<Range> box(3, Range{0, 2});
   for (LocalAlgorithm a : kLocal) {
     const Maximization m = maximize_from(rastrigin, box, {0.2, 0.2, 0.2}, 0.05, 200, a);
     for (double xi : m.points[m.best]) EXPECT_NEAR(xi, 0.2, 0.05) << local_algorithm_name(a);
@@ -175,7 +175,7 @@ TEST(MaximizeFrom, StaysNearItsStartWhereTheFunctionHasManyLocalMaxima) {
 
 TEST(MaximizeFrom, WorksInOneDimensionClampsItsStartAndRepeatsItself) {
   const auto peak = [](const std::vector<double>& x) { return -(x[0] - 0.35) * (x[0] - 0.35); };
-  const std::vector<Interval> box = {Interval{0, 1}};
+  const std::vector<Range> box = {Range{0, 1}};
   for (LocalAlgorithm a : kLocal) {
     const Maximization m = maximize_from(peak, box, {1.7}, 0.2, 60, a);
     ASSERT_EQ(m.values.size(), 60u) << local_algorithm_name(a);
