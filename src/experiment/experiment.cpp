@@ -16,6 +16,7 @@
 #include "experiment/experiments.h"
 #include "experiment/gait_source.h"
 #include "experiment/runs.h"
+#include "experiment/sections.h"
 #include "experiment/summary.h"
 #include "gp/genome.h"
 #include "gp/genome_xml.h"
@@ -185,6 +186,15 @@ bool complete_on(const ExperimentOptions& o, const nlohmann::ordered_json& input
   }
 }
 
+// What a paper directory holds besides its own files: a directory per section (experiment/sections.h) and its
+// page, so that a campaign started section by section is adopted.
+std::vector<std::string> paper_entries() {
+  std::vector<std::string> entries;
+  for (const Section& s : paper_sections()) entries.push_back(s.name);
+  entries.push_back("paper.html");
+  return entries;
+}
+
 }  // namespace
 
 const std::vector<Experiment>& experiments() {
@@ -205,7 +215,7 @@ const std::vector<Experiment>& experiments() {
        {"physics.engine"}},
       {"paper",        false,  false,     Refused,  {"fitness.task", "world.name", "damage.spec"},
                                                                                       true,       true,       false, paper_experiment,
-       {"sidewinding", "robustness", "adaptation", "forward", "tunnel", "head", "serpenoid", "seed_literal", "paper.html"}, {}},
+       paper_entries(), {}},
   };
   // clang-format on
   return all;

@@ -38,7 +38,8 @@ void fill_paper_summary(const ExperimentOptions& o, Summary& s) {
       "otherwise: sidewinding (10 runs), robustness (its gaits, 3 worlds of each kind), adaptation (k = 1, 2, 4, "
       "8, 4 runs each), forward and tunnel (10 runs each, as the seed's Figs. 5-6), head (4 runs), the serpenoid "
       "grid, and ours: sidewinding again under the seed's own setup (seed_literal) and adaptation again with a "
-      "limp joint's hops not a launch (adaptation_limp_hops). Each section is its own experiment directory "
+      "limp joint's hops not a launch (adaptation_limp_hops), and sidewinding again with rolling resistance "
+      "(rolling_resistance). Each section is its own experiment directory "
       "(experiment/sections.cpp); paper.html sets them beside the seed.");
   const std::vector<Verdict> verdicts = paper_verdicts(o.out);
   std::string answer;

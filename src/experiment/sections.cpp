@@ -106,6 +106,20 @@ const std::vector<Section>& paper_sections() {
        .gait_figures = {"top_view", "ground_contacts"},
        .tracks_per_run = true,
        .verdicts = seed_literal_verdicts},
+      {.name = "rolling_resistance",
+       .experiment = "sidewinding",
+       .run_order = 9,
+       .heading = "3.1 Sidewinding with rolling resistance",
+       .claim = "Ours, a question about our model: the sidewinding section again with rolling resistance on every "
+                "contact (contact.rolling_resistance=0.015, a rubber-skinned segment on a hard floor, chosen from "
+                "tyre tables before any run; docs/MODEL.md). Without it each sphere is a free wheel, and the "
+                "campaign's fastest gaits roll on them; this says which gaits evolution finds when rolling costs.",
+       .overrides = {"contact.rolling_resistance=0.015"},
+       .plot = "convergence.svg",
+       .plot_figure = "3a",
+       .gait_figures = {"top_view", "ground_contacts"},
+       .tracks_per_run = true,
+       .verdicts = rolling_resistance_verdicts},
   };
   return sections;
 }

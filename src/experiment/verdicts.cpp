@@ -400,6 +400,14 @@ void seed_literal_verdicts(const SectionTables& tables, std::vector<Verdict>& ou
                   kSidewindingHeading)));
 }
 
+void rolling_resistance_verdicts(const SectionTables& tables, std::vector<Verdict>& out) {
+  out.push_back(sidewinding_count(
+      tables.table("rolling_resistance", "runs"), "the same claim, evolved with rolling resistance (ours, c = 0.015)",
+      fmt::format("the seed's definition (heading >= {:g} deg) over the runs evolved with rolling resistance on every "
+                  "contact; share of the runs >= 90 % reproduced, >= 50 % partly",
+                  kSidewindingHeading)));
+}
+
 namespace {
 
 std::string tally(const std::vector<Verdict>& verdicts, Test test) {
@@ -448,9 +456,10 @@ std::vector<std::string> paper_answer(const std::vector<Verdict>& verdicts) {
       fmt::format("By the seed's own tests ({}); by ours ({}).", tally(verdicts, Test::Seed),
                   tally(verdicts, Test::Ours)),
       fmt::format("Runs that sidewind by the seed's definition (heading): {}; that are a sideways wave, our "
-                  "stricter class: {}.",
+                  "stricter class: {}; with rolling resistance (ours): {}.",
                   figure_of(verdicts, "3.1 sidewinding", Test::Seed, "sidewinding"),
-                  figure_of(verdicts, "3.1 sidewinding", Test::Ours, "the same")),
+                  figure_of(verdicts, "3.1 sidewinding", Test::Ours, "the same"),
+                  figure_of(verdicts, "3.1 sidewinding", Test::Seed, "the same claim, evolved with rolling")),
       fmt::format("The seed's \"rolling helix\", measured from the recordings: {} of the sidewinding bests are "
                   "helices.",
                   figure_of(verdicts, "3.1 sidewinding", Test::Seed, "\"the shape")),

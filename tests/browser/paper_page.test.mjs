@@ -21,7 +21,7 @@ execFileSync(binary, ['experiment', 'paper', '--out', paperDir, '--grid-levels',
   '--set', 'world.box_count=8', '--set', 'world.rugged_count=10'], { stdio: 'inherit' });
 
 const SECTIONS = ['sidewinding', 'forward', 'tunnel', 'head', 'robustness', 'adaptation', 'adaptation_limp_hops', 'serpenoid',
-  'seed_literal'];
+  'seed_literal', 'rolling_resistance'];
 const browser = await launchBrowser(sourceDir);
 const { check, failed } = checks();
 
@@ -43,7 +43,7 @@ await check('the page opens with the answer in five lines, before the verdicts',
 
 await check('the verdict table has every claim graded (none pending after a finished run)', async () => {
   const outcomes = await page.$$eval('#verdicts tr.verdict', (r) => r.map((e) => e.dataset.outcome));
-  assert.equal(outcomes.length, 27);
+  assert.equal(outcomes.length, 28);
   for (const o of outcomes)
     assert.ok(['reproduced', 'partly', 'not reproduced', 'inconclusive', 'not measured'].includes(o), o);
   assert.equal(await page.locator('p.pending').count(), 0);

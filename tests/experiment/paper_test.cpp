@@ -108,9 +108,10 @@ TEST_F(PaperCli, RunsEverySectionAndWritesThePageWithVerdictsRecomputedFromTheRu
     EXPECT_EQ(figures[i].at("ours"), verdicts[i].ours);
     EXPECT_EQ(figures[i].at("note").get<std::string>().rfind(experiment::outcome_name(verdicts[i].outcome), 0), 0u);
   }
-  // The sections' runs counts: the seed's 10 for sidewinding, forward and tunnel (and the seed's own setup), 4
+  // The sections' runs counts: the seed's 10 for sidewinding, forward and tunnel (and the seed's own setup and
+  // the rolling-resistance arm), 4
   // for the head and per damage level.
-  for (const char* s : {"sidewinding", "forward", "tunnel", "seed_literal"})
+  for (const char* s : {"sidewinding", "forward", "tunnel", "seed_literal", "rolling_resistance"})
     EXPECT_EQ(json_of(whole_ / s / "summary.json").at("tables").at("runs").at("rows").size(), 10u) << s;
   EXPECT_EQ(json_of(whole_ / "head/summary.json").at("tables").at("runs").at("rows").size(), 4u);
   EXPECT_TRUE(fs::exists(whole_ / "adaptation/k8/run_04/best.json"));
@@ -301,8 +302,8 @@ TEST(PaperVerdicts, GradesAndAnEmptyDirectory) {
   const auto verdicts = experiment::paper_verdicts(empty.path().string());
   // 4 sidewinding (the seed's definition, ours, the helix, the loop), forward, 2 tunnel, head, 2 robustness, the
   // seed's and our adaptation row for each of 4 damage levels, the same 8 under the launch rule that forgives a
-  // limp joint's hops, and the seed's own setup's sidewinding.
-  ASSERT_EQ(verdicts.size(), 27u);
+  // limp joint's hops, the seed's own setup's sidewinding, and sidewinding with rolling resistance.
+  ASSERT_EQ(verdicts.size(), 28u);
   for (const auto& v : verdicts) EXPECT_EQ(v.outcome, Outcome::NotRun) << v.claim;
 }
 
@@ -348,7 +349,7 @@ TEST(PaperVerdicts, EachRuleOnSummariesWrittenForIt) {
          {"damaged_joints", "recovery_final_pct", "generation_reaching_100"},
          {{"1", "95", "12"}, {"2", "40", "not reached"}, {"4", "77", "not reached"}, {"8", "10", "not reached"}}});
   const auto v = experiment::paper_verdicts(dir.path().string());
-  ASSERT_EQ(v.size(), 27u);
+  ASSERT_EQ(v.size(), 28u);
   // Counts: the exact binomial interval of 10/10 (0.69 .. 1) spans partly and reproduced, so does 9/10's.
   EXPECT_EQ(v[0].test, experiment::Test::Seed);
   EXPECT_EQ(v[0].ours, "10/10");
@@ -418,8 +419,18 @@ TEST(PaperVerdicts, TheSeedsRowsAndOursDifferWhereTheirTestsDo) {
                                   {"2", "80", "not reached", "95", "80 80 80 80", "95 95 95 95"},
                                   {"4", "70", "not reached", "70", "70 70 70 70", "70 70 70 70"},
                                   {"8", "60", "not reached", "60", "60 60 60 60", "60 60 60 60"}}});
+  EXPECT_NE(v_before[1].find("with rolling resistance (ours): not run yet."), std::string::npos) << v_before[1];
+  // The rolling-resistance arm counts its own runs by the seed's definition, with their measured classes.
+  write("rolling_resistance",
+        {"runs",
+         "",
+         {"run", "best_fitness", "sidewinding", "gait_class"},
+         {{"runs/run_01", "30", "yes", "sliding wave"}, {"runs/run_02", "20", "no", "rolling wave"}}});
   const auto v = experiment::paper_verdicts(dir.path().string());
-  ASSERT_EQ(v.size(), 27u);
+  ASSERT_EQ(v.size(), 28u);
+  EXPECT_EQ(v[27].source, "rolling_resistance");
+  EXPECT_EQ(v[27].ours, "1/2 (measured: 1 sliding wave)");
+  EXPECT_EQ(v[27].n, 2);
   EXPECT_EQ(v[18].section, "3.3 adaptation, limp hops no launch");
   EXPECT_EQ(v[18].source, "adaptation_limp_hops");
   EXPECT_EQ(v[18].ours, "110.0 %");
@@ -440,6 +451,8 @@ TEST(PaperVerdicts, TheSeedsRowsAndOursDifferWhereTheirTestsDo) {
   const auto answer = experiment::paper_answer(v);
   ASSERT_EQ(answer.size(), 5u);
   EXPECT_NE(answer[1].find("2/3"), std::string::npos);
+  EXPECT_NE(answer[1].find("with rolling resistance (ours): 1/2 (measured: 1 sliding wave)."), std::string::npos)
+      << answer[1];
   EXPECT_NE(answer[3].find("66.7 %"), std::string::npos);
   EXPECT_NE(answer[4].find("100.0 % / 20.0 % / 50.0 % / 50.0 %"), std::string::npos);
   EXPECT_NE(answer[4].find("with a limp joint's hops not a launch: 110.0 % / 95.0 % / 70.0 % / 60.0 %."),
