@@ -1,11 +1,14 @@
 // adaptation (seed Section 3.3, Fig. 12a): for 1, 2, 4 and 8 damaged joints (spread evenly, both
 // actuators dead), GP runs whose first generation holds the healthy gaits of --from plus random genomes;
 // the best damaged fitness as a share of the best healthy fitness, per generation and at the end.
+#include "experiment/adaptation.h"
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <stdexcept>
 
 #include "core/damage_spec.h"
 #include "core/error.h"
@@ -20,13 +23,20 @@
 #include "tasks/evaluate.h"
 
 namespace snakebot::experiment {
-namespace {
 
-// The mean over the runs of best/healthy per generation; a run that ended keeps its last best (a GP run's
-// best never gets worse, so this is what it would have shown had it gone on).
+Healthy fittest_healthy(const std::vector<gp::Score>& scores) {
+  Healthy h;
+  for (const auto& r : scores)
+    if (r.fitness > h.fitness) h.fitness = r.fitness, h.velocity = r.trial.valid ? r.trial.velocity : 0;
+  return h;
+}
+
 std::vector<double> mean_recovery(const std::vector<RunRecord>& runs, double healthy) {
   std::size_t length = 0;
-  for (const auto& r : runs) length = std::max(length, r.best_per_generation.size());
+  for (const auto& r : runs) {
+    if (r.best_per_generation.empty()) throw std::invalid_argument("mean_recovery: a run without a generation");
+    length = std::max(length, r.best_per_generation.size());
+  }
   std::vector<double> mean(length, 0);
   for (const auto& r : runs)
     for (std::size_t g = 0; g < length; ++g)
@@ -34,14 +44,26 @@ std::vector<double> mean_recovery(const std::vector<RunRecord>& runs, double hea
   return mean;
 }
 
-// One number per run, for the verdicts' intervals: "42.1 50.3 ...".
+FinalRecovery final_recovery(const std::vector<RunRecord>& runs, const Healthy& healthy) {
+  FinalRecovery f;
+  for (const auto& r : runs) {
+    f.fitness_pct.push_back(100.0 * r.best / healthy.fitness);
+    if (healthy.velocity > 0) f.velocity_pct.push_back(100.0 * r.velocity / healthy.velocity);
+  }
+  return f;
+}
+
+std::optional<std::size_t> generation_reaching(const std::vector<double>& curve, double pct) {
+  const auto reached = std::find_if(curve.begin(), curve.end(), [&](double v) { return v >= pct; });
+  if (reached == curve.end()) return std::nullopt;
+  return static_cast<std::size_t>(reached - curve.begin());
+}
+
 std::string per_run(const std::vector<double>& values) {
   std::vector<std::string> cells;
   for (double v : values) cells.push_back(fixed(v, 2));
   return fmt::format("{}", fmt::join(cells, " "));
 }
-
-}  // namespace
 
 void adaptation_experiment(const ExperimentOptions& o, const Config& config, Summary& s) {
   const std::vector<Gait> gaits = gaits_from(o.from);
@@ -60,9 +82,8 @@ void adaptation_experiment(const ExperimentOptions& o, const Config& config, Sum
   std::vector<std::function<gp::Score()>> jobs;
   for (const auto& g : genomes) jobs.push_back([&config, &g] { return tasks::scored_trial(config, g); });
   const auto healthy_results = run_trials(jobs, o.threads);
-  double healthy = 0, healthy_velocity = 0;  // of the fittest healthy gait
-  for (const auto& r : healthy_results)
-    if (r.fitness > healthy) healthy = r.fitness, healthy_velocity = r.trial.valid ? r.trial.velocity : 0;
+  const Healthy fittest = fittest_healthy(healthy_results);
+  const double healthy = fittest.fitness, healthy_velocity = fittest.velocity;
   if (healthy <= 0) throw UserError(fmt::format("--from {}: none of its gaits moves on the healthy body", o.from));
 
   const int count = o.runs.value_or(4);
@@ -93,14 +114,11 @@ void adaptation_experiment(const ExperimentOptions& o, const Config& config, Sum
                                   .label = fmt::format("k={} ", k)},
                                  o);
     const std::vector<double> curve = mean_recovery(runs, healthy);
-    std::vector<double> finals;
-    std::vector<double> velocity_finals;  // the seed's measure: the best's velocity / the healthy gait's
-    for (const auto& r : runs) {
-      finals.push_back(100.0 * r.best / healthy);
-      if (healthy_velocity > 0) velocity_finals.push_back(100.0 * r.velocity / healthy_velocity);
-    }
+    const FinalRecovery recovered = final_recovery(runs, fittest);
+    const std::vector<double>& finals = recovered.fitness_pct;
+    const std::vector<double>& velocity_finals = recovered.velocity_pct;  // the seed's measure
     const Stats final_stats = stats_of(finals), velocity_stats = stats_of(velocity_finals);
-    const auto reached = std::find_if(curve.begin(), curve.end(), [](double v) { return v >= 100.0; });
+    const std::optional<std::size_t> reached = generation_reaching(curve, 100.0);
     std::vector<std::vector<std::string>> rows;
     for (std::size_t g = 0; g < curve.size(); ++g) rows.push_back({fmt::format("{}", g), fmt::format("{}", curve[g])});
     const std::string path = fmt::format("{}/recovery_k{}.csv", o.out, k);
@@ -109,8 +127,7 @@ void adaptation_experiment(const ExperimentOptions& o, const Config& config, Sum
     labels.push_back(fmt::format("{} damaged", k));
     const std::string joints =
         fmt::format("{}", fmt::join(damaged_joints(damaged.damage.spec, damaged.body.segments - 1), " "));
-    const std::string reached_text =
-        reached == curve.end() ? "not reached" : fmt::format("{}", reached - curve.begin());
+    const std::string reached_text = reached ? fmt::format("{}", *reached) : "not reached";
     t.rows.push_back({fmt::format("{}", k), joints, fixed(curve.front(), 1), fixed(final_stats.mean, 1),
                       fixed(final_stats.sd, 1), reached_text,
                       velocity_stats.n > 0 ? fixed(velocity_stats.mean, 1) : "n/a", paper::kRecovery[level],

@@ -1,7 +1,11 @@
 // robustness (seed Section 3.2): the healthy best-of-run gaits, evolved on flat ground, each evaluated in
 // the four obstacle worlds (options.world_seeds worlds of each, world.seed 1..N); the share of its
 // flat-ground velocity (the seed's measure) and guarded fitness (ours) it keeps.
+#include "experiment/robustness.h"
+
 #include <fmt/format.h>
+
+#include <stdexcept>
 
 #include "core/error.h"
 #include "experiment/experiments.h"
@@ -29,6 +33,32 @@ Config world_config(const ExperimentOptions& o, const Gait& g, const std::string
 
 }  // namespace
 
+void RobustnessTrials::add(int world, const gp::Score& score) {
+  const double v = score.trial.valid ? score.trial.velocity : 0;
+  if (world < 0) {
+    flat_velocity = v;
+    flat_fitness = score.fitness;
+  } else {
+    velocity_sum.at(world) += v;
+    fitness_sum.at(world) += score.fitness;
+  }
+}
+
+bool RobustnessTrials::moves_on_flat() const { return !(flat_fitness <= 0 || flat_velocity <= 0); }
+
+Kept kept_share(const std::vector<double>& sum_in_world, int world_seeds, double on_flat) {
+  if (world_seeds < 1) throw std::invalid_argument(fmt::format("kept_share: {} world seeds", world_seeds));
+  if (!(on_flat > 0)) throw std::invalid_argument(fmt::format("kept_share: {} on flat ground", on_flat));
+  Kept k;
+  double sum = 0;
+  for (double in_world : sum_in_world) {
+    k.per_world.push_back(100.0 * in_world / world_seeds / on_flat);
+    sum += k.per_world.back();
+  }
+  k.mean = sum / sum_in_world.size();
+  return k;
+}
+
 void robustness_experiment(const ExperimentOptions& o, const Config&, Summary& s) {
   const std::vector<Gait> gaits = gaits_from(o.from);
   std::vector<gp::Genome> genomes;
@@ -54,21 +84,8 @@ void robustness_experiment(const ExperimentOptions& o, const Config&, Summary& s
   // The seed's measure (Sections 3.2-3.3): the velocity of the centre of mass over the whole trial in the
   // world / the same gait's on flat ground. Ours beside it: the guarded fitness (second half, confirming
   // trial) in the world / on flat ground. Both in %, each the mean over the world seeds.
-  std::vector<double> flat_velocity(gaits.size(), 0), flat_fitness(gaits.size(), 0);
-  std::vector<std::vector<double>> velocity(gaits.size(), std::vector<double>(kWorlds.size(), 0));
-  std::vector<std::vector<double>> fitness = velocity;
-  for (std::size_t n = 0; n < jobs.size(); ++n) {
-    const gp::Score& r = results[n];
-    // An invalid trial (broken physics, a launch on flat) moves nowhere.
-    const double v = r.trial.valid ? r.trial.velocity : 0;
-    if (jobs[n].world < 0) {
-      flat_velocity[jobs[n].gait] = v;
-      flat_fitness[jobs[n].gait] = r.fitness;
-    } else {
-      velocity[jobs[n].gait][jobs[n].world] += v;
-      fitness[jobs[n].gait][jobs[n].world] += r.fitness;
-    }
-  }
+  std::vector<RobustnessTrials> trials_of(gaits.size(), RobustnessTrials(kWorlds.size()));
+  for (std::size_t n = 0; n < jobs.size(); ++n) trials_of[jobs[n].gait].add(jobs[n].world, results[n]);
   Table t{"robustness",
           "Kept per gait: velocity (the seed's measure, whole trial) and fitness (ours, guarded), % of flat "
           "ground, mean over the world seeds",
@@ -82,27 +99,26 @@ void robustness_experiment(const ExperimentOptions& o, const Config&, Summary& s
   std::vector<double> per_gait, per_gait_fitness;
   int moving = 0;
   for (std::size_t i = 0; i < gaits.size(); ++i) {
-    std::vector<std::string> row = {gaits[i].name, fixed(flat_velocity[i], 4), fixed(flat_fitness[i], 3)};
-    if (flat_fitness[i] <= 0 || flat_velocity[i] <= 0) {  // a gait that does not move on flat ground keeps nothing
+    const RobustnessTrials& g = trials_of[i];
+    std::vector<std::string> row = {gaits[i].name, fixed(g.flat_velocity, 4), fixed(g.flat_fitness, 3)};
+    if (!g.moves_on_flat()) {  // a gait that does not move on flat ground keeps nothing
       for (std::size_t w = 0; w < 2 * (kWorlds.size() + 1); ++w) row.push_back("n/a");
       t.rows.push_back(row);
       continue;
     }
     ++moving;
-    const auto kept = [&](const std::vector<double>& in_world, double on_flat,
+    const auto kept = [&](const std::vector<double>& sum_in_world, double on_flat,
                           std::vector<std::vector<double>>& by_world, std::vector<double>& by_gait) {
-      double gait_sum = 0;
+      const Kept k = kept_share(sum_in_world, o.world_seeds, on_flat);
       for (std::size_t w = 0; w < kWorlds.size(); ++w) {
-        const double pct = 100.0 * in_world[w] / o.world_seeds / on_flat;
-        by_world[w].push_back(pct);
-        gait_sum += pct;
-        row.push_back(fixed(pct, 1));
+        by_world[w].push_back(k.per_world[w]);
+        row.push_back(fixed(k.per_world[w], 1));
       }
-      by_gait.push_back(gait_sum / kWorlds.size());
+      by_gait.push_back(k.mean);
       row.push_back(fixed(by_gait.back(), 1));
     };
-    kept(velocity[i], flat_velocity[i], per_world, per_gait);
-    kept(fitness[i], flat_fitness[i], per_world_fitness, per_gait_fitness);
+    kept(g.velocity_sum, g.flat_velocity, per_world, per_gait);
+    kept(g.fitness_sum, g.flat_fitness, per_world_fitness, per_gait_fitness);
     t.rows.push_back(row);
   }
   if (moving == 0) throw UserError(fmt::format("--from {}: none of its gaits moves on flat ground", o.from));

@@ -3,6 +3,8 @@
 // in and in the other one (physics.engine = "ode" | "mujoco", docs/MODEL.md "MuJoCo"), with the same task,
 // world, damage and scoring; what it keeps of its fitness, how its heading changes, and whether it still
 // sidewinds. The seed evolves and judges in ODE alone.
+#include "experiment/transfer.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -27,18 +29,40 @@ Config engine_config(const ExperimentOptions& o, const Gait& g, const std::strin
   return gait_config(g, o.config_files, overrides);
 }
 
-// As the summaries of the evolving experiments classify a best gait (experiment/runs.h).
-std::string kind(const sim::TrialResult& r, double joint_spread_rad) {
+}  // namespace
+
+std::string gait_kind(const sim::TrialResult& r, double joint_spread_rad) {
   if (!r.valid) return "invalid: " + (r.flags.empty() ? std::string("?") : r.flags.front());
   if (r.heading_deg < kSidewindingHeading) return "not sideways";
   return joint_spread_rad < kUnisonSpread ? "rolling arc" : "sidewinding";
 }
 
-// A gait whose home fitness is below this (1 % of the task's target of 100) barely moves: what it keeps
-// elsewhere is a ratio of noise, so it is listed but left out of the figures.
-constexpr double kMovingFitness = 1.0;
+// Headings are measured from the body's rest axis.
+double heading_change_deg(double home_deg, double other_deg) {
+  return std::fmod(other_deg - home_deg + 540.0, 360.0) - 180.0;
+}
 
-}  // namespace
+Transfer transfer_of(const gp::Score& home, const gp::Score& other, double joint_spread_rad) {
+  Transfer t{gait_kind(home.trial, joint_spread_rad), gait_kind(other.trial, joint_spread_rad)};
+  t.moves = home.trial.valid && home.fitness >= kMovingFitness;
+  if (t.moves) {
+    t.kept_pct = 100.0 * other.fitness / home.fitness;
+    if (other.trial.valid) t.heading_change_deg = heading_change_deg(home.trial.heading_deg, other.trial.heading_deg);
+  }
+  return t;
+}
+
+void TransferTotals::add(const Transfer& t) {
+  if (!t.moves) return;
+  ++scored;
+  kept_pct.push_back(*t.kept_pct);
+  if (t.heading_change_deg) heading_change.push_back(std::abs(*t.heading_change_deg));
+  same_kind += t.home_kind == t.other_kind;
+  if (t.home_kind == "sidewinding") {
+    ++home_sidewinders;
+    still_sidewinding += t.other_kind == "sidewinding";
+  }
+}
 
 void transfer_experiment(const ExperimentOptions& o, const Config&, Summary& s) {
   const std::vector<Gait> gaits = gaits_from(o.from);
@@ -71,38 +95,22 @@ void transfer_experiment(const ExperimentOptions& o, const Config&, Summary& s) 
            "home_heading_deg", "other_heading_deg", "heading_change_deg", "home_kind", "other_kind", "joint_spread_rad",
            "lower_of_both"},
           {}};
-  std::vector<double> kept;
-  std::vector<double> heading_change;
-  int home_sidewinders = 0, still_sidewinding = 0, same_kind = 0, scored = 0;
+  TransferTotals totals;
   for (std::size_t i = 0; i < gaits.size(); ++i) {
     const gp::Score& hs = results[2 * i];
     const gp::Score& xs = results[2 * i + 1];
     const sim::TrialResult& h = hs.trial;
     const sim::TrialResult& x = xs.trial;
-    const std::string hk = kind(h, spread[i]), xk = kind(x, spread[i]);
-    const bool moves = h.valid && hs.fitness >= kMovingFitness;
-    std::string kept_cell = "n/a", change_cell = "n/a";
-    if (moves) {
-      ++scored;
-      kept.push_back(100.0 * xs.fitness / hs.fitness);
-      kept_cell = fixed(kept.back(), 1);
-      if (x.valid) {
-        // The change of direction, in (-180, 180]: headings are measured from the body's rest axis.
-        double d = std::fmod(x.heading_deg - h.heading_deg + 540.0, 360.0) - 180.0;
-        heading_change.push_back(std::abs(d));
-        change_cell = fixed(d, 1);
-      }
-      same_kind += hk == xk;
-      if (hk == "sidewinding") {
-        ++home_sidewinders;
-        still_sidewinding += xk == "sidewinding";
-      }
-    }
+    const Transfer tr = transfer_of(hs, xs, spread[i]);
+    totals.add(tr);
+    const std::string kept_cell = tr.kept_pct ? fixed(*tr.kept_pct, 1) : "n/a";
+    const std::string change_cell = tr.heading_change_deg ? fixed(*tr.heading_change_deg, 1) : "n/a";
     t.rows.push_back({gaits[i].name, home_engine[i], fixed(hs.fitness, 3), fixed(xs.fitness, 3), kept_cell,
                       fixed(h.velocity, 4), fixed(x.velocity, 4), fixed(h.heading_deg, 1), fixed(x.heading_deg, 1),
-                      change_cell, hk, xk, fixed(spread[i], 3), fixed(std::min(hs.fitness, xs.fitness), 3)});
+                      change_cell, tr.home_kind, tr.other_kind, fixed(spread[i], 3),
+                      fixed(std::min(hs.fitness, xs.fitness), 3)});
   }
-  if (scored == 0) throw UserError(fmt::format("--from {}: none of its gaits moves in its own engine", o.from));
+  if (totals.scored == 0) throw UserError(fmt::format("--from {}: none of its gaits moves in its own engine", o.from));
 
   const auto count = [&](const std::string& engine) {
     return std::count(home_engine.begin(), home_engine.end(), engine);
@@ -116,16 +124,17 @@ void transfer_experiment(const ExperimentOptions& o, const Config&, Summary& s) 
       "fitness a run would see if every trial were confirmed in the other engine as well.",
       gaits.size(), o.from, count("ode"), count("mujoco")));
   s.figure({fmt::format("gaits (moving in their own engine: fitness >= {:g})", kMovingFitness),
-            fmt::format("{} ({})", gaits.size(), scored), "the seed evolves and judges in ODE only", ""});
-  s.figure({"fitness kept in the other engine (%)", mean_sd_range(stats_of(kept), 1), "not measured (ODE only)",
-            "other / home guarded fitness, over the moving gaits"});
+            fmt::format("{} ({})", gaits.size(), totals.scored), "the seed evolves and judges in ODE only", ""});
+  s.figure({"fitness kept in the other engine (%)", mean_sd_range(stats_of(totals.kept_pct), 1),
+            "not measured (ODE only)", "other / home guarded fitness, over the moving gaits"});
   s.figure({"heading change (deg, absolute)",
-            heading_change.empty() ? "n/a" : mean_sd_range(stats_of(heading_change), 1), "not measured (ODE only)",
-            "over the moving gaits valid in both engines"});
-  s.figure({"same kind in both engines", fmt::format("{}/{}", same_kind, scored), "not measured (ODE only)",
+            totals.heading_change.empty() ? "n/a" : mean_sd_range(stats_of(totals.heading_change), 1),
+            "not measured (ODE only)", "over the moving gaits valid in both engines"});
+  s.figure({"same kind in both engines", fmt::format("{}/{}", totals.same_kind, totals.scored),
+            "not measured (ODE only)",
             "kinds: sidewinding, rolling arc, not sideways (heading < 60 deg), invalid (with its rule)"});
   s.figure({"sidewinders that still sidewind in the other engine",
-            fmt::format("{}/{}", still_sidewinding, home_sidewinders), "not measured (ODE only)",
+            fmt::format("{}/{}", totals.still_sidewinding, totals.home_sidewinders), "not measured (ODE only)",
             "heading >= 60 deg and not a rolling arc, in both"});
   s.table(t);
 }
