@@ -43,7 +43,9 @@ double heading_change_deg(double home_deg, double other_deg) {
 }
 
 Transfer transfer_of(const gp::Score& home, const gp::Score& other, double joint_spread_rad) {
-  Transfer t{gait_kind(home.trial, joint_spread_rad), gait_kind(other.trial, joint_spread_rad)};
+  Transfer t;
+  t.home_kind = gait_kind(home.trial, joint_spread_rad);
+  t.other_kind = gait_kind(other.trial, joint_spread_rad);
   t.moves = home.trial.valid && home.fitness >= kMovingFitness;
   if (t.moves) {
     t.kept_pct = 100.0 * other.fitness / home.fitness;
