@@ -94,11 +94,12 @@ option(SNAKEBOT_TESTS "Build the tests" ON)
 if(SNAKEBOT_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
-  # tests/MODULE/FILE_test.cpp tests src/MODULE/FILE.* (its first line says which); tests/cluster/ has its own
-  # binary below.
+  # tests/MODULE/[SUB/]FILE_test.cpp tests src/MODULE/[SUB/]FILE.* (its first line says which; the ctest
+  # scripts.check_test_mirror holds every src .cpp to it, tests/mirror_exempt.txt lists the glue that has none);
+  # tests/cluster/ has its own binary below.
   set(TEST_SOURCES)
   foreach(module core sim gp tasks report experiment cli)
-    file(GLOB MODULE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${module}/*_test.cpp)
+    file(GLOB_RECURSE MODULE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${module}/*_test.cpp)
     list(APPEND TEST_SOURCES ${MODULE_TEST_SOURCES})
   endforeach()
   add_executable(snakebot_tests ${TEST_SOURCES})

@@ -1,5 +1,5 @@
-// Tests for tasks/task.cpp and the tasks it makes (any_direction.h, forward.h, tunnel.cpp,
-// head_elevation.cpp), through tasks/evaluate.cpp. The tasks of docs/TASKS.md: each fitness is its definition
+// Tests for tasks/task.cpp and the tasks it makes (any_direction.h, forward.h; tunnel.cpp and head_elevation.cpp
+// have their own tests), through tasks/evaluate.cpp. The tasks of docs/TASKS.md: each fitness is its definition
 // on constructed trials, and means what it should on real ones.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -56,48 +56,6 @@ TEST(Tasks, ForwardCountsOnlyTheLongAxisEitherWay) {
   EXPECT_DOUBLE_EQ(sideways.fitness, 0.0);
 }
 
-TEST(Tasks, TunnelGivesTheVelocityInsideAndAfter) {
-  // The default tunnel: y from 2.8 - 6 to 2.8 + 6. Inside 0.1 per step (2 units/s); the centre of mass
-  // leaves at step 61 (y = 8.9), then 0.02 per step (0.4 units/s) to the end, step 180.
-  const Config c = load_config({}, {"world.name=tunnel", "fitness.task=tunnel", kWholeTrial});
-  auto task = make_task(c);
-  double y = 2.8;
-  for (int t = 0; t <= 180; ++t) {
-    task->frame(frame(t, {0, y, 0.2}));
-    y += t < 61 ? 0.1 : 0.02;
-  }
-  const auto r = task->score(moved({0, 2.8, 0.2}, {0, y - 0.02, 0.2}));
-  EXPECT_DOUBLE_EQ(r.fitness, 100.0 * (y - 0.02 - 2.8) / 12);  // forward fitness
-  EXPECT_NEAR(r.extra.at("tunnel_inside_velocity"), 2.0, 1e-9);
-  EXPECT_NEAR(r.extra.at("tunnel_after_velocity"), 0.4, 1e-9);
-  EXPECT_NEAR(r.extra.at("tunnel_exit_s"), 61 * 0.05, 1e-12);
-  EXPECT_EQ(r.extra.at("tunnel_over_wall"), 0.0);
-}
-
-TEST(Tasks, TunnelWithoutAnExitOrOverAWall) {
-  const Config c = load_config({}, {"world.name=tunnel", "fitness.task=tunnel"});
-  auto stays = make_task(c), climbs = make_task(c), passes_beside = make_task(c);
-  for (int t = 0; t <= 180; ++t) {
-    stays->frame(frame(t, {0, 2.8 - 0.01 * t, 0.2}));
-    climbs->frame(frame(t, {0.01 * t, 2.8, 0.2}));  // sideways through x = 0.6, the inner face of a wall
-    // Onto a wall by step 60 (x = 1.2), then along it past the tunnel's end (y = 8.8) at step 81.
-    passes_beside->frame(frame(t, {0.02 * std::min(t, 60), 2.8 + 0.3 * std::max(t - 60, 0), 0.2}));
-  }
-  const auto r = stays->score(moved({0, 2.8, 0.2}, {0, 2.8 - 1.8, 0.2}));
-  const auto q = climbs->score(moved({0, 2.8, 0.2}, {1.8, 2.8, 0.2}));
-  const auto p = passes_beside->score(moved({0, 2.8, 0.2}, {1.2, 2.8 + 36, 0.2}));
-  EXPECT_NEAR(r.extra.at("tunnel_inside_velocity"), 0.2, 1e-9);
-  EXPECT_FALSE(r.extra.contains("tunnel_after_velocity"));
-  EXPECT_FALSE(r.extra.contains("tunnel_exit_s"));
-  EXPECT_EQ(q.extra.at("tunnel_over_wall"), 1.0);
-  EXPECT_DOUBLE_EQ(q.fitness, 0.0);
-  // Past the end's Y from beside the tunnel is not leaving through its end: no exit, no velocity after it.
-  EXPECT_EQ(p.extra.at("tunnel_over_wall"), 1.0);
-  EXPECT_FALSE(p.extra.contains("tunnel_after_velocity"));
-  EXPECT_FALSE(p.extra.contains("tunnel_exit_s"));
-  EXPECT_GT(p.fitness, 0.0);  // the forward fitness still counts it (the seed's measure; flagged by the column)
-}
-
 TEST(Tasks, TheMeasuredPartStartsAtMeasureFromAndIsScaledToTheWholeTrial) {
   // measure_from 0.5 of 180 steps: from frame 90. A body that moves 3 units in the first half and 1 in the
   // second scores as if it kept up the second half's velocity for the whole trial: 2 units.
@@ -123,20 +81,6 @@ TEST(Tasks, AFixedPostureReachedEarlyScoresLittleWithTheDefaults) {
   const auto a = whole->score(trial), b = measured->score(trial);
   EXPECT_DOUBLE_EQ(a.fitness, 25.0);
   EXPECT_DOUBLE_EQ(b.fitness, 0.0);
-}
-
-TEST(Tasks, HeadScoresTheHeldElevationMinusTheDrift) {
-  // 3 diameters (1.2) above the resting height 0.2 over the final 20 % (steps 145..180); anything before
-  // does not count.
-  for (double drift : {0.0, 0.6, 2.0}) {
-    auto task = make_task(load_config({}, {"fitness.task=head"}));
-    for (int t = 0; t <= 180; ++t) task->frame(frame(t, {0, 2.8, 0.2}, t >= 145 ? 1.4 : 10.0));
-    const auto r = task->score(moved({0, 2.8, 0.2}, {drift, 2.8, 0.2}));
-    EXPECT_NEAR(r.fitness, std::max(0.0, 100.0 * (1.2 - drift) / 1.2), 1e-9) << drift;
-    EXPECT_NEAR(r.extra.at("head_elevation_diameters"), 3.0, 1e-9);
-    EXPECT_NEAR(r.extra.at("head_elevation_pct_length"), 20.0, 1e-9);
-    EXPECT_DOUBLE_EQ(r.extra.at("head_drift"), drift);
-  }
 }
 
 class NanAfter10 : public sim::Controller {
@@ -222,15 +166,6 @@ TEST(Tasks, OnRealTrialsForwardPenalizesSidewindingAndHeadRewardsTheHandPosture)
   EXPECT_GT(head.extra.at("head_elevation_diameters"), 2.0);
   EXPECT_GT(head.fitness, 50.0);
   EXPECT_EQ(eval_file("sidewinding.xml", {"fitness.task=head"}).fitness, 0.0);  // it leaves its place
-}
-
-TEST(Tasks, TheTunnelTaskReportsItsVelocitiesOnARealTrial) {
-  const auto r = eval_file("sidewinding.xml", {"world.name=tunnel", "fitness.task=tunnel", "trial.steps=60",
-                                               kWholeTrial, "fitness.confirm_finer=0"});
-  ASSERT_TRUE(r.trial.valid);
-  EXPECT_DOUBLE_EQ(r.fitness, 100.0 * std::abs(r.trial.com_end[1] - r.trial.com_start[1]) / 12);
-  EXPECT_GT(r.extra.at("tunnel_inside_velocity"), 0.0);
-  EXPECT_EQ(r.extra.at("tunnel_over_wall"), 0.0);
 }
 
 }  // namespace

@@ -1,10 +1,8 @@
-// Tests for src/core/damage_spec.cpp and the damage of src/sim/ode/ode_scene.cpp.
-// Damage (seed Section 3.3): which joints a spec names, and that a damaged joint's actuators do nothing.
+// Tests for src/sim/ode/ode_scene.cpp: the damage it applies to the body (seed Section 3.3): a damaged
+// joint's actuators do nothing, limp or frozen.
 #include <gtest/gtest.h>
 
 #include "core/config.h"
-#include "core/damage_spec.h"
-#include "core/error.h"
 #include "gp/genome_xml.h"
 #include "sim/ode/ode_scene.h"
 #include "sim/reference_gaits.h"
@@ -15,30 +13,6 @@
 
 namespace snakebot {
 namespace {
-
-using V = std::vector<int>;
-
-TEST(Damage, CountsSpreadEvenlyAlongTheBody) {
-  EXPECT_EQ(damaged_joints("", 14), V{});
-  EXPECT_EQ(damaged_joints("k:0", 14), V{});
-  EXPECT_EQ(damaged_joints("k:1", 14), V{7});
-  EXPECT_EQ(damaged_joints("k:2", 14), (V{4, 9}));
-  EXPECT_EQ(damaged_joints("k:4", 14), (V{2, 5, 8, 11}));
-  EXPECT_EQ(damaged_joints("k:8", 14), (V{1, 2, 4, 6, 7, 9, 11, 12}));
-  EXPECT_EQ(damaged_joints("k:14", 14), (V{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13}));
-  EXPECT_EQ(damaged_joints("k:3", 4), (V{0, 2, 3}));  // 5/4, 10/4, 15/4 rounded half up, minus 1
-}
-
-TEST(Damage, ExplicitIndicesAreJoints) {
-  EXPECT_EQ(damaged_joints("3,7,11", 14), (V{3, 7, 11}));
-  EXPECT_EQ(damaged_joints("11,0", 14), (V{0, 11}));
-  EXPECT_EQ(damaged_joints("13", 14), V{13});
-}
-
-TEST(Damage, BadSpecsAreUserErrors) {
-  for (const char* bad : {"14", "99", "3,3", "k:15", "k:", "k:-1", "-1", "3,,4", "3,", " 3", "a", "k4", "1e3"})
-    EXPECT_THROW(damaged_joints(bad, 14), UserError) << bad;
-}
 
 TEST(Damage, DamagedJointsHaveTheirMotorsOff) {
   Config c = load_config({}, {"damage.spec=\"2,9\""});

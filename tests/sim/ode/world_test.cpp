@@ -84,5 +84,25 @@ TEST(World, OdeInternalErrorBecomesAnExceptionAndTheWorldCanBeDropped) {
   world.reset();        // a poisoned world is dropped without ODE's destructor assertions aborting
 }
 
+TEST(WorldLayout, ObstacleContactsAreSupport) {
+  Config c = load_config();
+  World world(c.physics, c.contact, c.body.radius);
+  SnakeBody body(world, c.body, c.actuator);
+  // A static slab 0.1 high under the whole body, the body laid on it.
+  Obstacle slab;
+  slab.size = {2, 8, 0.1};
+  slab.position = {0, 2.8, 0.05};
+  world.add_obstacle(slab);
+  for (int s = 0; s < body.segments(); ++s) {
+    const dReal* p = dBodyGetPosition(body.sphere(s));
+    dBodySetPosition(body.sphere(s), p[0], p[1], p[2] + 0.1);
+  }
+  for (int i = 0; i < 20; ++i) world.step(0.005);
+  for (int s = 0; s < body.segments(); ++s) {
+    EXPECT_TRUE(world.supported(s)) << s;
+    EXPECT_NEAR(dBodyGetPosition(body.sphere(s))[2], c.body.radius + 0.1, 1e-4);  // on the slab, not through it
+  }
+}
+
 }  // namespace
 }  // namespace snakebot::sim

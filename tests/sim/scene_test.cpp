@@ -1,4 +1,4 @@
-// Tests for src/sim/scene.h, src/sim/mujoco/ and src/sim/ode/ode_scene.cpp.
+// Tests for src/sim/scene.cpp (make_scene: the engine a config names), src/sim/mujoco/ and src/sim/ode/ode_scene.cpp.
 // The two physics engines behind sim::Scene (src/sim/scene.h): ODE (src/sim/ode/, the reference) and MuJoCo
 // (src/sim/mujoco/). The MuJoCo body is ODE's body: the same rest pose, masses, joint axes and signs, stops
 // and damage; every world builds in both; a MuJoCo trial is deterministic and thread-independent.
