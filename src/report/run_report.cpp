@@ -96,7 +96,9 @@ void write_run_report(const std::string& run_dir) {
 
   const Recording recording = record_trial(config, genome, best_path);
   write_replay(recording, (dir / "replay").string());
-  const std::string run_name = fs::absolute(dir).lexically_normal().filename().string();
+  fs::path named = fs::absolute(dir).lexically_normal();
+  if (!named.has_filename()) named = named.parent_path();  // "RUN_DIR/" (as a shell completes it) names RUN_DIR
+  const std::string run_name = named.filename().string();
   write_convergence_svg({history_path}, (dir / "convergence.svg").string(),
                         {fmt::format("Fitness convergence: {}", run_name), {run_name}});
 
