@@ -160,7 +160,7 @@ TEST(Experiment, ANewOrEmptyDirectoryIsClaimedAndTheSameSettingsContinueIt) {
   // The same command continues it.
   EXPECT_EQ(outcome_of([&] { run_experiment(tiny_head(out)); }), "interrupted");
   EXPECT_EQ(settings_in(out), saved);
-  // An empty directory (but for a lock file, which says nothing) is claimed as well.
+  // An empty directory is claimed as well (the lock file the claim finds there, its own, says nothing).
   const std::string empty = scratch / "empty";
   fs::create_directory(empty);
   EXPECT_EQ(outcome_of([&] { run_experiment(tiny_head(empty)); }), "interrupted");
