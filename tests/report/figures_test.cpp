@@ -17,8 +17,14 @@ namespace {
 
 using test::count_class;
 
+// The moving gait's recording, recorded once for both tests.
+const Recording& moving() {
+  static const Recording r = test::record_moving();
+  return r;
+}
+
 TEST(ReportFigures, GaitFiguresAreTheFiveViewsInOrderWithTheOptionsPassedOn) {
-  const Recording r = test::record_moving();
+  const Recording& r = moving();
   const FigureOptions options{60, 20};
   const std::vector<Figure> figures = gait_figures(r, options);
   ASSERT_EQ(figures.size(), 5u);
@@ -40,7 +46,7 @@ TEST(ReportFigures, GaitFiguresAreTheFiveViewsInOrderWithTheOptionsPassedOn) {
 }
 
 TEST(ReportFigures, TextIsEscapedAndIdsArePrefixedPerFigure) {
-  Recording r = test::record_moving();
+  Recording r = moving();
   r.genome = "dir/<odd> & \"name\".xml";
   for (const Figure& f : gait_figures(r)) {
     EXPECT_GE(count_class(f.svg, "legend"), 1) << f.name;  // parses, so the name was escaped
