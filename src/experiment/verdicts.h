@@ -68,7 +68,7 @@ void robustness_verdicts(const SectionTables& tables, std::vector<Verdict>& out)
 void adaptation_verdicts(const SectionTables& tables, std::vector<Verdict>& out);   // 8: per k, the seed's, ours
 // The same 8, for the adaptation section whose launch rule forgives a limp joint's hops.
 void adaptation_limp_hops_verdicts(const SectionTables& tables, std::vector<Verdict>& out);
-void seed_literal_verdicts(const SectionTables& tables, std::vector<Verdict>& out);  // 1
+void seed_literal_verdicts(const SectionTables& tables, std::vector<Verdict>& out);        // 1
 void rolling_resistance_verdicts(const SectionTables& tables, std::vector<Verdict>& out);  // 1
 
 // A verdict as a row of the paper's summary (its one writer, experiment/paper.cpp, and the test that reads it).
