@@ -33,14 +33,32 @@ find_package(Threads REQUIRED)
 # wraps the C library, so pkg-config's `nlopt` (-lnlopt) is all it links.
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 
-# Text resources (default config, genome schema) are compiled into the binary so that it runs from anywhere.
+# The layers, lowest first (README, "Layout"; cmake/layers.cmake): one library a folder of src/, each linking
+# only the layers below it. A layer links PUBLIC what its headers include (its users need it too) and PRIVATE
+# what only its .cpp files do. Text resources are compiled into the lowest layer that reads them
+# (cmake/embed.cmake), so that the binary runs from anywhere.
+include(cmake/layers.cmake)
 include(cmake/embed.cmake)
-embed_text(${CMAKE_SOURCE_DIR}/configs/default.toml default_config_toml)
-embed_text(${CMAKE_SOURCE_DIR}/schema/genome.xsd genome_xsd)
-embed_text(${CMAKE_SOURCE_DIR}/configs/presets/sidewinding.toml preset_sidewinding_toml)
-embed_text(${CMAKE_SOURCE_DIR}/configs/presets/forward.toml preset_forward_toml)
-embed_text(${CMAKE_SOURCE_DIR}/configs/presets/tunnel.toml preset_tunnel_toml)
-embed_text(${CMAKE_SOURCE_DIR}/configs/presets/head.toml preset_head_toml)
+
+snakebot_layer(core)
+target_link_libraries(snakebot_core PUBLIC nlohmann_json::nlohmann_json
+                      PRIVATE tomlplusplus::tomlplusplus fmt::fmt PkgConfig::NLOPT)
+embed_text(core ${CMAKE_SOURCE_DIR}/configs/default.toml default_config_toml)
+foreach(preset sidewinding forward tunnel head)
+  embed_text(core ${CMAKE_SOURCE_DIR}/configs/presets/${preset}.toml preset_${preset}_toml)
+endforeach()
+
+snakebot_layer(sim)  # with its subfolders ode/, mujoco/ and worlds/
+target_link_libraries(snakebot_sim PUBLIC snakebot_core PkgConfig::ODE mujoco::mujoco Threads::Threads
+                      PRIVATE fmt::fmt)
+
+snakebot_layer(gp)
+target_link_libraries(snakebot_gp PUBLIC snakebot_core snakebot_sim TBB::tbb
+                      PRIVATE LibXml2::LibXml2 fmt::fmt Threads::Threads)
+embed_text(gp ${CMAKE_SOURCE_DIR}/schema/genome.xsd genome_xsd)
+
+snakebot_layer(tasks)
+target_link_libraries(snakebot_tasks PUBLIC snakebot_core snakebot_sim snakebot_gp PRIVATE fmt::fmt)
 
 # The report pages (docs/REPORT.md): web/build.mjs bundles three.js from web/node_modules (installed by
 # `npm ci --prefix web`, see README) into the page templates, which are compiled into the binary.
@@ -58,37 +76,44 @@ add_custom_command(
   COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/web/build.mjs ${CMAKE_BINARY_DIR}/web
   DEPENDS ${WEB_SOURCES} ${CMAKE_SOURCE_DIR}/web/build.mjs ${CMAKE_SOURCE_DIR}/web/package-lock.json
   COMMENT "Building the report pages (three.js bundled by esbuild)")
-embed_text(${CMAKE_BINARY_DIR}/web/replay_page.html replay_page_html)
-embed_text(${CMAKE_BINARY_DIR}/web/run_page.html run_page_html)
-embed_text(${CMAKE_BINARY_DIR}/web/paper_page.html paper_page_html)
+snakebot_layer(report)
+target_link_libraries(snakebot_report PUBLIC snakebot_core snakebot_sim snakebot_gp PRIVATE snakebot_tasks fmt::fmt)
+embed_text(report ${CMAKE_BINARY_DIR}/web/replay_page.html replay_page_html)
+embed_text(report ${CMAKE_BINARY_DIR}/web/run_page.html run_page_html)
 
-# One library holds everything but main(); the CLI, the tests and the benchmarks link it.
-file(GLOB_RECURSE SNAKEBOT_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_SOURCE_DIR}/src/core/*.cpp ${CMAKE_SOURCE_DIR}/src/sim/*.cpp ${CMAKE_SOURCE_DIR}/src/gp/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/tasks/*.cpp ${CMAKE_SOURCE_DIR}/src/report/*.cpp ${CMAKE_SOURCE_DIR}/src/experiment/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
-list(REMOVE_ITEM SNAKEBOT_SOURCES ${CMAKE_SOURCE_DIR}/src/cli/main.cpp)
-add_library(snakebot_lib STATIC ${SNAKEBOT_SOURCES} ${EMBEDDED_SOURCES})
-# Position-independent, so that the Python module (a shared object, python/) links the same library as the
-# CLI; every build compiles it so, with or without the module, so that both run the same objects.
-set_target_properties(snakebot_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(snakebot_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/embedded)
-target_link_libraries(snakebot_lib PUBLIC PkgConfig::ODE LibXml2::LibXml2 tomlplusplus::tomlplusplus
-                      CLI11::CLI11 fmt::fmt TBB::tbb nlohmann_json::nlohmann_json Threads::Threads
-                      PkgConfig::NLOPT mujoco::mujoco)
+snakebot_layer(experiment)
+target_link_libraries(snakebot_experiment PUBLIC snakebot_core snakebot_sim snakebot_gp snakebot_tasks snakebot_report
+                      PRIVATE fmt::fmt)
+embed_text(experiment ${CMAKE_BINARY_DIR}/web/paper_page.html paper_page_html)
 
 # MPI (src/cluster/, docs/CLUSTER.md: islands, and one population farmed over the ranks) is optional:
-# without it everything else builds and tests, and `evolve` simply has no --islands flag.
+# without it everything else builds and tests, and `evolve` simply has no --islands flag. The cluster layer
+# stands beside experiment, not above it: neither includes the other, and the CLI joins them.
 find_package(MPI COMPONENTS CXX)
 if(MPI_CXX_FOUND)
-  file(GLOB CLUSTER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cluster/*.cpp)
-  target_sources(snakebot_lib PRIVATE ${CLUSTER_SOURCES})
-  target_link_libraries(snakebot_lib PUBLIC MPI::MPI_CXX)
-  target_compile_definitions(snakebot_lib PUBLIC SNAKEBOT_WITH_MPI)
+  snakebot_layer(cluster)
+  target_link_libraries(snakebot_cluster PUBLIC snakebot_core snakebot_gp
+                        PRIVATE snakebot_tasks MPI::MPI_CXX fmt::fmt Threads::Threads)
+  target_compile_definitions(snakebot_cluster PUBLIC SNAKEBOT_WITH_MPI)  # whoever links it may use it
 endif()
 
+# The CLI's subcommands (main.cpp is the executable's): they join experiment and, with MPI, cluster.
+if(MPI_CXX_FOUND)
+  snakebot_layer(cli EXCLUDE main.cpp)
+  target_link_libraries(snakebot_cli PUBLIC snakebot_cluster)
+else()
+  snakebot_layer(cli EXCLUDE main.cpp island_options.h)  # the --islands flags are cluster's
+endif()
+target_link_libraries(snakebot_cli PUBLIC snakebot_core CLI11::CLI11
+                      PRIVATE snakebot_gp snakebot_tasks snakebot_report snakebot_experiment fmt::fmt TBB::tbb)
+
+# Every layer at once, for what stands outside them all and may use any: the tests and the fuzz targets.
+add_library(snakebot_layers INTERFACE)
+target_link_libraries(snakebot_layers INTERFACE snakebot_core snakebot_sim snakebot_gp snakebot_tasks snakebot_report
+                      snakebot_experiment $<TARGET_NAME_IF_EXISTS:snakebot_cluster> snakebot_cli)
+
 add_executable(snakebot src/cli/main.cpp)
-target_link_libraries(snakebot PRIVATE snakebot_lib)
+target_link_libraries(snakebot PRIVATE snakebot_cli)
 
 option(SNAKEBOT_TESTS "Build the tests" ON)
 if(SNAKEBOT_TESTS)
@@ -103,7 +128,8 @@ if(SNAKEBOT_TESTS)
   endforeach()
   add_executable(snakebot_tests ${TEST_SOURCES})
   target_include_directories(snakebot_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)  # "support/..." from any subdirectory
-  target_link_libraries(snakebot_tests PRIVATE snakebot_lib GTest::gtest_main)
+  target_link_libraries(snakebot_tests PRIVATE snakebot_layers fmt::fmt LibXml2::LibXml2 tomlplusplus::tomlplusplus
+                        GTest::gtest_main)
   target_compile_definitions(snakebot_tests PRIVATE SNAKEBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                              SNAKEBOT_BINARY="$<TARGET_FILE:snakebot>")
   add_dependencies(snakebot_tests snakebot)
@@ -137,13 +163,13 @@ if(SNAKEBOT_TESTS)
       continue()  # the island model's messages exist only in builds with MPI
     endif()
     add_executable(${target}_replay ${source} ${CMAKE_SOURCE_DIR}/tests/fuzz/support/replay_main.cpp)
-    target_link_libraries(${target}_replay PRIVATE snakebot_lib)
+    target_link_libraries(${target}_replay PRIVATE snakebot_layers)
     add_test(NAME fuzz_replay.${name} COMMAND ${target}_replay ${CMAKE_SOURCE_DIR}/tests/fuzz/corpus/${name}
                                               ${CMAKE_SOURCE_DIR}/tests/fuzz/regressions/${name})
     set_tests_properties(fuzz_replay.${name} PROPERTIES TIMEOUT 300)
     if(SNAKEBOT_FUZZ)
       add_executable(${target} ${source})
-      target_link_libraries(${target} PRIVATE snakebot_lib)
+      target_link_libraries(${target} PRIVATE snakebot_layers)
       target_link_options(${target} PRIVATE -fsanitize=fuzzer)
     endif()
   endforeach()
@@ -151,7 +177,7 @@ if(SNAKEBOT_TESTS)
     # Unit tests of src/cluster/ (one process), then real `mpirun -np 2` runs checked by a script.
     file(GLOB CLUSTER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/cluster/*.cpp)
     add_executable(snakebot_cluster_tests ${CLUSTER_TEST_SOURCES})
-    target_link_libraries(snakebot_cluster_tests PRIVATE snakebot_lib GTest::gtest_main)
+    target_link_libraries(snakebot_cluster_tests PRIVATE snakebot_cluster GTest::gtest_main)
     gtest_discover_tests(snakebot_cluster_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
     foreach(case migration determinism resume corrupt single lock)
       add_test(NAME islands.mpi.${case}
@@ -176,7 +202,7 @@ if(SNAKEBOT_BENCH)
   file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
   if(BENCH_SOURCES)
     add_executable(snakebot_bench ${BENCH_SOURCES})
-    target_link_libraries(snakebot_bench PRIVATE snakebot_lib benchmark::benchmark_main)
+    target_link_libraries(snakebot_bench PRIVATE snakebot_tasks benchmark::benchmark_main)
     target_compile_definitions(snakebot_bench PRIVATE SNAKEBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endif()
 endif()

@@ -1,11 +1,12 @@
-# The Python module `snakebot` (docs/PYTHON.md): the extension _snakebot (bindings of snakebot_lib, the
-# library the CLI links) and the pure-Python package around it, both put in build/python/snakebot/ so that
+# The Python module `snakebot` (docs/PYTHON.md): the extension _snakebot (bindings of the layers the CLI
+# links, as they are) and the pure-Python package around it, both put in build/python/snakebot/ so that
 # `PYTHONPATH=build/python` imports it from the build tree.
 set(PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/snakebot)
 
 file(GLOB BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(_snakebot ${BINDING_SOURCES})
-target_link_libraries(_snakebot PRIVATE snakebot_lib)
+# The layers its bindings include (the lower ones come with them) and what they include themselves.
+target_link_libraries(_snakebot PRIVATE snakebot_tasks snakebot_report fmt::fmt)
 set_target_properties(_snakebot PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PYTHON_PACKAGE_DIR})
 
 # The package's .py files, copied next to the extension whenever they change.

@@ -1,4 +1,4 @@
-// _snakebot: the Python bindings of snakebot_lib, the library the CLI links (docs/PYTHON.md). The package
+// _snakebot: the Python bindings of the layers the CLI links, core to report (docs/PYTHON.md). The package
 // python/snakebot/ wraps them; every trial, score, config and genome here is the library's own: this file
 // converts, it computes nothing.
 //
