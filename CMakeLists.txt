@@ -133,6 +133,20 @@ if(SNAKEBOT_TESTS)
   target_compile_definitions(snakebot_tests PRIVATE SNAKEBOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                              SNAKEBOT_BINARY="$<TARGET_FILE:snakebot>")
   add_dependencies(snakebot_tests snakebot)
+  # The layers hold: from each, a header of the layer above it is not found (cmake/layers.cmake).
+  set(LAYER_CHECKS core:sim sim:gp gp:tasks tasks:report report:experiment experiment:cli)
+  if(MPI_CXX_FOUND)
+    list(APPEND LAYER_CHECKS cluster:experiment experiment:cluster cluster:cli)
+  endif()
+  foreach(check ${LAYER_CHECKS})
+    string(REPLACE ":" ";" pair ${check})
+    snakebot_layer_check(${pair})
+  endforeach()
+  # And every header compiles alone with what its layer gives its users, so that one no .cpp of its own layer
+  # includes holds to the layers too: the build of CMake's header-set check, as a test.
+  add_test(NAME layers.headers
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target all_verify_interface_header_sets)
+  set_tests_properties(layers.headers PROPERTIES TIMEOUT 1200)
   include(GoogleTest)
   gtest_discover_tests(snakebot_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   # The replay page in headless Chromium (Debian package chromium), driven by web/node_modules/playwright-core.

@@ -8,7 +8,9 @@
 # make it compile is a change to this file's callers that a reviewer sees.
 
 # snakebot_layer(NAME [EXCLUDE FILE...]): the library snakebot_NAME of every .cpp under src/NAME/ (subfolders
-# included) but the EXCLUDE ones, with its include root. Its headers (but the EXCLUDE ones) are its header set.
+# included) but the EXCLUDE ones, with its include root. Its headers (but the EXCLUDE ones) are its header set,
+# each of which `make all_verify_interface_header_sets` (the test layers.headers) compiles alone with what the
+# layer gives its users: so a header that no .cpp of its own layer includes cannot include upwards either.
 # Position-independent, so that the Python module (a shared object, python/) links the same libraries as the
 # CLI; every build compiles them so, with or without the module, so that both run the same objects.
 function(snakebot_layer name)
@@ -28,5 +30,23 @@ function(snakebot_layer name)
   list(TRANSFORM headers REPLACE "^${dir}/" "${root}/${name}/")
   add_library(snakebot_${name} STATIC ${sources})
   target_sources(snakebot_${name} PUBLIC FILE_SET HEADERS BASE_DIRS ${root} FILES ${headers})
-  set_target_properties(snakebot_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set_target_properties(snakebot_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON VERIFY_INTERFACE_HEADER_SETS ON)
+endfunction()
+
+# snakebot_layer_check(LAYER ABOVE): the test layers.LAYER_sees_no_ABOVE, which compiles a file of LAYER's
+# include directories that includes core/error.h (found: the directories are right), then the first header of
+# src/ABOVE/, and passes only when the compiler says that header does not exist.
+function(snakebot_layer_check layer above)
+  file(GLOB above_headers RELATIVE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/src/${above}/*.h)
+  list(SORT above_headers)
+  list(GET above_headers 0 header)
+  set(probe ${CMAKE_BINARY_DIR}/layers/checks/${layer}_includes_${above}.cpp)
+  file(CONFIGURE OUTPUT ${probe} CONTENT "#include \"core/error.h\"\n#include \"${header}\"\n")
+  # The layer roots among its include directories (its own and every linked layer's), in a response file.
+  set(roots "$<FILTER:$<TARGET_PROPERTY:snakebot_${layer},INCLUDE_DIRECTORIES>,INCLUDE,^${CMAKE_BINARY_DIR}/layers/>")
+  file(GENERATE OUTPUT ${probe}.flags CONTENT "-I$<JOIN:${roots},\n-I>\n")
+  add_test(NAME layers.${layer}_sees_no_${above}
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only @${probe}.flags ${probe})
+  set_tests_properties(layers.${layer}_sees_no_${above} PROPERTIES
+                       PASS_REGULAR_EXPRESSION "${header}: No such file or directory" TIMEOUT 60)
 endfunction()
