@@ -11,6 +11,7 @@
 #include <set>
 
 #include "cluster/archipelago_directory.h"
+#include "cluster/archipelago_history.h"
 #include "cluster/mpi_collectives.h"
 #include "core/dir_lock.h"
 #include "core/error.h"
@@ -134,20 +135,21 @@ std::optional<gp::StopReason> archipelago_stop(const GpParams& gp, const std::ve
 // The progress line of one population (gp/run_progress.h), with the island that holds the best, every
 // island's best, and the ranks the trials ran on.
 std::string progress_line(const GpParams& gp, const ArchipelagoRecord& record) {
-  const ArchipelagoRow& row = record.history.back();
+  const ArchipelagoRow& last = record.history.back();
+  const gp::GenerationStats& row = last.all;
   gp::Progress p;
   p.generation = row.generation;
   p.generations = gp.generations;
   p.best = row.best;
   p.best_valid = row.best_valid;
-  p.best_where = fmt::format(" (island {})", row.best_island);
+  p.best_where = fmt::format(" (island {})", last.best_island);
   p.population = "islands";
-  for (double b : row.island_best) p.population += fmt::format(" {:.2f}", b);
+  for (double b : last.island_best) p.population += fmt::format(" {:.2f}", b);
   p.evaluations = row.evaluations;
   p.cache_hits = row.cache_hits;
   p.seconds = row.seconds;
   p.rate_where = fmt::format(" over {} ranks", record.islands);
-  for (const ArchipelagoRow& a : record.history) p.elapsed += a.seconds;
+  for (const ArchipelagoRow& a : record.history) p.elapsed += a.all.seconds;
   p.generations_done = static_cast<int>(record.history.size());
   p.stopped = record.stopped.has_value();
   return gp::progress_line(p);
@@ -158,13 +160,12 @@ std::string summary_line(const GpParams& gp, const ArchipelagoRecord& record, co
   std::size_t best = 0;
   for (std::size_t r = 0; r < reports.size(); ++r)
     if (better_best(reports[r], reports[best])) best = r;
-  long long trials = 0;
-  for (const ArchipelagoRow& a : record.history) trials += a.evaluations;
+  const long long trials = gp::trials_spent(as_one_population(record.history));
   const IslandReport& b = reports[best];
   return fmt::format(
       "evolve: {} islands stopped after generation {} ({}); best fitness {:.2f} ({}, heading {:.1f} deg) "
       "from island {} generation {} in {}/best.xml; {} trials",
-      record.islands, record.history.back().generation, gp::describe(*record.stopped, gp), b.best_fitness,
+      record.islands, record.history.back().all.generation, gp::describe(*record.stopped, gp), b.best_fitness,
       b.best_valid ? "valid" : "invalid", b.best_heading_deg, best, b.best_generation, dir, trials);
 }
 
@@ -222,7 +223,7 @@ void run_islands(const World& w, const ArchipelagoDirectory& dir, ArchipelagoRec
     const std::vector<std::string> checkpoints = gather_to_root(gp::checkpoint_json(config_toml, state));
     if (w.rank == 0) {
       dir.record_islands(record, reports, checkpoints);
-      if (abort_before_commit_requested(record.history.back().generation)) abort_job(137);
+      if (abort_before_commit_requested(record.history.back().all.generation)) abort_job(137);
       dir.commit(record, reports);
       if (!run.quiet) fmt::print(stderr, "{}\n", progress_line(config.gp, record));
       if (record.stopped) fmt::print("{}\n", summary_line(config.gp, record, reports, dir.dir()));

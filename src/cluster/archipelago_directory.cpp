@@ -100,7 +100,7 @@ ArchipelagoDirectory ArchipelagoDirectory::open(const std::string& dir, Archipel
     throw UserError(fmt::format("{}: no generation finished yet, nothing to resume; start the run again", dir));
   if (record.stopped)
     throw UserError(fmt::format("{}: the island run already finished at generation {} ({}); nothing to resume", dir,
-                                record.history.back().generation, gp::name(*record.stopped)));
+                                record.history.back().all.generation, gp::name(*record.stopped)));
   return ArchipelagoDirectory(dir, load_recorded_config(dir + "/config.toml"));
 }
 

@@ -10,16 +10,15 @@
 
 namespace snakebot::cluster {
 
-// One generation of the whole archipelago, as if its islands were one population.
+// One generation of the whole archipelago: a population's row over every member of every island, and where
+// its best is.
 struct ArchipelagoRow {
-  int generation = 0;
-  double best = 0, mean = 0, median = 0, worst = 0;  // over every member of every island
-  int best_island = 0;                               // whose generation best is `best`
-  bool best_valid = false;
-  double best_heading_deg = 0;
-  int evaluations = 0, cache_hits = 0;  // summed over the islands
-  std::vector<double> island_best;      // each island's generation best
-  double seconds = 0;                   // the slowest island's: the ranks wait for it
+  // As if the islands were one population: evaluations and cache_hits summed over them, seconds the slowest
+  // island's (the ranks wait for it). best_size and mean_size stay 0: islands report no sizes, and the
+  // archipelago's files have no such columns.
+  gp::GenerationStats all;
+  int best_island = 0;              // whose generation best is all.best
+  std::vector<double> island_best;  // each island's generation best
   bool operator==(const ArchipelagoRow&) const = default;
 };
 
@@ -28,6 +27,9 @@ ArchipelagoRow combine(const std::vector<IslandReport>& reports);
 // Generations since the archipelago's best so far last improved (seed Table 1's stagnation rule applied
 // to the global best): 0 when the last row set a new best. Rows compare like gp::better.
 int generations_without_improvement(const std::vector<ArchipelagoRow>& rows);
+
+// The archipelago's history as one population's, for the rules gp keeps over a history (the trials spent).
+std::vector<gp::GenerationStats> as_one_population(const std::vector<ArchipelagoRow>& rows);
 
 // history.csv of the archipelago; each island's is gp::history_csv.
 std::string combined_history_csv(const std::vector<ArchipelagoRow>& rows);

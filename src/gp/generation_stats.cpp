@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/json_row.h"
+#include "gp/selection.h"
 
 namespace snakebot::gp {
 
@@ -23,16 +24,11 @@ GenerationStats summarize(int generation, std::span<const Individual> pop, std::
     fitness.push_back(ind.result.fitness);
     size_sum += static_cast<double>(ind.genome.h.nodes.size() + ind.genome.v.nodes.size());
   }
-  std::sort(fitness.begin(), fitness.end());
   const std::size_t n = fitness.size();
   GenerationStats s;
   s.generation = generation;
   s.best = pop[best].result.fitness;
-  s.worst = fitness.front();
-  double sum = 0;
-  for (double f : fitness) sum += f;  // in sorted order, so the mean does not depend on member order
-  s.mean = sum / static_cast<double>(n);
-  s.median = n % 2 == 1 ? fitness[n / 2] : (fitness[n / 2 - 1] + fitness[n / 2]) / 2;
+  summarize_fitness(s, std::move(fitness));
   s.best_size = static_cast<int>(pop[best].genome.h.nodes.size() + pop[best].genome.v.nodes.size());
   s.mean_size = size_sum / static_cast<double>(n);
   s.evaluations = evaluations;
@@ -42,36 +38,37 @@ GenerationStats summarize(int generation, std::span<const Individual> pop, std::
   return s;
 }
 
+void summarize_fitness(GenerationStats& s, std::vector<double> fitness) {
+  if (fitness.empty()) throw std::invalid_argument("summarize_fitness: no fitness values");
+  std::sort(fitness.begin(), fitness.end());
+  const std::size_t n = fitness.size();
+  double sum = 0;
+  for (double f : fitness) sum += f;
+  s.mean = sum / static_cast<double>(n);
+  s.median = n % 2 == 1 ? fitness[n / 2] : (fitness[n / 2 - 1] + fitness[n / 2]) / 2;
+  s.worst = fitness.front();
+}
+
+bool better_row(const GenerationStats& a, const GenerationStats& b) {
+  const auto generation_best = [](const GenerationStats& s) {
+    Score best;
+    best.trial.valid = s.best_valid;
+    best.fitness = s.best;
+    return best;
+  };
+  return better(generation_best(a), generation_best(b));
+}
+
 nlohmann::ordered_json to_json(const GenerationStats& s) {
-  return {{"generation", s.generation},
-          {"best", s.best},
-          {"mean", s.mean},
-          {"median", s.median},
-          {"worst", s.worst},
-          {"best_size", s.best_size},
-          {"mean_size", s.mean_size},
-          {"evaluations", s.evaluations},
-          {"cache_hits", s.cache_hits},
-          {"best_valid", s.best_valid},
-          {"best_heading_deg", s.best_heading_deg},
-          {"seconds", s.seconds}};
+  nlohmann::ordered_json j;
+  for_each_column(s, [&j](const char* name, const auto& value) { j[name] = value; });
+  return j;
 }
 
 GenerationStats generation_stats_from_json(const nlohmann::ordered_json& j) {
   const JsonRow row(j);
   GenerationStats s;
-  row.read("generation", s.generation);
-  row.read("best", s.best);
-  row.read("mean", s.mean);
-  row.read("median", s.median);
-  row.read("worst", s.worst);
-  row.read("best_size", s.best_size);
-  row.read("mean_size", s.mean_size);
-  row.read("evaluations", s.evaluations);
-  row.read("cache_hits", s.cache_hits);
-  row.read("best_valid", s.best_valid);
-  row.read("best_heading_deg", s.best_heading_deg);
-  row.read("seconds", s.seconds);
+  for_each_column(s, [&row](const char* name, auto& value) { row.read(name, value); });
   return s;
 }
 

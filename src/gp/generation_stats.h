@@ -25,8 +25,35 @@ struct GenerationStats {
 // `best` is the index of the generation's best member (gp::ranking's first).
 GenerationStats summarize(int generation, std::span<const Individual> pop, std::size_t best, int evaluations);
 
+// Sets the mean, median and worst of a generation's fitness values, one a member: sorted first, so that they
+// do not depend on the members' order. summarize() takes them over a population, an archipelago's row over
+// every island's members (cluster/archipelago_history.h).
+void summarize_fitness(GenerationStats& s, std::vector<double> fitness);
+
+// True when a's generation best beats b's, in gp::better's order: a valid one first, then the fitness.
+bool better_row(const GenerationStats& a, const GenerationStats& b);
+
 // The trials a run has spent over these generations: their evaluations summed (gp.max_trials counts these).
 long long trials_spent(const std::vector<GenerationStats>& history);
+
+// The columns of a row by the names history.csv and the JSON rows give them, in history.csv's order: the one
+// list the JSON form is written from and read back by, here and for an archipelago's rows
+// (cluster/archipelago_history.cpp), which keep the same names in an order of their own.
+template <class Stats, class Column>  // Stats: GenerationStats or const GenerationStats
+void for_each_column(Stats& s, Column&& column) {
+  column("generation", s.generation);
+  column("best", s.best);
+  column("mean", s.mean);
+  column("median", s.median);
+  column("worst", s.worst);
+  column("best_size", s.best_size);
+  column("mean_size", s.mean_size);
+  column("evaluations", s.evaluations);
+  column("cache_hits", s.cache_hits);
+  column("best_valid", s.best_valid);
+  column("best_heading_deg", s.best_heading_deg);
+  column("seconds", s.seconds);
+}
 
 // The JSON form of a row, as checkpoints and island reports store it; NaN (written as null) reads back as NaN.
 nlohmann::ordered_json to_json(const GenerationStats& s);

@@ -1,10 +1,11 @@
-// Tests for cluster/archipelago_history.cpp: the combined row of the archipelago as one population and the
-// global stagnation count.
+// Tests for cluster/archipelago_history.cpp: the combined row of the archipelago as one population, its JSON
+// form, and the global stagnation count.
 #include <gtest/gtest.h>
 
 #include <vector>
 
 #include "cluster/archipelago_history.h"
+#include "gp/generation_stats.h"
 
 namespace snakebot::cluster {
 namespace {
@@ -22,31 +23,41 @@ IslandReport island(int generation, double best, std::vector<double> fitness, in
 
 TEST(ClusterHistory, CombinedRowIsTheArchipelagoAsOnePopulation) {
   const ArchipelagoRow a = combine({island(3, 5, {1, 5, 2}, 3, 1.5), island(3, 9, {9, 0, 4}, 2, 2.5)});
-  EXPECT_EQ(a.generation, 3);
-  EXPECT_EQ(a.best, 9);
+  EXPECT_EQ(a.all.generation, 3);
+  EXPECT_EQ(a.all.best, 9);
   EXPECT_EQ(a.best_island, 1);
-  EXPECT_DOUBLE_EQ(a.mean, 21.0 / 6);
-  EXPECT_DOUBLE_EQ(a.median, 3);  // of 0 1 2 4 5 9
-  EXPECT_EQ(a.worst, 0);
-  EXPECT_EQ(a.evaluations, 5);
-  EXPECT_EQ(a.seconds, 2.5);
+  EXPECT_DOUBLE_EQ(a.all.mean, 21.0 / 6);
+  EXPECT_DOUBLE_EQ(a.all.median, 3);  // of 0 1 2 4 5 9
+  EXPECT_EQ(a.all.worst, 0);
+  EXPECT_EQ(a.all.evaluations, 5);
+  EXPECT_EQ(a.all.seconds, 2.5);
   EXPECT_EQ(a.island_best, (std::vector<double>{5, 9}));
   EXPECT_EQ(archipelago_row_from_json(to_json(a)), a);
+}
+
+// archipelago.json keeps the keys and their order it had before the row held a gp::GenerationStats.
+TEST(ClusterHistory, JsonRowKeepsItsKeysInTheirOrder) {
+  const ArchipelagoRow a = combine({island(3, 5, {1, 5, 2}, 3, 1.5), island(3, 9, {9, 0, 4}, 2, 2.5)});
+  EXPECT_EQ(to_json(a).dump(),
+            R"({"generation":3,"best":9.0,"mean":3.5,"median":3.0,"worst":0.0,"best_island":1,"best_valid":true,)"
+            R"("best_heading_deg":0.0,"evaluations":5,"cache_hits":0,"island_best":[5.0,9.0],"seconds":2.5})");
 }
 
 TEST(ClusterHistory, StagnationCountsGenerationsSinceTheGlobalBestImproved) {
   std::vector<ArchipelagoRow> rows;
   for (double best : {1.0, 3.0, 3.0, 2.0}) {
     ArchipelagoRow r;
-    r.best = best;
-    r.best_valid = true;
+    r.all.best = best;
+    r.all.best_valid = true;
+    r.all.evaluations = 2;
     rows.push_back(r);
   }
   EXPECT_EQ(generations_without_improvement(rows), 2);
-  rows.back().best = 4;
+  rows.back().all.best = 4;
   EXPECT_EQ(generations_without_improvement(rows), 0);
-  rows.back().best_valid = false;  // an invalid best never beats a valid one
+  rows.back().all.best_valid = false;  // an invalid best never beats a valid one
   EXPECT_EQ(generations_without_improvement(rows), 2);
+  EXPECT_EQ(gp::trials_spent(as_one_population(rows)), 8);
 }
 
 }  // namespace
