@@ -21,6 +21,7 @@
 #include "gp/genome_xml.h"
 #include "gp/run_progress.h"
 #include "gp/serpenoid_genome.h"
+#include "gp/termination.h"
 #include "tasks/evaluate.h"
 
 namespace snakebot::cluster {
@@ -33,7 +34,7 @@ struct World {
 World world() { return {world_rank(), world_size()}; }
 
 // The engine's parameters on island `rank`: its own seed, and no stagnation rule of its own, because
-// stagnation is judged on the archipelago's best (generations_without_improvement), not the island's.
+// stagnation is judged on the archipelago's best (archipelago_stop), not the island's.
 GpParams island_gp(const GpParams& gp, int rank) {
   GpParams local = gp;
   local.seed = island_seed(gp.seed, rank);
@@ -128,7 +129,8 @@ std::optional<gp::StopReason> archipelago_stop(const GpParams& gp, const std::ve
   std::optional<gp::StopReason> stop;
   for (const IslandReport& r : reports)
     if (r.stopped && (!stop || *r.stopped < *stop)) stop = r.stopped;
-  if (!stop && generations_without_improvement(history) >= gp.stagnation) stop = gp::StopReason::Stagnation;
+  if (!stop && gp::generations_without_improvement(as_one_population(history)) >= gp.stagnation)
+    stop = gp::StopReason::Stagnation;
   return stop;
 }
 

@@ -19,20 +19,6 @@ constexpr std::array<const char*, 12> kJsonKeys = {"generation",  "best",       
 
 }  // namespace
 
-int generations_without_improvement(const std::vector<ArchipelagoRow>& rows) {
-  int stale = 0;
-  const gp::GenerationStats* best = nullptr;
-  for (const ArchipelagoRow& row : rows) {
-    if (best == nullptr || gp::better_row(row.all, *best)) {
-      best = &row.all;
-      stale = 0;
-    } else {
-      ++stale;
-    }
-  }
-  return stale;
-}
-
 ArchipelagoRow combine(const std::vector<IslandReport>& reports) {
   ArchipelagoRow a;
   gp::GenerationStats& all = a.all;

@@ -24,11 +24,8 @@ struct ArchipelagoRow {
 
 ArchipelagoRow combine(const std::vector<IslandReport>& reports);
 
-// Generations since the archipelago's best so far last improved (seed Table 1's stagnation rule applied
-// to the global best): 0 when the last row set a new best. Rows compare like gp::better.
-int generations_without_improvement(const std::vector<ArchipelagoRow>& rows);
-
-// The archipelago's history as one population's, for the rules gp keeps over a history (the trials spent).
+// The archipelago's history as one population's, for the rules gp keeps over a history (the stagnation
+// count, the trials spent).
 std::vector<gp::GenerationStats> as_one_population(const std::vector<ArchipelagoRow>& rows);
 
 // history.csv of the archipelago; each island's is gp::history_csv.

@@ -185,23 +185,19 @@ bool Engine::run(RunState& state, const Observer& observer, const std::function<
     std::vector<Individual> pop = evaluate_population(state.population, state.cache, simulated);
     const int searched = local_search(state, pop);
     const std::size_t best = ranking(pop).front();
-    if (!state.best || better(pop[best].result, state.best->result)) {
+    GenerationStats& stats = state.history.emplace_back(summarize(state.generation, pop, best, simulated));
+    stats.evaluations += searched;  // every trial the generation cost; cache_hits stays the population's
+    state.stale = generations_without_improvement(state.history);
+    if (state.stale == 0) {  // this generation's best is the best so far
       state.best = pop[best];
       state.best_generation = state.generation;
-      state.stale = 0;
-    } else {
-      ++state.stale;
     }
-    GenerationStats stats = summarize(state.generation, pop, best, simulated);
-    stats.evaluations += searched;  // every trial the generation cost; cache_hits stays the population's
-    state.stopped = termination(gp_, state.generation, state.best->result, state.stale,
-                                trials_spent(state.history) + stats.evaluations);
+    state.stopped = termination(gp_, state.generation, state.best->result, state.stale, trials_spent(state.history));
     if (!state.stopped) {
       state.population = breed(state.rng, gp_, pop);
       ++state.generation;
     }
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    state.history.push_back(stats);
     observer(state, pop);
     if (!state.stopped && stop_requested()) return false;
   }

@@ -13,6 +13,20 @@ std::optional<StopReason> termination(const GpParams& gp, int generation, const 
   return std::nullopt;
 }
 
+int generations_without_improvement(std::span<const GenerationStats> history) {
+  int stale = 0;
+  const GenerationStats* best = nullptr;
+  for (const GenerationStats& row : history) {
+    if (best == nullptr || better_row(row, *best)) {
+      best = &row;
+      stale = 0;
+    } else {
+      ++stale;
+    }
+  }
+  return stale;
+}
+
 std::string_view name(StopReason reason) {
   switch (reason) {
     case StopReason::Target: return "target";

@@ -3,10 +3,12 @@
 // of fitness for 16 generations)", with the limits of GpParams, and a budget of trials of ours (off by
 // default; docs/GP.md "Termination").
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
 #include "core/config.h"
+#include "gp/generation_stats.h"
 #include "gp/score.h"
 
 namespace snakebot::gp {
@@ -21,6 +23,11 @@ enum class StopReason { Target, Generations, Trials, Stagnation };
 //   Stagnation:  the best has not improved for gp.stagnation generations (`stale` counts them).
 std::optional<StopReason> termination(const GpParams& gp, int generation, const Score& best, int stale,
                                       long long trials);
+
+// The stagnation count: the generations since the best so far last improved, 0 when the history's last row
+// set a new best (rows compare by better_row, the first one always sets it). The one rule of a population
+// (gp::Engine's RunState::stale) and of an archipelago's global best (cluster/archipelago.cpp).
+int generations_without_improvement(std::span<const GenerationStats> history);
 
 std::string_view name(StopReason reason);  // "target", "generations", "trials", "stagnation"
 std::optional<StopReason> stop_reason_named(std::string_view name);

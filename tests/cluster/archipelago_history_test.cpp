@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "cluster/archipelago_history.h"
-#include "gp/generation_stats.h"
+#include "gp/termination.h"
 
 namespace snakebot::cluster {
 namespace {
@@ -52,11 +52,11 @@ TEST(ClusterHistory, StagnationCountsGenerationsSinceTheGlobalBestImproved) {
     r.all.evaluations = 2;
     rows.push_back(r);
   }
-  EXPECT_EQ(generations_without_improvement(rows), 2);
+  EXPECT_EQ(gp::generations_without_improvement(as_one_population(rows)), 2);
   rows.back().all.best = 4;
-  EXPECT_EQ(generations_without_improvement(rows), 0);
+  EXPECT_EQ(gp::generations_without_improvement(as_one_population(rows)), 0);
   rows.back().all.best_valid = false;  // an invalid best never beats a valid one
-  EXPECT_EQ(generations_without_improvement(rows), 2);
+  EXPECT_EQ(gp::generations_without_improvement(as_one_population(rows)), 2);
   EXPECT_EQ(gp::trials_spent(as_one_population(rows)), 8);
 }
 
