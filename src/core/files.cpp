@@ -114,13 +114,22 @@ std::string read_file(const std::string& path) {
   return std::move(*text);
 }
 
+TemporaryFile::TemporaryFile(std::string path, std::string_view suffix)
+    : target_(std::move(path)), temporary_(temp_name(target_) + std::string(suffix)) {}
+
+TemporaryFile::~TemporaryFile() {
+  if (!placed_) std::remove(temporary_.c_str());
+}
+
+void TemporaryFile::put_in_place() {
+  if (std::rename(temporary_.c_str(), target_.c_str()) != 0) fail(target_, errno_text(errno));
+  placed_ = true;
+}
+
 void write_file_atomically(const std::string& path, std::string_view text) {
-  const std::string tmp = temp_name(path);
-  const auto cannot_write = [&](int err) {
-    std::remove(tmp.c_str());
-    fail(path, errno_text(err));
-  };
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  TemporaryFile tmp(path);
+  const auto cannot_write = [&](int err) { fail(path, errno_text(err)); };  // tmp goes as the error leaves
+  std::FILE* f = std::fopen(tmp.path().c_str(), "wb");
   if (f == nullptr) cannot_write(errno);
   if (std::fwrite(text.data(), 1, text.size(), f) != text.size()) {
     const int err = errno;
@@ -128,7 +137,7 @@ void write_file_atomically(const std::string& path, std::string_view text) {
     cannot_write(err);
   }
   if (std::fclose(f) != 0) cannot_write(errno);  // fclose flushes: a full disk shows up here
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) cannot_write(errno);
+  tmp.put_in_place();
 }
 
 void write_files_atomically(const std::string& dir, const std::vector<OutputFile>& files) {

@@ -25,6 +25,28 @@ std::optional<std::string> try_read_file(const std::string& path);
 // Throws snakebot::UserError "PATH: cannot write: <reason>" (and removes the temporary file) on failure.
 void write_file_atomically(const std::string& path, std::string_view text);
 
+// The temporary file beside an output `path` (PATH.tmp.<pid><suffix>, so that remove_stale_temporaries
+// clears what a killed process left), for write_file_atomically and for other programs that write or read a
+// file of their own (gnuplot's script and its SVG). Removed when it goes out of scope, unless put_in_place()
+// renamed it over `path`.
+class TemporaryFile {
+ public:
+  explicit TemporaryFile(std::string path, std::string_view suffix = "");
+  ~TemporaryFile();
+  TemporaryFile(const TemporaryFile&) = delete;
+  TemporaryFile& operator=(const TemporaryFile&) = delete;
+
+  const std::string& path() const { return temporary_; }
+
+  // rename() over `path`: a reader sees the old file or the whole new one. Throws snakebot::UserError
+  // "PATH: cannot write: <reason>".
+  void put_in_place();
+
+ private:
+  std::string target_, temporary_;
+  bool placed_ = false;
+};
+
 // A set of output files written so that a failure leaves no half-written output. Everything is computed
 // in memory first; then:
 //   - a directory that does not exist yet is filled as DIR.tmp.PID next to it and renamed into place;

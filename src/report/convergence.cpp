@@ -1,11 +1,9 @@
 #include "report/convergence.h"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
-#include <optional>
 #include <stdexcept>
 
 #include "core/error.h"
@@ -47,8 +45,8 @@ void write_convergence_svg(const std::vector<std::string>& history_csv_paths, co
     plots += fmt::format("{}$run{} using 1:2 with linespoints pointtype 7 pointsize 0.5 linewidth 1.5 title {}",
                          i ? ", " : "", i, gnuplot_quote(label));
   }
-  // gnuplot writes a file of its own; when it succeeded, core's one atomic writer puts its text in place.
-  const std::string tmp_svg = out_svg + ".gnuplot.tmp." + std::to_string(::getpid());
+  // gnuplot writes a file of its own, core's temporary beside out_svg, put in place once gnuplot succeeded.
+  TemporaryFile svg(out_svg, ".svg");
   const std::string script = fmt::format(
       "set terminal svg size 720,440 noenhanced font 'Helvetica,12' background rgb 'white'\n"
       "set output {}\n"
@@ -61,22 +59,13 @@ void write_convergence_svg(const std::vector<std::string>& history_csv_paths, co
       "set xrange [0:{}]\n"
       "set xtics 0, {}\n"  // generations are whole numbers: whole ticks
       "{}plot {}\n",
-      gnuplot_quote(tmp_svg), gnuplot_quote(options.title),
+      gnuplot_quote(svg.path()), gnuplot_quote(options.title),
       // A few curves leave room for their legend inside; many would hide under it.
       history_csv_paths.size() > 4 ? "outside right top" : "bottom right", std::max(1.0, last_generation),
       std::max(1.0, svg::tick_step(last_generation)), data, plots);
-  try {
-    run_gnuplot(script, out_svg);
-  } catch (...) {
-    std::error_code ec;
-    std::filesystem::remove(tmp_svg, ec);
-    throw;
-  }
-  const std::optional<std::string> svg = try_read_file(tmp_svg);
-  std::error_code ec;
-  std::filesystem::remove(tmp_svg, ec);
-  if (!svg) throw UserError(out_svg + ": gnuplot wrote nothing");
-  write_file_atomically(out_svg, *svg);
+  run_gnuplot(script, out_svg);
+  if (!std::filesystem::exists(svg.path())) throw UserError(out_svg + ": gnuplot wrote nothing");
+  svg.put_in_place();
 }
 
 }  // namespace snakebot::report

@@ -7,25 +7,14 @@
 
 #include <cerrno>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <stdexcept>
+
+#include "core/files.h"
 
 extern char** environ;
 
 namespace snakebot::report {
-namespace {
-
-// Removes the script file however the run ends.
-struct TempFile {
-  std::string path;
-  ~TempFile() {
-    std::error_code ec;
-    std::filesystem::remove(path, ec);
-  }
-};
-
-}  // namespace
 
 std::string gnuplot_quote(const std::string& text) {
   std::string out = "'";
@@ -37,11 +26,11 @@ std::string gnuplot_quote(const std::string& text) {
 }
 
 void run_gnuplot(const std::string& script, const std::string& work_path) {
-  TempFile file{work_path + ".tmp." + std::to_string(::getpid()) + ".gp"};
+  const TemporaryFile file(work_path, ".gp");  // removed however the run ends
   {
-    std::ofstream out(file.path);
+    std::ofstream out(file.path());
     out << script;
-    if (!out.flush()) throw std::runtime_error(file.path + ": cannot write the gnuplot script");
+    if (!out.flush()) throw std::runtime_error(file.path() + ": cannot write the gnuplot script");
   }
   // gnuplot's stdout and stderr both go to one pipe, read to the end before waiting: nothing else is
   // written to it, so there is no deadlock, and its messages end up in the error when it fails.
@@ -55,7 +44,7 @@ void run_gnuplot(const std::string& script, const std::string& work_path) {
   posix_spawn_file_actions_addclose(&actions, pipe_fds[0]);
   posix_spawn_file_actions_addclose(&actions, pipe_fds[1]);
   char arg0[] = "gnuplot";
-  std::string script_arg = file.path;
+  std::string script_arg = file.path();
   char* argv[] = {arg0, script_arg.data(), nullptr};
   pid_t pid = 0;
   const int spawned = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
