@@ -1,8 +1,10 @@
 // Tests for core/files.cpp: whole files read byte for byte, and output replaced through a temporary file so that
-// a failure leaves the old output (or none) and no half-written file or temporary behind.
+// a failure leaves the old output (or none) and no half-written file or temporary behind; TemporaryFile, the
+// temporary beside an output that another program writes, renamed over it or removed.
 #include "core/files.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -160,6 +162,45 @@ TEST(Files, RemoveStaleTemporariesRemovesOnlyTemporaryFilesOfThatDirectory) {
   EXPECT_EQ(names_in(scratch.path()), (std::set<std::string>{"history.csv", "run.tmp.77", "sub"}));
   EXPECT_EQ(names_in(scratch / "sub"), std::set<std::string>{"x.tmp.5"});
   remove_stale_temporaries(scratch / "missing");  // a directory that does not exist: nothing to do, no error
+}
+
+TEST(CoreFiles, ATemporaryFileStandsBesideItsPathAndGoesWhenNotPutInPlace) {
+  const test::ScratchDir dir("files_temporary");
+  const std::string out = dir / "plot.svg";
+  put(out, "old");
+  {
+    const TemporaryFile tmp(out, ".svg");
+    EXPECT_EQ(tmp.path(), out + ".tmp." + std::to_string(::getpid()) + ".svg");
+    put(tmp.path(), "half");
+  }
+  EXPECT_EQ(read_file(out), "old");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator{}), 1);
+}
+
+TEST(CoreFiles, PutInPlaceReplacesThePathWholeAndLeavesNoTemporary) {
+  const test::ScratchDir dir("files_put_in_place");
+  const std::string out = dir / "plot.svg";
+  put(out, "old");
+  {
+    TemporaryFile tmp(out, ".svg");
+    put(tmp.path(), "new");
+    tmp.put_in_place();
+  }
+  EXPECT_EQ(read_file(out), "new");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator{}), 1);
+}
+
+TEST(CoreFiles, AWriteThatCannotBePutInPlaceNamesThePathAndLeavesNoTemporary) {
+  const test::ScratchDir dir("files_cannot_write");
+  const std::string out = dir / "taken";
+  fs::create_directories(out + "/inside");  // rename() cannot put a file over a directory that holds one
+  try {
+    write_file_atomically(out, "text");
+    FAIL() << "no error";
+  } catch (const UserError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(out + ": cannot write: ", 0), 0u) << e.what();
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator{}), 1);
 }
 
 }  // namespace
