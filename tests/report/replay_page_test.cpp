@@ -31,7 +31,7 @@ TEST(ReportPage, EmbedsTheRecordingAndTheFigures) {
   for (std::size_t at = page.find("<figure id=\"figure-"); at != std::string::npos;
        at = page.find("<figure id=\"figure-", at + 1))
     ++figures;
-  EXPECT_EQ(figures, 5u);  // the five gait figures, top view to side view
+  EXPECT_EQ(figures, 5u);                            // the five gait figures, top view to side view
   EXPECT_EQ(page.find("<?xml"), std::string::npos);  // SVGs are inlined without their declaration
 }
 

@@ -10,6 +10,7 @@
 
 #include "core/config.h"
 #include "gp/genome_xml.h"
+#include "support/task_inputs.h"
 #include "tasks/evaluate.h"
 #include "tasks/task.h"
 
@@ -18,23 +19,8 @@ namespace {
 
 const std::string kGenomes = std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/";
 
-sim::TrialResult moved(sim::Vec3 from, sim::Vec3 to) {
-  sim::TrialResult r;
-  r.com_start = from;
-  r.com_end = to;
-  r.distance = std::hypot(to[0] - from[0], to[1] - from[1]);
-  return r;
-}
-
-// A body of 15 segments with its centre of mass at `com` and its head (last segment) at height `head_z`.
-sim::Frame frame(int step, sim::Vec3 com, double head_z = 0.2) {
-  sim::Frame f;
-  f.step = step;
-  f.com = com;
-  f.position.assign(15, {com[0], com[1], 0.2});
-  f.position.back()[2] = head_z;
-  return f;
-}
+using test::frame;
+using test::moved;
 
 // The seed's definition: displacement over the whole trial.
 const std::string kWholeTrial = "fitness.measure_from=0";
