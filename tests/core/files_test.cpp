@@ -13,6 +13,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "support/error_of.h"
 #include "support/scratch_dir.h"
 
 namespace snakebot {
@@ -20,15 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The UserError `f` throws ("" when it throws none).
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 void put(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 

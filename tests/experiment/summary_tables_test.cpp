@@ -13,6 +13,7 @@
 
 #include "core/error.h"
 #include "experiment/summary.h"
+#include "support/error_of.h"
 #include "support/scratch_dir.h"
 
 namespace snakebot::experiment {
@@ -20,14 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 SummaryTable runs_table() {
   return SummaryTable(nlohmann::json::parse(R"({"caption": "c", "columns": ["run", "fitness", "note"],

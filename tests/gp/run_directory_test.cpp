@@ -19,6 +19,7 @@
 #include "core/files.h"
 #include "gp/checkpoint.h"
 #include "gp/genome_xml.h"
+#include "support/error_of.h"
 #include "support/lock_holder.h"
 #include "support/scratch_dir.h"
 
@@ -27,14 +28,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 // Generations 0, 1 and 2 of 8 genomes; nothing stops the run before the generation limit.
 Config small_run() {

@@ -13,6 +13,7 @@
 
 #include "core/error.h"
 #include "core/files.h"
+#include "support/error_of.h"
 #include "support/fixtures.h"
 #include "support/lock_holder.h"
 #include "support/scratch_dir.h"
@@ -22,14 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 // Three generations, the best fitness highest in the middle one; the last row has a count, a number with
 // decimals, a NaN and a text cell.
