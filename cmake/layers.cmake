@@ -47,6 +47,8 @@ function(snakebot_layer_check layer above)
   file(GENERATE OUTPUT ${probe}.flags CONTENT "-I$<JOIN:${roots},\n-I>\n")
   add_test(NAME layers.${layer}_sees_no_${above}
            COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only @${probe}.flags ${probe})
+  # gcc says "X: No such file or directory", clang "'X' file not found": either is the layer's wall.
   set_tests_properties(layers.${layer}_sees_no_${above} PROPERTIES
-                       PASS_REGULAR_EXPRESSION "${header}: No such file or directory" TIMEOUT 60)
+                       PASS_REGULAR_EXPRESSION "${header}: No such file or directory;'${header}' file not found"
+                       TIMEOUT 60)
 endfunction()
