@@ -55,7 +55,7 @@ const std::vector<Section>& paper_sections() {
                 "(Fig. 7).",
        .runs = 4,  // the seed shows one posture; four runs give the best and its spread
        .plot = "convergence.svg",
-       .gait_figures = {"front_view", "top_view"},
+       .gait_figures = {"front_view", "top_view", "side_view"},
        .verdicts = head_verdicts},
       {.name = "robustness",
        .experiment = "robustness",
@@ -107,6 +107,20 @@ const std::vector<Section>& paper_sections() {
        .gait_figures = {"top_view", "ground_contacts"},
        .tracks_per_run = true,
        .verdicts = seed_literal_verdicts},
+      {.name = "rolling_resistance",
+       .experiment = "sidewinding",
+       .run_order = 9,
+       .heading = "3.1 Sidewinding with rolling resistance",
+       .claim = "Ours, a question about our model: the sidewinding section again with rolling resistance on every "
+                "contact (contact.rolling_resistance=0.015, a rubber-skinned segment on a hard floor, chosen from "
+                "tyre tables before any run; docs/MODEL.md). Without it each sphere is a free wheel, and the "
+                "campaign's fastest gaits roll on them; this says which gaits evolution finds when rolling costs.",
+       .overrides = {"contact.rolling_resistance=0.015"},
+       .plot = "convergence.svg",
+       .plot_figure = "3a",
+       .gait_figures = {"top_view", "ground_contacts"},
+       .tracks_per_run = true,
+       .verdicts = rolling_resistance_verdicts},
   };
   return sections;
 }
