@@ -192,6 +192,7 @@ if(SNAKEBOT_TESTS)
     # Unit tests of src/cluster/ (one process), then real `mpirun -np 2` runs checked by a script.
     file(GLOB CLUSTER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/cluster/*.cpp)
     add_executable(snakebot_cluster_tests ${CLUSTER_TEST_SOURCES})
+    target_include_directories(snakebot_cluster_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)  # "support/..."
     target_link_libraries(snakebot_cluster_tests PRIVATE snakebot_cluster GTest::gtest_main)
     gtest_discover_tests(snakebot_cluster_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
     foreach(case migration determinism resume corrupt single lock)
