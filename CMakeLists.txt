@@ -189,12 +189,25 @@ if(SNAKEBOT_TESTS)
     endif()
   endforeach()
   if(MPI_CXX_FOUND)
-    # Unit tests of src/cluster/ (one process), then real `mpirun -np 2` runs checked by a script.
+    # Unit tests of src/cluster/ (one process, MPI not initialized): tests/cluster/*.cpp, not its mpi/ folder.
     file(GLOB CLUSTER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/cluster/*.cpp)
     add_executable(snakebot_cluster_tests ${CLUSTER_TEST_SOURCES})
     target_include_directories(snakebot_cluster_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)  # "support/..."
     target_link_libraries(snakebot_cluster_tests PRIVATE snakebot_cluster GTest::gtest_main)
     gtest_discover_tests(snakebot_cluster_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+    # The collective calls of src/cluster/ in one job of 2 ranks: tests/cluster/mpi/*.cpp, whose main() holds
+    # MPI for the whole run; every rank runs every test, in the same order. One ctest per suite.
+    file(GLOB CLUSTER_MPI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/cluster/mpi/*.cpp)
+    add_executable(snakebot_cluster_mpi_tests ${CLUSTER_MPI_TEST_SOURCES})
+    target_include_directories(snakebot_cluster_mpi_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+    target_link_libraries(snakebot_cluster_mpi_tests PRIVATE snakebot_cluster snakebot_tasks GTest::gtest)
+    foreach(suite TrialFarmOverRanks ArchipelagoOverRanks)
+      add_test(NAME cluster.mpi.${suite}
+               COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np 2
+                       $<TARGET_FILE:snakebot_cluster_mpi_tests> --gtest_filter=${suite}.*)
+      set_tests_properties(cluster.mpi.${suite} PROPERTIES TIMEOUT 120 RESOURCE_LOCK mpi)
+    endforeach()
+    # Real `mpirun -np 2` runs of the program, checked by a script.
     foreach(case migration determinism resume corrupt single lock)
       add_test(NAME islands.mpi.${case}
                COMMAND ${CMAKE_SOURCE_DIR}/tests/cluster/islands_mpi.sh ${case} $<TARGET_FILE:snakebot>
