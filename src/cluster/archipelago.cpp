@@ -25,6 +25,28 @@
 #include "tasks/evaluate.h"
 
 namespace snakebot::cluster {
+
+GpParams island_gp(const GpParams& gp, int rank) {
+  GpParams local = gp;
+  local.seed = island_seed(gp.seed, rank);
+  local.stagnation = std::numeric_limits<int>::max();
+  return local;
+}
+
+bool migrates_into(int generation, int islands, const IslandSettings& settings) {
+  return islands > 1 && generation > 0 && generation % settings.migration_interval == 0;
+}
+
+std::optional<gp::StopReason> archipelago_stop(const GpParams& gp, const std::vector<IslandReport>& reports,
+                                               const std::vector<ArchipelagoRow>& history) {
+  std::optional<gp::StopReason> stop;
+  for (const IslandReport& r : reports)
+    if (r.stopped && (!stop || *r.stopped < *stop)) stop = r.stopped;
+  if (!stop && gp::generations_without_improvement(as_one_population(history)) >= gp.stagnation)
+    stop = gp::StopReason::Stagnation;
+  return stop;
+}
+
 namespace {
 
 struct World {
@@ -32,15 +54,6 @@ struct World {
 };
 
 World world() { return {world_rank(), world_size()}; }
-
-// The engine's parameters on island `rank`: its own seed, and no stagnation rule of its own, because
-// stagnation is judged on the archipelago's best (archipelago_stop), not the island's.
-GpParams island_gp(const GpParams& gp, int rank) {
-  GpParams local = gp;
-  local.seed = island_seed(gp.seed, rank);
-  local.stagnation = std::numeric_limits<int>::max();
-  return local;
-}
 
 // What a migration adds to the history row of the generation it feeds: the trials that ranked the
 // population before it was sent from, and its wall time.
@@ -121,19 +134,6 @@ IslandReport report(const Config& config, int rank, const gp::RunState& state,
   return r;
 }
 
-// The archipelago's termination (seed Table 1, over all islands), in the order of gp::termination:
-// any island past the target, the generation limit (all islands reach it together), or no improvement of
-// the global best for gp.stagnation generations.
-std::optional<gp::StopReason> archipelago_stop(const GpParams& gp, const std::vector<IslandReport>& reports,
-                                               const std::vector<ArchipelagoRow>& history) {
-  std::optional<gp::StopReason> stop;
-  for (const IslandReport& r : reports)
-    if (r.stopped && (!stop || *r.stopped < *stop)) stop = r.stopped;
-  if (!stop && gp::generations_without_improvement(as_one_population(history)) >= gp.stagnation)
-    stop = gp::StopReason::Stagnation;
-  return stop;
-}
-
 // The progress line of one population (gp/run_progress.h), with the island that holds the best, every
 // island's best, and the ranks the trials ran on.
 std::string progress_line(const GpParams& gp, const ArchipelagoRecord& record) {
@@ -188,8 +188,7 @@ void run_islands(const World& w, const ArchipelagoDirectory& dir, ArchipelagoRec
   for (;;) {
     MigrationCost cost;
     std::vector<MigrationRecord> arrivals;
-    const bool migrating =
-        w.islands > 1 && state.generation > 0 && state.generation % record.settings.migration_interval == 0;
+    const bool migrating = migrates_into(state.generation, w.islands, record.settings);
     if (migrating) arrivals = migrate(w, record.settings, config.gp, engine, state, cost);
 
     std::vector<gp::Individual> evaluated;
