@@ -53,17 +53,13 @@ std::optional<MPI_Status> probe(int source, int tag) {
   return status;
 }
 
-// Both sides poll instead of blocking in MPI, whose blocking calls spin on a core (Open MPI): a rank that
-// waits -- rank 0 between outcomes, a serving rank between generations -- then leaves its core to the trials
-// of a rank beside it. The pause grows to 200 us while nothing comes (short against a trial's 10-300 ms: a
-// job waits at most that long on each side), and to 2 ms after half a second of nothing (between runs).
+// Sleeps idle_pause_us between polls that find nothing.
 class Backoff {
  public:
   void progressed() { idle_ = 0; }
   void idle() {
     ++idle_;
-    const int us = idle_ < 10 ? 20 * idle_ : idle_ < 2500 ? 200 : 2000;
-    std::this_thread::sleep_for(std::chrono::microseconds(us));
+    std::this_thread::sleep_for(std::chrono::microseconds(idle_pause_us(idle_)));
   }
 
  private:
@@ -82,6 +78,8 @@ std::optional<long> kill_after_jobs(int rank) {
 }
 
 }  // namespace
+
+int idle_pause_us(int idle) { return idle < 10 ? 20 * idle : idle < 2500 ? 200 : 2000; }
 
 TrialFarm::TrialFarm(int own_threads) : own_(own_threads) {
   const int n = world_size();

@@ -45,6 +45,13 @@ class TrialFarm {
   FarmAccount account_;
 };
 
+// Both sides of the farm poll instead of blocking in MPI, whose blocking calls spin on a core (Open MPI): a
+// rank that waits -- rank 0 between outcomes, a serving rank between generations -- then leaves its core to
+// the trials of a rank beside it. The pause after the `idle`-th poll in a row that found nothing (1, 2, ...),
+// in microseconds: it grows to 200 us while nothing comes (short against a trial's 10-300 ms: a job waits at
+// most that long on each side), and to 2 ms after half a second of nothing (between runs).
+int idle_pause_us(int idle);
+
 // Every other rank: announces its `threads` slots, then runs the jobs rank 0 sends, with the configuration
 // it sends, until it says stop. A job that fails ends the whole job (MPI_Abort) with one line.
 void serve_trials(int threads);
