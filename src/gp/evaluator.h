@@ -37,4 +37,8 @@ struct Evaluator {
       : first(std::move(whole)) {}  // NOLINT(google-explicit-constructor)
 };
 
+// What every runner of jobs (gp/trial_job.h) calls, on whichever thread or rank: the job's first trial, its
+// confirming trial, or both.
+TrialOutcome run_trial_job(const Evaluator& evaluator, const TrialJob& job);
+
 }  // namespace snakebot::gp

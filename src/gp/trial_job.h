@@ -2,6 +2,7 @@
 // One job of a batch of trials, as gp::Engine hands it to whatever runs its trials: its own threads
 // (gp/parallel_eval.h) or, in an MPI job, the ranks (cluster/trial_farm.h). A job's outcome depends on the
 // genome, the first trial's score it carries and the configuration only -- never on where it runs.
+// Every runner runs a job with gp/evaluator.h's run_trial_job.
 #include <functional>
 #include <span>
 #include <vector>
@@ -10,8 +11,6 @@
 #include "gp/score.h"
 
 namespace snakebot::gp {
-
-struct Evaluator;
 
 struct TrialJob {
   const Genome* genome = nullptr;
@@ -25,9 +24,6 @@ struct TrialOutcome {
   Score score;
   bool confirmed = false;  // a confirming trial ran in this job
 };
-
-// What every runner of jobs calls, on whichever thread or rank.
-TrialOutcome run_trial_job(const Evaluator& evaluator, const TrialJob& job);
 
 // Runs a whole batch and returns the outcomes indexed like the jobs. The engine waits for the batch.
 using BatchRunner = std::function<std::vector<TrialOutcome>(std::span<const TrialJob>)>;

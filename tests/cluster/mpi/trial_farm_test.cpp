@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cluster/mpi_collectives.h"
+#include "gp/evaluator.h"
 #include "gp/genome_xml.h"
 #include "gp/score_json.h"
 #include "gp/trial_job.h"

@@ -1,5 +1,6 @@
-// Tests for gp/trial_job.cpp: what one job runs -- the first trial alone, the first and (if pending) its
-// confirming trial, or the confirming trial of a given first -- and whether it says a confirmation ran.
+// Tests for src/gp/evaluator.cpp (run_trial_job): what one job runs -- the first trial alone, the first and
+// (if pending) its confirming trial, or the confirming trial of a given first -- and whether it says a
+// confirmation ran.
 #include <gtest/gtest.h>
 
 #include "gp/evaluator.h"

@@ -1,5 +1,3 @@
-#include "gp/trial_job.h"
-
 #include "gp/evaluator.h"
 
 namespace snakebot::gp {
