@@ -1,6 +1,5 @@
 """snakebot.evaluate, evaluate_many, record: the CLI's trials, bit for bit, and the GIL released."""
 import threading
-import time
 
 import numpy as np
 import pytest
@@ -61,58 +60,25 @@ def test_evaluate_many_is_evaluate_in_order_whatever_the_threads(sidewinding):
     assert len({r["fitness"] for r in one}) == len(genomes)  # different gaits: a mixed-up order would show
 
 
-def test_the_gil_is_released_during_a_trial(sidewinding):
-    # While a trial runs in another thread, this one keeps running Python: with the GIL held it could not.
-    config = snakebot.Config().set("trial.steps", 60)
-    worker = threading.Thread(target=snakebot.evaluate_many, args=([sidewinding] * 4, config))
+def spins_while(work):
+    """How many times this thread goes round a loop while `work`, one call into the module, runs in another:
+    with the GIL held through the call it could hardly go round at all."""
+    worker = threading.Thread(target=work)
     worker.start()
     spins = 0
     while worker.is_alive():
         spins += 1
     worker.join()
-    assert spins > 10_000
+    return spins
 
 
-def best_of_interleaved(runs, attempts=2):
-    """The shortest wall time of each way of running, tried in turn `attempts` times, as the machine may be
-    busy with other work."""
-    times = {name: [] for name in runs}
-    for _ in range(attempts):
-        for name, run in runs.items():
-            start = time.perf_counter()
-            run()
-            times[name].append(time.perf_counter() - start)
-    return {name: min(t) for name, t in times.items()}
-
-
-def test_two_python_threads_score_a_batch_faster_than_one(sidewinding):
-    # Two Python threads, each calling evaluate() on half the batch: faster only if evaluate() lets go of
-    # the GIL while the physics runs (held, they would take one thread's time or more). 0.81 of one
-    # thread's time was measured with both cores shared with other jobs.
+def test_the_gil_is_released_during_a_trial(sidewinding):
+    # While a trial runs in another thread, this one keeps running Python, for evaluate_many and for
+    # evaluate(). One call each: between two calls this thread would get the GIL anyway. (How much faster
+    # two threads score a batch is a measurement, not a test: bench/python_threads.py.)
     config = snakebot.Config().set("trial.steps", 60)
-    batch = [sidewinding] * 8
-
-    def one_thread():
-        for g in batch:
-            snakebot.evaluate(g, config)
-
-    def two_threads():
-        halves = [threading.Thread(target=lambda part=part: [snakebot.evaluate(g, config) for g in part])
-                  for part in (batch[:4], batch[4:])]
-        for t in halves:
-            t.start()
-        for t in halves:
-            t.join()
-
-    t = best_of_interleaved({"one": one_thread, "two": two_threads})
-    assert t["two"] < 0.9 * t["one"], t
-
-
-def test_evaluate_many_on_two_threads_is_faster_than_on_one(sidewinding):
-    config = snakebot.Config().set("trial.steps", 60)
-    batch = [sidewinding] * 8
-    t = best_of_interleaved({n: lambda n=n: snakebot.evaluate_many(batch, config, threads=n) for n in (1, 2)})
-    assert t[2] < 0.9 * t[1], t
+    assert spins_while(lambda: snakebot.evaluate_many([sidewinding] * 4, config)) > 10_000
+    assert spins_while(lambda: snakebot.evaluate(sidewinding, config.copy().set("trial.steps", 240))) > 10_000
 
 
 def test_record_gives_the_trial_as_arrays(sidewinding):
