@@ -32,8 +32,10 @@ case $kind in
       # The long real-run tests (minutes each: whole experiments, evolutions, MPI jobs, browsers) run only
       # in the default build; so do DocumentedFigures, the docs' figures as the default build prints them
       # (15 processes of real trials), and CommittedCampaign*, the kept campaign's numbers as the default
-      # build gives them (a trial per run). Every other test runs here.
-      selection=(-E '^(PaperCli|WorldTrial|ExperimentCli|GpEvolveCli|GpEvolveSim|ScoringSavings|DocumentedFigures|CommittedCampaign|Sections/CommittedCampaign|islands\.mpi|farm\.mpi|browser_)')
+      # build gives them (a trial per run). The jobs under mpirun (islands.mpi, farm.mpi, cluster.mpi) stay
+      # out as well: Debian's Open MPI leaks its own allocations at MPI_Finalize, which LeakSanitizer
+      # reports. Every other test runs here.
+      selection=(-E '^(PaperCli|WorldTrial|ExperimentCli|GpEvolveCli|GpEvolveSim|ScoringSavings|DocumentedFigures|CommittedCampaign|Sections/CommittedCampaign|islands\.mpi|farm\.mpi|cluster\.mpi|browser_)')
     fi
     cd build-asan ;;
   thread)
