@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <genome>
-  <meta seed="9" generation="0" fitness="17.10316152908695" valid="true" heading_deg="3.2549254333199706"/>
+  <meta seed="9" generation="11" fitness="36.80026981270178" valid="true" heading_deg="19.81813211802505"/>
   <GenH>
     <add>
       <cos>
@@ -13,9 +13,43 @@
     </add>
   </GenH>
   <GenV>
-    <add>
-      <time/>
-      <Pi/>
-    </add>
+    <mul>
+      <div>
+        <add>
+          <time/>
+          <segment_ID/>
+        </add>
+        <time/>
+      </div>
+      <sub>
+        <time/>
+        <cos>
+          <sub>
+            <sub>
+              <mul>
+                <segment_ID/>
+                <segment_ID/>
+              </mul>
+              <div>
+                <cos>
+                  <time/>
+                </cos>
+                <time/>
+              </div>
+            </sub>
+            <div>
+              <add>
+                <Pi/>
+                <time/>
+              </add>
+              <div>
+                <ADF/>
+                <ADF/>
+              </div>
+            </div>
+          </sub>
+        </cos>
+      </sub>
+    </mul>
   </GenV>
 </genome>

@@ -1,0 +1,37 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="9" generation="10" fitness="20.236127353261065" valid="true" heading_deg="8.259723412323535"/>
+  <GenH>
+    <add>
+      <cos>
+        <time/>
+      </cos>
+      <add>
+        <cos>
+          <time/>
+        </cos>
+        <Pi/>
+      </add>
+    </add>
+  </GenH>
+  <GenV>
+    <sin>
+      <div>
+        <sub>
+          <time/>
+          <ADF/>
+        </sub>
+        <div>
+          <mul>
+            <time/>
+            <ADF/>
+          </mul>
+          <add>
+            <Pi/>
+            <ADF/>
+          </add>
+        </div>
+      </div>
+    </sin>
+  </GenV>
+</genome>

@@ -1,0 +1,55 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="9" generation="24" fitness="36.80026981270178" valid="true" heading_deg="19.81813211802505"/>
+  <GenH>
+    <add>
+      <cos>
+        <time/>
+      </cos>
+      <add>
+        <const value="0.5745727478607241"/>
+        <segment_ID/>
+      </add>
+    </add>
+  </GenH>
+  <GenV>
+    <mul>
+      <div>
+        <add>
+          <time/>
+          <segment_ID/>
+        </add>
+        <time/>
+      </div>
+      <sub>
+        <time/>
+        <cos>
+          <sub>
+            <sub>
+              <mul>
+                <segment_ID/>
+                <segment_ID/>
+              </mul>
+              <div>
+                <cos>
+                  <time/>
+                </cos>
+                <time/>
+              </div>
+            </sub>
+            <div>
+              <add>
+                <Pi/>
+                <time/>
+              </add>
+              <div>
+                <ADF/>
+                <ADF/>
+              </div>
+            </div>
+          </sub>
+        </cos>
+      </sub>
+    </mul>
+  </GenV>
+</genome>

@@ -1,0 +1,71 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="10" generation="0" fitness="6.6345620541525" valid="true" heading_deg="29.604688800318048"/>
+  <GenH>
+    <add>
+      <mul>
+        <sub>
+          <add>
+            <Pi/>
+            <segment_ID/>
+          </add>
+          <add>
+            <Pi/>
+            <Pi/>
+          </add>
+        </sub>
+        <div>
+          <cos>
+            <const value="0.225368751128733"/>
+          </cos>
+          <div>
+            <time/>
+            <time/>
+          </div>
+        </div>
+      </mul>
+      <div>
+        <cos>
+          <mul>
+            <const value="1.5103322739534708"/>
+            <Pi/>
+          </mul>
+        </cos>
+        <mul>
+          <add>
+            <segment_ID/>
+            <segment_ID/>
+          </add>
+          <div>
+            <const value="0.9139058627905812"/>
+            <Pi/>
+          </div>
+        </mul>
+      </div>
+    </add>
+  </GenH>
+  <GenV>
+    <sub>
+      <cos>
+        <div>
+          <div>
+            <time/>
+            <const value="0.6950831283864372"/>
+          </div>
+          <mul>
+            <Pi/>
+            <segment_ID/>
+          </mul>
+        </div>
+      </cos>
+      <sin>
+        <cos>
+          <sub>
+            <time/>
+            <Pi/>
+          </sub>
+        </cos>
+      </sin>
+    </sub>
+  </GenV>
+</genome>

@@ -1,0 +1,40 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="10" generation="3" fitness="9.933719590901376" valid="true" heading_deg="24.063614682138898"/>
+  <GenH>
+    <add>
+      <Pi/>
+      <cos>
+        <add>
+          <segment_ID/>
+          <time/>
+        </add>
+      </cos>
+    </add>
+  </GenH>
+  <GenV>
+    <mul>
+      <sub>
+        <sin>
+          <div>
+            <Pi/>
+            <const value="1.4359919956063727"/>
+          </div>
+        </sin>
+        <sin>
+          <add>
+            <add>
+              <ADF/>
+              <segment_ID/>
+            </add>
+            <mul>
+              <segment_ID/>
+              <ADF/>
+            </mul>
+          </add>
+        </sin>
+      </sub>
+      <segment_ID/>
+    </mul>
+  </GenV>
+</genome>
