@@ -1,0 +1,164 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="5" generation="7" fitness="9.335183064139667" valid="true" heading_deg="0.07044022076172114"/>
+  <GenH>
+    <add>
+      <sub>
+        <sub>
+          <div>
+            <div>
+              <time/>
+              <segment_ID/>
+            </div>
+            <mul>
+              <const value="1.2184635385465332"/>
+              <Pi/>
+            </mul>
+          </div>
+          <sub>
+            <div>
+              <time/>
+              <Pi/>
+            </div>
+            <sub>
+              <const value="1.7245100704662317"/>
+              <segment_ID/>
+            </sub>
+          </sub>
+        </sub>
+        <add>
+          <sub>
+            <sub>
+              <time/>
+              <Pi/>
+            </sub>
+            <sub>
+              <time/>
+              <Pi/>
+            </sub>
+          </sub>
+          <add>
+            <add>
+              <const value="1.5617009916666795"/>
+              <time/>
+            </add>
+            <sub>
+              <time/>
+              <Pi/>
+            </sub>
+          </add>
+        </add>
+      </sub>
+      <add>
+        <div>
+          <sub>
+            <mul>
+              <time/>
+              <const value="1.7002720361361532"/>
+            </mul>
+            <mul>
+              <const value="0.15639327831862349"/>
+              <const value="1.7385203936836835"/>
+            </mul>
+          </sub>
+          <cos>
+            <sub>
+              <const value="0.8991719744815299"/>
+              <segment_ID/>
+            </sub>
+          </cos>
+        </div>
+        <mul>
+          <sub>
+            <add>
+              <time/>
+              <Pi/>
+            </add>
+            <sub>
+              <time/>
+              <Pi/>
+            </sub>
+          </sub>
+          <cos>
+            <div>
+              <Pi/>
+              <Pi/>
+            </div>
+          </cos>
+        </mul>
+      </add>
+    </add>
+  </GenH>
+  <GenV>
+    <sub>
+      <mul>
+        <cos>
+          <add>
+            <sub>
+              <time/>
+              <const value="1.475091088738645"/>
+            </sub>
+            <add>
+              <const value="0.06377883772124382"/>
+              <Pi/>
+            </add>
+          </add>
+        </cos>
+        <sub>
+          <add>
+            <div>
+              <ADF/>
+              <ADF/>
+            </div>
+            <add>
+              <Pi/>
+              <time/>
+            </add>
+          </add>
+          <div>
+            <sub>
+              <ADF/>
+              <const value="1.2897481993448545"/>
+            </sub>
+            <sin>
+              <segment_ID/>
+            </sin>
+          </div>
+        </sub>
+      </mul>
+      <sub>
+        <div>
+          <mul>
+            <cos>
+              <segment_ID/>
+            </cos>
+            <add>
+              <ADF/>
+              <Pi/>
+            </add>
+          </mul>
+          <mul>
+            <cos>
+              <const value="0.11987725153125672"/>
+            </cos>
+            <mul>
+              <ADF/>
+              <Pi/>
+            </mul>
+          </mul>
+        </div>
+        <sin>
+          <add>
+            <cos>
+              <segment_ID/>
+            </cos>
+            <div>
+              <Pi/>
+              <Pi/>
+            </div>
+          </add>
+        </sin>
+      </sub>
+    </sub>
+  </GenV>
+</genome>

@@ -1,0 +1,39 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome>
+  <meta seed="5" generation="11" fitness="14.165328560035503" valid="true" heading_deg="5.720392332314261"/>
+  <GenH>
+    <sin>
+      <mul>
+        <sub>
+          <add>
+            <segment_ID/>
+            <time/>
+          </add>
+          <segment_ID/>
+        </sub>
+        <cos>
+          <sub>
+            <time/>
+            <sub>
+              <Pi/>
+              <segment_ID/>
+            </sub>
+          </sub>
+        </cos>
+      </mul>
+    </sin>
+  </GenH>
+  <GenV>
+    <add>
+      <cos>
+        <Pi/>
+      </cos>
+      <sin>
+        <sub>
+          <Pi/>
+          <const value="1.0529528205370726"/>
+        </sub>
+      </sin>
+    </add>
+  </GenV>
+</genome>
