@@ -15,14 +15,12 @@
 #include "sim/scene.h"
 #include "sim/scene_config.h"
 #include "sim/trial.h"
+#include "support/fixtures.h"
 
 namespace snakebot {
 namespace {
 
-Config engine(const std::string& name, std::vector<std::string> sets = {}) {
-  sets.push_back("physics.engine=\"" + name + "\"");
-  return load_config({}, sets);
-}
+using test::engine;
 
 // Steps a scene for `seconds` with every servo holding still, at the trial's physics step.
 void run(sim::Scene& s, const Config& c, double seconds) {

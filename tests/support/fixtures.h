@@ -1,6 +1,8 @@
 #pragma once
 // Fixtures that several test files share, each defined once.
 #include <span>
+#include <string>
+#include <vector>
 
 #include "core/config.h"
 #include "gp/genome_xml.h"
@@ -8,6 +10,12 @@
 #include "sim/trial.h"
 
 namespace snakebot::test {
+
+// The default configuration in physics engine `name` ("ode" or "mujoco"), with `sets` (key=value) on top.
+inline Config engine(const std::string& name, std::vector<std::string> sets = {}) {
+  sets.push_back("physics.engine=\"" + name + "\"");
+  return load_config({}, sets);
+}
 
 // The one frame counter: a sim::FrameSink that counts the frames a trial emits (the start pose and one
 // per control step) and keeps the number of segments of the last one.

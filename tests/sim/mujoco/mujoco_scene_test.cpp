@@ -27,10 +27,7 @@ namespace {
 const std::string kGenomes = std::string(SNAKEBOT_SOURCE_DIR) + "/genomes/";
 constexpr double kStop = 50.0 * std::numbers::pi / 180.0;
 
-Config engine(const std::string& name, std::vector<std::string> sets = {}) {
-  sets.push_back("physics.engine=\"" + name + "\"");
-  return load_config({}, sets);
-}
+using test::engine;
 
 TEST(MujocoBody, RestsWhereOdesBodyRestsWithItsMassesAndStops) {
   const Config c = engine("mujoco"), in_ode = engine("ode");
